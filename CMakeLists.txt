@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(HoughFusion VERSION 0.1.0 LANGUAGES CXX)
+
+# Tri-state options: AUTO uses the dependency when present, ON requires it, OFF ignores it.
+set(HF_WITH_CUDA    AUTO CACHE STRING "Build the CUDA backend (AUTO, ON, OFF)")
+set(HF_WITH_QT      AUTO CACHE STRING "Build the Qt 6 GUI (AUTO, ON, OFF)")
+set(HF_WITH_OPENNI2 AUTO CACHE STRING "Build the OpenNI2 frame source (AUTO, ON, OFF)")
+set(HF_WITH_JPEG    AUTO CACHE STRING "Read JPEG colour frames with libjpeg-turbo (AUTO, ON, OFF)")
+foreach(opt HF_WITH_CUDA HF_WITH_QT HF_WITH_OPENNI2 HF_WITH_JPEG)
+  set_property(CACHE ${opt} PROPERTY STRINGS AUTO ON OFF)
+endforeach()
+option(HF_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(HF_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(HF_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(HF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(HfDependencies)
+include(HfWarnings)
+
+add_subdirectory(engine)
+add_subdirectory(app)
+if(HF_HAVE_QT)
+  add_subdirectory(ui)
+endif()
+if(HF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+message(STATUS "HoughFusion ${PROJECT_VERSION}: CUDA=${HF_HAVE_CUDA} Qt=${HF_HAVE_QT} "
+               "OpenNI2=${HF_HAVE_OPENNI2} JPEG=${HF_HAVE_JPEG} sanitizers=${HF_SANITIZE}")

@@ -1,0 +1,37 @@
+# hf_engine: the Qt-free library. Sources are found per module so that adding a file
+# to a module needs no edit here; CUDA translation units (*.cu) join only CUDA builds.
+set(HF_ENGINE_MODULES core io)
+
+configure_file(include/hf/Config.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/hf/Config.h @ONLY)
+
+set(_sources)
+foreach(module ${HF_ENGINE_MODULES})
+  file(GLOB _cpp CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/*.cpp)
+  list(APPEND _sources ${_cpp})
+  if(HF_HAVE_CUDA)
+    file(GLOB _cu CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/*.cu)
+    list(APPEND _sources ${_cu})
+  endif()
+endforeach()
+
+add_library(hf_engine STATIC ${_sources})
+add_library(hf::engine ALIAS hf_engine)
+hf_target_defaults(hf_engine)
+target_include_directories(hf_engine
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(hf_engine SYSTEM PUBLIC ${HF_RAPIDJSON_INCLUDE_DIR})
+target_link_libraries(hf_engine
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX Threads::Threads
+  PRIVATE PNG::PNG ZLIB::ZLIB)
+if(HF_HAVE_JPEG)
+  target_link_libraries(hf_engine PRIVATE JPEG::JPEG)
+endif()
+if(HF_HAVE_OPENNI2)
+  target_include_directories(hf_engine SYSTEM PRIVATE ${HF_OPENNI2_INCLUDE_DIR})
+  target_link_libraries(hf_engine PRIVATE ${HF_OPENNI2_LIBRARY})
+endif()
+if(HF_HAVE_CUDA)
+  target_link_libraries(hf_engine PUBLIC CUDA::cudart_static)
+  set_target_properties(hf_engine PROPERTIES CUDA_SEPARABLE_COMPILATION OFF)
+endif()
