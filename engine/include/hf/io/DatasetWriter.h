@@ -1,0 +1,85 @@
+#pragma once
+// DatasetWriter: writes frames into a dataset folder (DESIGN.md) on worker threads.
+// write() hands a frame to a bounded queue and blocks while it is full (back-pressure:
+// frames are never dropped); workers encode the PNGs and the JSON and write every file
+// atomically. camera.json is written first, so a folder with frames always has one.
+// The first error of a worker is rethrown by the next write() or by close().
+
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <set>
+#include <thread>
+#include <vector>
+
+#include "hf/io/DatasetFrame.h"
+#include "hf/io/Png.h"
+
+namespace hf::io {
+
+class DatasetWriter {
+ public:
+  struct Options {
+    int threads = 0;                 ///< worker threads; 0: one per core
+    std::size_t queueCapacity = 32;  ///< frames waiting for a worker before write() blocks
+    PngWriteOptions png;
+    /// Add frames to a folder that already holds a dataset (its camera.json must match);
+    /// otherwise such a folder is refused.
+    bool append = false;
+    /// Name files after DatasetFrame::index; otherwise frames are numbered 0, 1, ... in
+    /// write order (after the highest existing frame when appending). Writing an index
+    /// that already exists is an error either way.
+    bool keepFrameIndex = false;
+  };
+
+  /// Creates the folder (and parents) if needed and writes camera.json; throws
+  /// hf::Error when the folder holds a dataset and append is off, when appending with
+  /// other intrinsics, or when it cannot be written.
+  DatasetWriter(const std::filesystem::path& folder, const DatasetInfo& info, Options options);
+  DatasetWriter(const std::filesystem::path& folder, const DatasetInfo& info)
+      : DatasetWriter(folder, info, Options{}) {}
+  DatasetWriter(const DatasetWriter&) = delete;
+  DatasetWriter& operator=(const DatasetWriter&) = delete;
+  /// Closes; never throws (an error not yet reported is logged to stderr).
+  ~DatasetWriter();
+
+  /// Queues a frame and returns the index its files get; blocks while the queue is
+  /// full. Throws hf::Error for a frame whose size differs from camera.json, an index
+  /// already present, after close(), or when a worker has failed.
+  std::int64_t write(DatasetFrame frame);
+  /// Waits for every queued frame to be written, stops the workers and rethrows the
+  /// first worker error. Later calls do nothing.
+  void close();
+
+  /// Frames whose files are completely written so far.
+  std::int64_t framesWritten() const;
+  const std::filesystem::path& folder() const { return folder_; }
+
+ private:
+  void workerLoop();
+  void writeFrame(const DatasetFrame& frame) const;
+  void rethrowIfFailed();
+
+  std::filesystem::path folder_;
+  DatasetInfo info_;
+  Options options_;
+
+  mutable std::mutex mutex_;
+  std::condition_variable notEmpty_;
+  std::condition_variable notFull_;
+  std::deque<DatasetFrame> queue_;
+  std::set<std::int64_t> usedIndices_;
+  std::int64_t nextIndex_ = 0;
+  std::int64_t written_ = 0;
+  std::exception_ptr error_;
+  bool errorReported_ = false;
+  bool stopping_ = false;
+  bool closed_ = false;
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace hf::io
