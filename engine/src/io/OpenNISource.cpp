@@ -1,0 +1,412 @@
+#include "hf/io/OpenNISource.h"
+
+#include "hf/Config.h"
+#include "hf/core/Error.h"
+
+#if HF_HAVE_OPENNI2
+
+#include <OpenNI.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <deque>
+#include <filesystem>
+#include <mutex>
+#include <system_error>
+
+#include "hf/io/DepthConversion.h"
+
+namespace hf::io {
+namespace {
+
+// OpenNI2's extended error carries a leading tab and a trailing newline.
+std::string extendedError() {
+  std::string text = openni::OpenNI::getExtendedError();
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return "no details from OpenNI2";
+  const auto last = text.find_last_not_of(" \t\r\n");
+  return text.substr(first, last - first + 1);
+}
+
+// OpenNI::initialize() and shutdown() act on the whole process: the first source alive
+// initialises, the last one to close shuts down, so several sources (or a source
+// reopened by seek) never pull the runtime from under each other.
+class OpenNIRuntimeLease {
+ public:
+  OpenNIRuntimeLease() {
+    std::lock_guard lock(mutex());
+    if (count() == 0 && openni::OpenNI::initialize() != openni::STATUS_OK) {
+      const std::string reason = extendedError();
+      openni::OpenNI::shutdown();
+      throw Error("OpenNI2 initialisation failed: " + reason +
+                  " (its drivers are looked up in OpenNI2/Drivers beside libOpenNI2.so)");
+    }
+    ++count();
+  }
+  ~OpenNIRuntimeLease() {
+    std::lock_guard lock(mutex());
+    if (--count() == 0) openni::OpenNI::shutdown();
+  }
+  OpenNIRuntimeLease(const OpenNIRuntimeLease&) = delete;
+  OpenNIRuntimeLease& operator=(const OpenNIRuntimeLease&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex instance;
+    return instance;
+  }
+  static int& count() {
+    static int instance = 0;
+    return instance;
+  }
+};
+
+std::string pixelFormatName(openni::PixelFormat format) {
+  switch (format) {
+    case openni::PIXEL_FORMAT_DEPTH_1_MM: return "DEPTH_1_MM";
+    case openni::PIXEL_FORMAT_DEPTH_100_UM: return "DEPTH_100_UM";
+    case openni::PIXEL_FORMAT_SHIFT_9_2: return "SHIFT_9_2";
+    case openni::PIXEL_FORMAT_SHIFT_9_3: return "SHIFT_9_3";
+    case openni::PIXEL_FORMAT_RGB888: return "RGB888";
+    case openni::PIXEL_FORMAT_YUV422: return "YUV422";
+    case openni::PIXEL_FORMAT_GRAY8: return "GRAY8";
+    case openni::PIXEL_FORMAT_GRAY16: return "GRAY16";
+    case openni::PIXEL_FORMAT_JPEG: return "JPEG";
+    case openni::PIXEL_FORMAT_YUYV: return "YUYV";
+  }
+  return "pixel format " + std::to_string(int(format));
+}
+
+// fx = size / (2 tan(fov / 2)); zero or absurd FOVs (recordings often store 0 for colour)
+// are treated as absent.
+bool usableFov(float horizontal, float vertical) {
+  constexpr float kMin = 0.05f, kMax = 3.0f;  // radians: ~3 deg to ~172 deg
+  return std::isfinite(horizontal) && std::isfinite(vertical) && horizontal > kMin &&
+         horizontal < kMax && vertical > kMin && vertical < kMax;
+}
+
+Intrinsics intrinsicsFromFov(int width, int height, float hfov, float vfov) {
+  Intrinsics intrinsics;
+  intrinsics.width = width;
+  intrinsics.height = height;
+  intrinsics.fx = float(double(width) / (2.0 * std::tan(double(hfov) / 2.0)));
+  intrinsics.fy = float(double(height) / (2.0 * std::tan(double(vfov) / 2.0)));
+  intrinsics.cx = 0.5f * float(width - 1);
+  intrinsics.cy = 0.5f * float(height - 1);
+  return intrinsics;
+}
+
+class OpenNISource final : public FrameSource {
+ public:
+  OpenNISource(std::string location, bool live) : location_(std::move(location)), live_(live) {
+    if (!live_) checkFile();
+    lease_ = std::make_unique<OpenNIRuntimeLease>();
+    start();
+  }
+  ~OpenNISource() override { stop(); }
+
+  std::optional<Frame> next() override {
+    if (frameCount_ && position_ >= *frameCount_) return std::nullopt;
+    if (!readPair()) return std::nullopt;
+    Frame frame;
+    frame.index = position_;
+    frame.timestamp = double(pairedDepth_.getTimestamp()) * 1e-6;
+    frame.depth = convertDepth(pairedDepth_);
+    frame.color = hasColor_ ? convertColor(pairedColor_)
+                            : Image<Rgb8>(frame.depth.width(), frame.depth.height());
+    pairedDepth_.release();
+    pairedColor_.release();
+    ++position_;
+    return frame;
+  }
+
+  std::optional<std::int64_t> frameCount() const override { return frameCount_; }
+
+  // PlaybackControl::seek is not used: the OniFile driver of OpenNI 2.2 crashes seeking
+  // in OpenNI 1.x recordings (such as the test .oni) and refuses to seek once playback has
+  // reached the end. Reopening the file and skipping forward is slower but always works.
+  void seek(std::int64_t index) override {
+    if (live_) throw Error("cannot seek in " + location_ + ": a live OpenNI2 device has no frame positions");
+    if (index < 0 || (frameCount_ && index > *frameCount_))
+      throw Error("cannot seek in " + location_ + " to frame " + std::to_string(index) + ": it has " +
+                  std::to_string(frameCount_.value_or(0)) + " frames");
+    if (index < position_) {
+      stop();
+      start();
+    }
+    while (position_ < index) {
+      if (!readPair())
+        throw Error("cannot seek in " + location_ + " to frame " + std::to_string(index) +
+                    ": the recording ended at frame " + std::to_string(position_));
+      pairedDepth_.release();
+      pairedColor_.release();
+      ++position_;
+    }
+  }
+
+  Intrinsics intrinsics() const override { return intrinsics_; }
+  bool hasGroundTruth() const override { return false; }
+  SourceKind kind() const override { return live_ ? SourceKind::OpenNIDevice : SourceKind::Oni; }
+  std::string location() const override { return location_; }
+
+ private:
+  void checkFile() const {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(location_, error))
+      throw Error("cannot play " + location_ + ": " +
+                  (std::filesystem::exists(location_, error) ? "it is not a file" : "no such file"));
+  }
+
+  void start() {
+    openDevice();
+    createStreams();
+    if (auto* playback = device_.getPlaybackControl()) {
+      // Speed -1 ("manual") hands out the next recorded frame only when the previous one
+      // was read: as fast as the caller reads, and none dropped, which speed 0 (the
+      // player's fastest) would do since a stream holds only its latest frame.
+      playback->setSpeed(-1.0f);
+      playback->setRepeatEnabled(false);
+      std::int64_t frames = playback->getNumberOfFrames(depth_);
+      if (hasColor_) frames = std::min<std::int64_t>(frames, playback->getNumberOfFrames(color_));
+      frameCount_ = std::max<std::int64_t>(frames, 0);
+    }
+    if (depth_.start() != openni::STATUS_OK)
+      throw Error("cannot start the depth stream of " + location_ + ": " + extendedError());
+    if (hasColor_ && color_.start() != openni::STATUS_OK)
+      throw Error("cannot start the colour stream of " + location_ + ": " + extendedError());
+    checkModes();
+    position_ = 0;
+  }
+
+  void stop() noexcept {
+    depthQueue_.clear();
+    colorQueue_.clear();
+    pairedDepth_.release();
+    pairedColor_.release();
+    if (color_.isValid()) {
+      color_.stop();
+      color_.destroy();
+    }
+    if (depth_.isValid()) {
+      depth_.stop();
+      depth_.destroy();
+    }
+    if (device_.isValid()) device_.close();
+  }
+
+  void openDevice() {
+    if (live_) {
+      openni::Array<openni::DeviceInfo> devices;
+      openni::OpenNI::enumerateDevices(&devices);
+      if (devices.getSize() == 0)
+        throw Error(
+            "no OpenNI2 device found: is the sensor plugged in and powered, and may this user open "
+            "it (udev rules for /dev/bus/usb)? To play a recording, pass the path of an .oni file");
+      if (device_.open(openni::ANY_DEVICE) != openni::STATUS_OK)
+        throw Error("cannot open the OpenNI2 device " + std::string(devices[0].getUri()) + ": " +
+                    extendedError());
+    } else if (device_.open(location_.c_str()) != openni::STATUS_OK) {
+      throw Error("cannot play " + location_ + ": OpenNI2 cannot open it as a recording: " + extendedError());
+    }
+    if (device_.isImageRegistrationModeSupported(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR))
+      device_.setImageRegistrationMode(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR);
+    if (live_) device_.setDepthColorSyncEnabled(true);
+  }
+
+  void createStreams() {
+    if (!device_.hasSensor(openni::SENSOR_DEPTH) || depth_.create(device_, openni::SENSOR_DEPTH) != openni::STATUS_OK)
+      throw Error("cannot use " + location_ + ": it has no depth stream (" + extendedError() + ")");
+    hasColor_ = device_.hasSensor(openni::SENSOR_COLOR) &&
+                color_.create(device_, openni::SENSOR_COLOR) == openni::STATUS_OK;
+    if (live_) {
+      // A recording's modes are fixed; a live sensor is asked for VGA at 30 Hz in the
+      // formats this source reads, and not to mirror.
+      chooseMode(depth_, {openni::PIXEL_FORMAT_DEPTH_1_MM, openni::PIXEL_FORMAT_DEPTH_100_UM});
+      depth_.setMirroringEnabled(false);
+      if (hasColor_) {
+        chooseMode(color_, {openni::PIXEL_FORMAT_RGB888});
+        color_.setMirroringEnabled(false);
+      }
+    }
+    mirrored_ = depth_.getMirroringEnabled();
+    colorMirrored_ = hasColor_ && color_.getMirroringEnabled();
+  }
+
+  static void chooseMode(openni::VideoStream& stream, std::initializer_list<openni::PixelFormat> formats) {
+    const openni::Array<openni::VideoMode>& modes = stream.getSensorInfo().getSupportedVideoModes();
+    for (openni::PixelFormat format : formats)
+      for (int i = 0; i < modes.getSize(); ++i)
+        if (modes[i].getPixelFormat() == format && modes[i].getResolutionX() == 640 &&
+            modes[i].getResolutionY() == 480 && modes[i].getFps() == 30) {
+          stream.setVideoMode(modes[i]);
+          return;
+        }
+  }
+
+  void checkModes() {
+    const openni::VideoMode depthMode = depth_.getVideoMode();
+    switch (depthMode.getPixelFormat()) {
+      case openni::PIXEL_FORMAT_DEPTH_1_MM: metresPerUnit_ = kMillimetre; break;
+      case openni::PIXEL_FORMAT_DEPTH_100_UM: metresPerUnit_ = 1e-4; break;
+      default:
+        throw Error("cannot use " + location_ + ": depth comes as " + pixelFormatName(depthMode.getPixelFormat()) +
+                    ", not DEPTH_1_MM or DEPTH_100_UM");
+    }
+    const int width = depthMode.getResolutionX(), height = depthMode.getResolutionY();
+    if (hasColor_) {
+      const openni::VideoMode colorMode = color_.getVideoMode();
+      if (colorMode.getPixelFormat() != openni::PIXEL_FORMAT_RGB888)
+        throw Error("cannot use " + location_ + ": colour comes as " + pixelFormatName(colorMode.getPixelFormat()) +
+                    ", not RGB888");
+      if (colorMode.getResolutionX() != width || colorMode.getResolutionY() != height)
+        throw Error("cannot use " + location_ + ": colour is " + std::to_string(colorMode.getResolutionX()) + "x" +
+                    std::to_string(colorMode.getResolutionY()) + " but depth is " + std::to_string(width) + "x" +
+                    std::to_string(height) + "; depth registered to colour needs both the same size");
+    }
+    const int fps = depthMode.getFps();
+    pairingToleranceUs_ = fps > 0 ? 500000 / fps : 16667;
+
+    if (hasColor_ && usableFov(color_.getHorizontalFieldOfView(), color_.getVerticalFieldOfView()))
+      intrinsics_ = intrinsicsFromFov(width, height, color_.getHorizontalFieldOfView(), color_.getVerticalFieldOfView());
+    else if (usableFov(depth_.getHorizontalFieldOfView(), depth_.getVerticalFieldOfView()))
+      intrinsics_ = intrinsicsFromFov(width, height, depth_.getHorizontalFieldOfView(), depth_.getVerticalFieldOfView());
+    else
+      intrinsics_ = Intrinsics::kinectV1().resized(width, height);
+    intrinsics_.validate(location_);
+  }
+
+  // Waits for the next depth frame and its colour partner. A recording numbers the frames
+  // of its streams alike, so partners share a frame index; a live sensor's counters are
+  // independent, so there partners are the frames closest in time (within half a frame
+  // period). A frame without a partner is dropped. False at the end of a recording.
+  bool readPair() {
+    for (;;) {
+      if (!hasColor_ && !depthQueue_.empty()) {
+        pairedDepth_ = depthQueue_.front();
+        depthQueue_.pop_front();
+        return true;
+      }
+      while (!depthQueue_.empty() && !colorQueue_.empty()) {
+        const openni::VideoFrameRef& d = depthQueue_.front();
+        const openni::VideoFrameRef& c = colorQueue_.front();
+        const bool partners = live_ ? std::abs(std::int64_t(d.getTimestamp()) - std::int64_t(c.getTimestamp())) <=
+                                          pairingToleranceUs_
+                                    : d.getFrameIndex() == c.getFrameIndex();
+        if (partners) {
+          pairedDepth_ = d;
+          pairedColor_ = c;
+          depthQueue_.pop_front();
+          colorQueue_.pop_front();
+          return true;
+        }
+        const bool depthOlder = live_ ? d.getTimestamp() < c.getTimestamp() : d.getFrameIndex() < c.getFrameIndex();
+        (depthOlder ? depthQueue_ : colorQueue_).pop_front();
+      }
+      if (!waitForFrame()) return false;
+    }
+  }
+
+  bool waitForFrame() {
+    openni::VideoStream* streams[2] = {&depth_, &color_};
+    int ready = -1;
+    // A recording in manual playback answers at once; waiting longer means it ended.
+    const int timeoutMs = live_ ? 5000 : 2000;
+    const openni::Status status = openni::OpenNI::waitForAnyStream(streams, hasColor_ ? 2 : 1, &ready, timeoutMs);
+    if (status == openni::STATUS_TIME_OUT) {
+      if (live_) throw Error("no frame from the OpenNI2 device within 5 s: " + extendedError());
+      return false;
+    }
+    if (status != openni::STATUS_OK || ready < 0 || ready > 1)
+      throw Error("waiting for a frame of " + location_ + " failed: " + extendedError());
+    openni::VideoFrameRef frame;
+    if (streams[ready]->readFrame(&frame) != openni::STATUS_OK)
+      throw Error("cannot read a frame of " + location_ + ": " + extendedError());
+    auto& queue = ready == 0 ? depthQueue_ : colorQueue_;
+    queue.push_back(frame);
+    // A stream that runs ahead of the other cannot have partners that far back.
+    constexpr std::size_t kMaxQueued = 8;
+    if (queue.size() > kMaxQueued) queue.pop_front();
+    return true;
+  }
+
+  void checkFrameSize(const openni::VideoFrameRef& frame, int bytesPerPixel, const char* what) const {
+    if (frame.getWidth() != intrinsics_.width || frame.getHeight() != intrinsics_.height ||
+        frame.getStrideInBytes() < frame.getWidth() * bytesPerPixel ||
+        frame.getDataSize() < frame.getStrideInBytes() * frame.getHeight())
+      throw Error(std::string("bad ") + what + " frame " + std::to_string(frame.getFrameIndex()) + " in " + location_ +
+                  ": " + std::to_string(frame.getWidth()) + "x" + std::to_string(frame.getHeight()) +
+                  " with " + std::to_string(frame.getDataSize()) + " bytes, expected " +
+                  std::to_string(intrinsics_.width) + "x" + std::to_string(intrinsics_.height));
+  }
+
+  Image<float> convertDepth(const openni::VideoFrameRef& frame) const {
+    checkFrameSize(frame, 2, "depth");
+    Image<float> depth(frame.getWidth(), frame.getHeight());
+    const auto* bytes = static_cast<const std::uint8_t*>(frame.getData());
+    for (int y = 0; y < depth.height(); ++y) {
+      const auto* in = reinterpret_cast<const std::uint16_t*>(bytes + std::size_t(y) * frame.getStrideInBytes());
+      float* out = depth.row(y);
+      for (int x = 0; x < depth.width(); ++x) {
+        const int source = mirrored_ ? depth.width() - 1 - x : x;
+        out[x] = depthFromUnits(in[source], metresPerUnit_);
+      }
+    }
+    return depth;
+  }
+
+  Image<Rgb8> convertColor(const openni::VideoFrameRef& frame) const {
+    checkFrameSize(frame, 3, "colour");
+    Image<Rgb8> color(frame.getWidth(), frame.getHeight());
+    const auto* bytes = static_cast<const std::uint8_t*>(frame.getData());
+    for (int y = 0; y < color.height(); ++y) {
+      const auto* in = reinterpret_cast<const openni::RGB888Pixel*>(bytes + std::size_t(y) * frame.getStrideInBytes());
+      Rgb8* out = color.row(y);
+      for (int x = 0; x < color.width(); ++x) {
+        const openni::RGB888Pixel& p = in[colorMirrored_ ? color.width() - 1 - x : x];
+        out[x] = Rgb8{p.r, p.g, p.b};
+      }
+    }
+    return color;
+  }
+
+  // Declared first so that it is released last, after every OpenNI2 object below; it
+  // outlives the reopening that seek() does.
+  std::unique_ptr<OpenNIRuntimeLease> lease_;
+  std::string location_;
+  bool live_ = false;
+  openni::Device device_;
+  openni::VideoStream depth_;
+  openni::VideoStream color_;
+  bool hasColor_ = false;
+  bool mirrored_ = false;
+  bool colorMirrored_ = false;
+  double metresPerUnit_ = kMillimetre;
+  std::int64_t pairingToleranceUs_ = 16667;
+  Intrinsics intrinsics_;
+  std::optional<std::int64_t> frameCount_;
+  std::int64_t position_ = 0;
+  std::deque<openni::VideoFrameRef> depthQueue_, colorQueue_;
+  openni::VideoFrameRef pairedDepth_, pairedColor_;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> openOpenNISource(const std::string& location) {
+  return std::make_unique<OpenNISource>(location, location == "openni");
+}
+
+}  // namespace hf::io
+
+#else  // HF_HAVE_OPENNI2
+
+namespace hf::io {
+
+std::unique_ptr<FrameSource> openOpenNISource(const std::string& location) {
+  throw Error("cannot open " + location +
+              ": this build of HoughFusion was built without OpenNI2 (install libopenni2-dev and reconfigure)");
+}
+
+}  // namespace hf::io
+
+#endif  // HF_HAVE_OPENNI2

@@ -1,0 +1,186 @@
+#include "hf/io/OpenNISource.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "TestSupport.h"
+#include "hf/Config.h"
+#include "hf/core/Error.h"
+
+namespace hf::io {
+namespace {
+
+constexpr const char* kTestOni = "oni/bin/data/test.oni";
+
+#define HF_REQUIRE_OPENNI2() \
+  if (!HF_HAVE_OPENNI2) GTEST_SKIP() << "built without OpenNI2"
+
+double validFraction(const Image<float>& depth) {
+  const auto valid = std::count_if(depth.data(), depth.data() + depth.pixelCount(), [](float d) { return d > 0; });
+  return double(valid) / double(depth.pixelCount());
+}
+
+std::vector<Frame> readAll(FrameSource& source) {
+  std::vector<Frame> frames;
+  while (auto frame = source.next()) frames.push_back(std::move(*frame));
+  return frames;
+}
+
+TEST(OpenNISource, PlaysTheTwelveVgaFramesOfTheTestRecordingOnce) {
+  HF_REQUIRE_OPENNI2();
+  HF_REQUIRE_SHARED_DATA(path, kTestOni);
+  auto source = openOpenNISource(path.string());
+
+  EXPECT_EQ(source->kind(), SourceKind::Oni);
+  EXPECT_EQ(source->location(), path.string());
+  EXPECT_FALSE(source->hasGroundTruth());
+  ASSERT_TRUE(source->frameCount().has_value());
+  EXPECT_EQ(*source->frameCount(), 12);
+
+  const std::vector<Frame> frames = readAll(*source);
+  ASSERT_EQ(frames.size(), 12u);
+  EXPECT_FALSE(source->next().has_value()) << "playback must not repeat";
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const Frame& frame = frames[i];
+    EXPECT_EQ(frame.index, std::int64_t(i));
+    ASSERT_EQ(frame.depth.width(), 640);
+    ASSERT_EQ(frame.depth.height(), 480);
+    EXPECT_TRUE(frame.color.sameSize(frame.depth));
+    EXPECT_GT(validFraction(frame.depth), 0.5) << "frame " << i;
+    if (i > 0) {
+      // 30 Hz recording: about 33 ms apart, in seconds.
+      EXPECT_NEAR(frame.timestamp - frames[i - 1].timestamp, 1.0 / 30.0, 0.005) << "frame " << i;
+    }
+  }
+}
+
+TEST(OpenNISource, DepthIsInMetresWithinTheKinectRange) {
+  HF_REQUIRE_OPENNI2();
+  HF_REQUIRE_SHARED_DATA(path, kTestOni);
+  auto source = openOpenNISource(path.string());
+  const auto frame = source->next();
+  ASSERT_TRUE(frame.has_value());
+  float lo = 1e9f, hi = 0.0f;
+  for (std::int64_t i = 0; i < frame->depth.pixelCount(); ++i) {
+    const float d = frame->depth.data()[i];
+    ASSERT_TRUE(std::isfinite(d));
+    if (d > 0) lo = std::min(lo, d), hi = std::max(hi, d);
+  }
+  EXPECT_GT(lo, 0.3f);
+  EXPECT_LT(hi, 10.0f);
+  EXPECT_LT(lo, hi);
+}
+
+TEST(OpenNISource, ColourIsDecoded) {
+  HF_REQUIRE_OPENNI2();
+  HF_REQUIRE_SHARED_DATA(path, kTestOni);
+  auto source = openOpenNISource(path.string());
+  const auto frame = source->next();
+  ASSERT_TRUE(frame.has_value());
+  double sum = 0;
+  for (std::int64_t i = 0; i < frame->color.pixelCount(); ++i) {
+    const Rgb8 p = frame->color.data()[i];
+    sum += p.r + p.g + p.b;
+  }
+  EXPECT_GT(sum / double(3 * frame->color.pixelCount()), 10.0) << "colour is (nearly) black";
+}
+
+TEST(OpenNISource, IntrinsicsComeFromTheFieldOfView) {
+  HF_REQUIRE_OPENNI2();
+  HF_REQUIRE_SHARED_DATA(path, kTestOni);
+  const Intrinsics intrinsics = openOpenNISource(path.string())->intrinsics();
+  EXPECT_EQ(intrinsics.width, 640);
+  EXPECT_EQ(intrinsics.height, 480);
+  // A Kinect v1 / PrimeSense camera: fields of view of about 58-63 x 45-49 degrees.
+  EXPECT_GT(intrinsics.fx, 500.0f);
+  EXPECT_LT(intrinsics.fx, 600.0f);
+  EXPECT_NEAR(intrinsics.fy, intrinsics.fx, 0.02f * intrinsics.fx);
+  EXPECT_FLOAT_EQ(intrinsics.cx, 319.5f);
+  EXPECT_FLOAT_EQ(intrinsics.cy, 239.5f);
+}
+
+TEST(OpenNISource, SeeksBackwardsForwardsAndAfterTheEnd) {
+  HF_REQUIRE_OPENNI2();
+  HF_REQUIRE_SHARED_DATA(path, kTestOni);
+  auto source = openOpenNISource(path.string());
+  const std::vector<Frame> frames = readAll(*source);
+  ASSERT_EQ(frames.size(), 12u);
+
+  source->seek(3);  // after the end of playback
+  auto frame = source->next();
+  ASSERT_TRUE(frame.has_value());
+  EXPECT_EQ(frame->index, 3);
+  EXPECT_DOUBLE_EQ(frame->timestamp, frames[3].timestamp);
+  EXPECT_TRUE(frame->depth == frames[3].depth);
+
+  source->seek(9);  // forwards
+  frame = source->next();
+  ASSERT_TRUE(frame.has_value());
+  EXPECT_EQ(frame->index, 9);
+  EXPECT_DOUBLE_EQ(frame->timestamp, frames[9].timestamp);
+
+  source->seek(0);  // backwards
+  EXPECT_EQ(readAll(*source).size(), 12u);
+
+  source->seek(12);  // the end
+  EXPECT_FALSE(source->next().has_value());
+}
+
+TEST(OpenNISource, SeekOutsideTheRecordingIsAnError) {
+  HF_REQUIRE_OPENNI2();
+  HF_REQUIRE_SHARED_DATA(path, kTestOni);
+  auto source = openOpenNISource(path.string());
+  EXPECT_THROW(source->seek(13), Error);
+  EXPECT_THROW(source->seek(-1), Error);
+}
+
+TEST(OpenNISource, SeveralSourcesShareTheRuntime) {
+  HF_REQUIRE_OPENNI2();
+  HF_REQUIRE_SHARED_DATA(path, kTestOni);
+  auto first = openOpenNISource(path.string());
+  {
+    auto second = openOpenNISource(path.string());
+    ASSERT_TRUE(second->next().has_value());
+  }
+  // Closing the second source must not shut OpenNI2 down under the first.
+  EXPECT_EQ(readAll(*first).size(), 12u);
+  first.reset();
+  // Nor may a later source find it shut down for good.
+  EXPECT_EQ(readAll(*openOpenNISource(path.string())).size(), 12u);
+}
+
+TEST(OpenNISource, MissingFileIsAClearError) {
+  HF_REQUIRE_OPENNI2();
+  try {
+    openOpenNISource("/nonexistent/recording.oni");
+    FAIL() << "expected hf::Error";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("/nonexistent/recording.oni"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("no such file"), std::string::npos) << error.what();
+  }
+}
+
+TEST(OpenNISource, NoLiveDeviceIsAClearError) {
+  HF_REQUIRE_OPENNI2();
+  try {
+    auto source = openOpenNISource("openni");
+    GTEST_SKIP() << "a live OpenNI2 device is connected";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("no OpenNI2 device found"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("plugged in"), std::string::npos) << error.what();
+  }
+}
+
+TEST(OpenNISource, WithoutOpenNI2TheErrorSaysHowToGetIt) {
+  if (HF_HAVE_OPENNI2) GTEST_SKIP() << "built with OpenNI2";
+  try {
+    openOpenNISource("openni");
+    FAIL() << "expected hf::Error";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("libopenni2-dev"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace hf::io
