@@ -29,7 +29,7 @@ int cudaDeviceCount() {
 std::string describeCudaDevice(int index) {
   cudaDeviceProp prop{};
   HF_CUDA_CHECK(cudaGetDeviceProperties(&prop, index));
-  char text[256];
+  char text[512];
   std::snprintf(text, sizeof text, "%s, %.1f GiB, sm_%d%d, %d SMs", prop.name,
                 double(prop.totalGlobalMem) / (1024.0 * 1024.0 * 1024.0), prop.major, prop.minor,
                 prop.multiProcessorCount);

@@ -34,8 +34,8 @@ TEST(ParallelForCuda, AgreesWithCpu) {
     std::vector<float> values(n, 0);
     test::agreementWorkload<Backend::Cpu>(n, visits.data(), values.data());
 
-    DeviceBuffer<std::uint32_t> deviceVisits(std::size_t(n));
-    DeviceBuffer<float> deviceValues(std::size_t(n));
+    DeviceBuffer<std::uint32_t> deviceVisits{std::size_t(n)};
+    DeviceBuffer<float> deviceValues{std::size_t(n)};
     deviceVisits.zero();
     deviceValues.zero();
     test::agreementWorkloadCuda(n, deviceVisits.data(), deviceValues.data());

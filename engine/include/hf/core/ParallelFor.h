@@ -23,9 +23,13 @@ namespace hf {
 
 enum class Backend { Cpu, Cuda };
 
+/// Below this many elements the loop runs on the calling thread: waking the team
+/// costs more than a few hundred cheap iterations.
+inline constexpr std::int64_t kParallelForCpuMinimum = 256;
+
 template <class F>
 void parallelForCpu(std::int64_t n, const F& f) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelForCpuMinimum)
   for (std::int64_t i = 0; i < n; ++i) f(i);
 }
 
