@@ -1,0 +1,21 @@
+#pragma once
+// Statistics of one depth image, as `hf info` shows them.
+
+#include <cstdint>
+
+#include "hf/core/Image.h"
+
+namespace hf::cli {
+
+struct DepthSummary {
+  std::int64_t validPixels = 0;  ///< finite depth > 0
+  double validFraction = 0.0;    ///< of all pixels, in [0, 1]
+  double minMetres = 0.0;        ///< 0 when no pixel is valid (likewise below)
+  double medianMetres = 0.0;     ///< the lower median of the valid pixels
+  double maxMetres = 0.0;
+};
+
+/// Min, median and max of the valid depths (metres) and the share of valid pixels.
+DepthSummary summarizeDepth(const Image<float>& depth);
+
+}  // namespace hf::cli

@@ -1,0 +1,28 @@
+// The one table of `hf` verbs. Adding a verb: write verbs/<Name>Verb.cpp defining its
+// declare and run functions (see verbs/InfoVerb.cpp), declare the two here and add its
+// row below.
+
+#include "Verb.h"
+
+namespace hf::cli {
+
+void declareInfo(ArgParser& parser);
+int runInfo(const VerbContext& context);
+void declareConvert(ArgParser& parser);
+int runConvert(const VerbContext& context);
+
+const std::vector<Verb>& verbTable() {
+  static const std::vector<Verb> table = {
+      {"info", "frames, resolution, intrinsics and depth range of a source", declareInfo, runInfo},
+      {"convert", "any source into a dataset folder", declareConvert, runConvert},
+  };
+  return table;
+}
+
+const Verb* findVerb(std::string_view name) {
+  for (const Verb& verb : verbTable())
+    if (verb.name == name) return &verb;
+  return nullptr;
+}
+
+}  // namespace hf::cli

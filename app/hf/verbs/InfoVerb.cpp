@@ -1,0 +1,139 @@
+// hf info SOURCE: what a source holds — kind, frame count, resolution, intrinsics, the
+// depth range of its first frame and whether it has ground-truth camera poses.
+
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "DepthSummary.h"
+#include "Verb.h"
+#include "hf/io/FrameSource.h"
+#include "hf/io/Json.h"
+#include "hf/io/TumSource.h"
+
+namespace hf::cli {
+namespace {
+
+struct SourceInfo {
+  std::string location;
+  std::string kind;
+  std::optional<std::int64_t> frames;  ///< nullopt: live
+  Intrinsics intrinsics;
+  std::string intrinsicsOrigin;  ///< empty when the source does not say
+  bool groundTruth = false;
+  std::optional<io::Frame> first;
+  DepthSummary depth;
+};
+
+SourceInfo inspect(const std::string& location, const io::SourceOptions& options) {
+  const auto source = io::openFrameSource(location, options);
+  SourceInfo info;
+  info.location = source->location();
+  info.kind = io::toString(source->kind());
+  info.frames = source->frameCount();
+  info.intrinsics = source->intrinsics();
+  info.groundTruth = source->hasGroundTruth();
+  if (const auto* tum = dynamic_cast<const io::TumSource*>(source.get()))
+    info.intrinsicsOrigin = io::toString(tum->intrinsicsOrigin());
+  info.first = source->next();
+  if (info.first) info.depth = summarizeDepth(info.first->depth);
+  return info;
+}
+
+std::string fixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+void printText(const SourceInfo& info, std::ostream& out) {
+  const Intrinsics& k = info.intrinsics;
+  auto row = [&out](const char* key, const std::string& value) {
+    out << key << std::string(14 - std::string(key).size(), ' ') << value << "\n";
+  };
+  row("source", info.location);
+  row("kind", info.kind);
+  row("frames", info.frames ? std::to_string(*info.frames) : std::string("live"));
+  row("resolution", std::to_string(k.width) + "x" + std::to_string(k.height));
+  row("intrinsics", "fx=" + fixed(k.fx, 3) + " fy=" + fixed(k.fy, 3) + " cx=" + fixed(k.cx, 3) + " cy=" +
+                        fixed(k.cy, 3) + (info.intrinsicsOrigin.empty() ? "" : " (" + info.intrinsicsOrigin + ")"));
+  if (!info.first) {
+    row("depth", "no frames");
+  } else if (info.depth.validPixels == 0) {
+    row("depth", "frame " + std::to_string(info.first->index) + ": no valid depth");
+  } else {
+    const DepthSummary& d = info.depth;
+    row("depth", "frame " + std::to_string(info.first->index) + ": min " + fixed(d.minMetres, 3) + " m, median " +
+                     fixed(d.medianMetres, 3) + " m, max " + fixed(d.maxMetres, 3) + " m, " +
+                     fixed(100.0 * d.validFraction, 1) + "% valid");
+  }
+  row("ground truth", info.groundTruth ? "yes" : "no");
+}
+
+void printJson(const SourceInfo& info, std::ostream& out) {
+  const Intrinsics& k = info.intrinsics;
+  io::JsonWriter json;
+  auto field = [&json](const char* key, const auto& value) {
+    json.key(key);
+    json.value(value);
+  };
+  json.beginObject();
+  field("source", info.location);
+  field("kind", info.kind);
+  json.key("frames");
+  if (info.frames)
+    json.value(*info.frames);
+  else
+    json.valueNull();
+  field("live", !info.frames.has_value());
+  field("width", k.width);
+  field("height", k.height);
+  json.key("intrinsics");
+  json.beginObject();
+  field("fx", k.fx);
+  field("fy", k.fy);
+  field("cx", k.cx);
+  field("cy", k.cy);
+  if (!info.intrinsicsOrigin.empty()) field("origin", info.intrinsicsOrigin);
+  json.endObject();
+  json.key("first_frame");
+  if (!info.first) {
+    json.valueNull();
+  } else {
+    const DepthSummary& d = info.depth;
+    json.beginObject();
+    field("index", info.first->index);
+    field("timestamp", info.first->timestamp);
+    field("valid_fraction", d.validFraction);
+    field("depth_min_m", float(d.minMetres));
+    field("depth_median_m", float(d.medianMetres));
+    field("depth_max_m", float(d.maxMetres));
+    json.endObject();
+  }
+  field("ground_truth", info.groundTruth);
+  json.endObject();
+  out << json.text() << "\n";
+}
+
+}  // namespace
+
+void declareInfo(ArgParser& parser) {
+  parser.positional("SOURCE", "a TUM, 7-Scenes or dataset folder, an .oni file, or \"openni\"")
+      .flag({"--json"}, "print one JSON object instead of text")
+      .option({"--intrinsics"}, "FILE", "intrinsics of a TUM folder: a camera.json or one line `fx fy cx cy`")
+      .epilog("Depth statistics are of the first frame, in metres; valid pixels have depth > 0.\n"
+              "Example: hf info ../shared/data/oni/bin/data/test.oni --json");
+}
+
+int runInfo(const VerbContext& context) {
+  io::SourceOptions options;
+  if (auto file = context.args.optionalValue("--intrinsics")) options.intrinsicsFile = *file;
+  const SourceInfo info = inspect(context.args.positional("SOURCE"), options);
+  if (context.args.flag("--json"))
+    printJson(info, context.out);
+  else
+    printText(info, context.out);
+  return 0;
+}
+
+}  // namespace hf::cli
