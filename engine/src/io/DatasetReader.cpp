@@ -15,8 +15,11 @@ namespace {
 std::vector<std::int64_t> listFrames(const std::filesystem::path& folder) {
   std::vector<std::int64_t> indices;
   std::error_code ec;
-  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
-    if (const auto index = detail::frameIndexOf(it->path().filename().string(), ".json")) indices.push_back(*index);
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const auto index = detail::frameIndexOf(it->path().filename().string(), ".json");
+    std::error_code fileError;
+    if (index && it->is_regular_file(fileError)) indices.push_back(*index);
+  }
   if (ec) throw Error("cannot list dataset folder " + folder.string() + ": " + ec.message());
   std::sort(indices.begin(), indices.end());
   return indices;
@@ -24,8 +27,10 @@ std::vector<std::int64_t> listFrames(const std::filesystem::path& folder) {
 
 bool hasFrameJson(const std::filesystem::path& folder) {
   std::error_code ec;
-  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
-    if (detail::frameIndexOf(it->path().filename().string(), ".json")) return true;
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code fileError;
+    if (detail::frameIndexOf(it->path().filename().string(), ".json") && it->is_regular_file(fileError)) return true;
+  }
   return false;
 }
 

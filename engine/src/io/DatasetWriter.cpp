@@ -19,8 +19,11 @@ std::string sizeText(int width, int height) { return std::to_string(width) + "x"
 std::set<std::int64_t> existingFrames(const std::filesystem::path& folder) {
   std::set<std::int64_t> indices;
   std::error_code ec;
-  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
-    if (const auto index = detail::frameIndexOf(it->path().filename().string(), ".json")) indices.insert(*index);
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const auto index = detail::frameIndexOf(it->path().filename().string(), ".json");
+    std::error_code fileError;
+    if (index && it->is_regular_file(fileError)) indices.insert(*index);
+  }
   if (ec) throw Error("cannot list dataset folder " + folder.string() + ": " + ec.message());
   return indices;
 }

@@ -64,7 +64,8 @@ std::optional<Pose> poseAtTime(const TumTrajectory& trajectory, double t, double
   if (after != trajectory.begin() && after != trajectory.end()) {
     const TimedPose& a = *(after - 1);
     const TimedPose& b = *after;
-    if (b.timestamp - a.timestamp <= 2 * maxDifference) {
+    // 1 us of slack: timestamps near 1.3e9 s carry rounding noise of about 1e-7 s.
+    if (b.timestamp - a.timestamp <= 2 * maxDifference + 1e-6) {
       const float s = float((t - a.timestamp) / (b.timestamp - a.timestamp));
       const Eigen::Quaternionf qa(a.pose.linear()), qb(b.pose.linear());
       Pose pose = Pose::Identity();

@@ -1,0 +1,228 @@
+#include "hf/io/DatasetWriter.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "IoTestHelpers.h"
+#include "TestSupport.h"
+#include "hf/io/CameraFile.h"
+#include "hf/io/DatasetReader.h"
+
+namespace hf::io {
+namespace {
+
+using test::errorOf;
+using test::smallCamera;
+using test::syntheticFrame;
+
+void expectSameFrame(const DatasetFrame& read, const DatasetFrame& written) {
+  EXPECT_EQ(read.color, written.color);
+  EXPECT_EQ(read.depthMm, written.depthMm);
+  EXPECT_EQ(read.mask, written.mask);
+  ASSERT_EQ(read.objects.size(), written.objects.size());
+  for (std::size_t i = 0; i < read.objects.size(); ++i) {
+    EXPECT_EQ(read.objects[i].id, written.objects[i].id);
+    EXPECT_EQ(read.objects[i].classId, written.objects[i].classId);
+    EXPECT_EQ(read.objects[i].size, written.objects[i].size);
+    EXPECT_TRUE(read.objects[i].cameraFromObject.isApprox(written.objects[i].cameraFromObject, 1e-6f));
+  }
+}
+
+TEST(DatasetWriter, WrittenFramesReadBackExactly) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  std::vector<DatasetFrame> frames;
+  for (int i = 0; i < 12; ++i) frames.push_back(syntheticFrame(32, 24, i));
+  {
+    DatasetWriter writer(dir, smallCamera(), test::writerOptions(3, 4));
+    for (const auto& frame : frames) writer.write(frame);
+    writer.close();
+    EXPECT_EQ(writer.framesWritten(), 12);
+  }
+  const DatasetReader reader(dir);
+  ASSERT_EQ(reader.frameCount(), 12);
+  EXPECT_EQ(reader.info(), smallCamera());
+  for (int i = 0; i < 12; ++i) {
+    const DatasetFrame read = reader.read(i);
+    EXPECT_EQ(read.index, i);
+    expectSameFrame(read, frames[std::size_t(i)]);
+  }
+  EXPECT_EQ(test::temporaryFiles(dir), 0);
+}
+
+TEST(DatasetWriter, FilesAreNamedAsDesignMdSays) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  DatasetWriter writer(dir, smallCamera());
+  writer.write(syntheticFrame(32, 24, 0));
+  writer.close();
+  for (const char* name : {"camera.json", "frame-000000.color.png", "frame-000000.depth.png", "frame-000000.mask.png",
+                           "frame-000000.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
+}
+
+TEST(DatasetWriter, EmptyMaskIsWrittenAsAllBackground) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  DatasetFrame frame = syntheticFrame(32, 24, 1);
+  frame.mask = {};
+  {
+    DatasetWriter writer(dir, smallCamera());
+    writer.write(frame);
+  }
+  EXPECT_EQ(DatasetReader(dir).read(0).mask, Image<std::uint16_t>(32, 24, 0));
+}
+
+TEST(DatasetWriter, CameraJsonIsWrittenBeforeAnyFrame) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  DatasetWriter writer(dir / "new" / "nested", smallCamera());
+  EXPECT_EQ(readCameraFile(dir / "new" / "nested" / "camera.json"), smallCamera());
+}
+
+TEST(DatasetWriter, AFolderHoldingADatasetIsRefusedWithoutAppend) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  { DatasetWriter(dir, smallCamera()).write(syntheticFrame(32, 24, 0)); }
+  const std::string message = errorOf([&] { DatasetWriter writer(dir, smallCamera()); });
+  EXPECT_NE(message.find("already holds a dataset"), std::string::npos) << message;
+  EXPECT_NE(message.find(dir.string()), std::string::npos) << message;
+  EXPECT_EQ(DatasetReader(dir).frameCount(), 1);  // untouched
+}
+
+TEST(DatasetWriter, AppendContinuesNumberingAfterTheLastFrame) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  {
+    DatasetWriter writer(dir, smallCamera());
+    writer.write(syntheticFrame(32, 24, 0));
+    writer.write(syntheticFrame(32, 24, 1));
+  }
+  {
+    DatasetWriter writer(dir, smallCamera(), test::writerOptions(0, 32, true));
+    EXPECT_EQ(writer.write(syntheticFrame(32, 24, 5)), 2);
+  }
+  const DatasetReader reader(dir);
+  ASSERT_EQ(reader.frameCount(), 3);
+  EXPECT_EQ(reader.read(2).color, syntheticFrame(32, 24, 5).color);
+}
+
+TEST(DatasetWriter, AppendWithOtherIntrinsicsIsRefused) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  { DatasetWriter(dir, smallCamera()).write(syntheticFrame(32, 24, 0)); }
+  DatasetInfo other = smallCamera();
+  other.intrinsics.fx += 1;
+  const std::string message = errorOf([&] { DatasetWriter writer(dir, other, test::writerOptions(0, 32, true)); });
+  EXPECT_NE(message.find("cannot append"), std::string::npos) << message;
+  EXPECT_EQ(readCameraFile(dir / "camera.json"), smallCamera());
+}
+
+TEST(DatasetWriter, KeepFrameIndexNamesFilesAfterTheFrameAndRefusesDuplicates) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  DatasetWriter writer(dir, smallCamera(), test::writerOptions(0, 32, false, true));
+  DatasetFrame frame = syntheticFrame(32, 24, 0);
+  frame.index = 40;
+  EXPECT_EQ(writer.write(frame), 40);
+  EXPECT_NE(errorOf([&] { writer.write(frame); }).find("frame-000040 already exists"), std::string::npos);
+  writer.close();
+  EXPECT_TRUE(std::filesystem::exists(dir / "frame-000040.json"));
+  EXPECT_EQ(DatasetReader(dir).read(0).index, 40);
+}
+
+TEST(DatasetWriter, AFrameOfAnotherSizeIsRefusedAtWrite) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  DatasetWriter writer(dir, smallCamera());
+  DatasetFrame frame = syntheticFrame(32, 24, 0);
+  frame.mask = Image<std::uint16_t>(16, 24);
+  const std::string message = errorOf([&] { writer.write(frame); });
+  EXPECT_NE(message.find("mask is 16x24, camera.json says 32x24"), std::string::npos) << message;
+}
+
+TEST(DatasetWriter, APathUnderARegularFileIsAnErrorNamingIt) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  test::writeText(dir / "file", "x");
+  const std::string message = errorOf([&] { DatasetWriter writer(dir / "file" / "dataset", smallCamera()); });
+  EXPECT_NE(message.find((dir / "file" / "dataset").string()), std::string::npos) << message;
+  EXPECT_EQ(test::temporaryFiles(dir), 0);
+}
+
+TEST(DatasetWriter, AReadOnlyFolderIsAnErrorLeavingNoFiles) {
+  if (::geteuid() == 0) GTEST_SKIP() << "running as root, which may write into read-only folders";
+  const auto dir = hf::test::freshTempDir("dataset");
+  std::filesystem::permissions(dir, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+  const std::string message = errorOf([&] { DatasetWriter writer(dir, smallCamera()); });
+  std::filesystem::permissions(dir, std::filesystem::perms::owner_all);
+  EXPECT_NE(message.find("camera.json"), std::string::npos) << message;
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+TEST(DatasetWriter, AFailedFrameLeavesNoPartialFilesAndCloseReportsIt) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  DatasetWriter writer(dir, smallCamera(), test::writerOptions(1));
+  // The mask cannot be renamed onto a folder: colour and depth get written first.
+  std::filesystem::create_directories(dir / "frame-000000.mask.png" / "blocker");
+  writer.write(syntheticFrame(32, 24, 0));
+  const std::string message = errorOf([&] { writer.close(); });
+  EXPECT_NE(message.find("frame-000000.mask.png"), std::string::npos) << message;
+  EXPECT_FALSE(std::filesystem::exists(dir / "frame-000000.color.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "frame-000000.depth.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "frame-000000.json"));
+  EXPECT_EQ(test::temporaryFiles(dir), 0);
+  EXPECT_EQ(writer.framesWritten(), 0);
+}
+
+TEST(DatasetWriter, WritesAfterAWorkerFailureThrowTheWorkersError) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  DatasetWriter writer(dir, smallCamera(), test::writerOptions(1, 1));
+  std::filesystem::create_directories(dir / "frame-000000.color.png" / "blocker");
+  writer.write(syntheticFrame(32, 24, 0));
+  std::string message;
+  for (int i = 1; i < 200 && message.empty(); ++i) {
+    try {
+      writer.write(syntheticFrame(32, 24, i));
+    } catch (const Error& e) {
+      message = e.what();
+    }
+  }
+  EXPECT_NE(message.find("frame-000000.color.png"), std::string::npos) << message;
+  EXPECT_NO_THROW(writer.close());  // already reported
+}
+
+TEST(DatasetWriter, DestructorOfAFailedWriterDoesNotThrow) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  std::filesystem::create_directories(dir / "frame-000000.json" / "blocker");
+  EXPECT_NO_THROW({
+    DatasetWriter writer(dir, smallCamera());
+    writer.write(syntheticFrame(32, 24, 0));
+  });
+}
+
+TEST(DatasetWriter, ASmallQueueBlocksTheProducerAndNeverDropsFrames) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  constexpr int kFrames = 40;
+  std::vector<DatasetFrame> frames;
+  for (int i = 0; i < kFrames; ++i) frames.push_back(syntheticFrame(64, 48, i));
+  DatasetWriter writer(dir, smallCamera(64, 48), test::writerOptions(1, 2));
+  // Copying a frame is far faster than encoding it, so without back-pressure the
+  // producer would run ahead by nearly all frames.
+  int maxAhead = 0;
+  for (int i = 0; i < kFrames; ++i) {
+    writer.write(frames[std::size_t(i)]);
+    maxAhead = std::max(maxAhead, int(i + 1 - writer.framesWritten()));
+  }
+  // At most the queue's capacity plus the frame the worker is encoding.
+  EXPECT_LE(maxAhead, 2 + 1);
+  writer.close();
+  EXPECT_EQ(writer.framesWritten(), kFrames);
+  const DatasetReader reader(dir);
+  ASSERT_EQ(reader.frameCount(), kFrames);
+  for (int i = 0; i < kFrames; ++i) EXPECT_EQ(reader.read(i).color, frames[std::size_t(i)].color) << i;
+}
+
+TEST(DatasetWriter, WriteAfterCloseIsAnError) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  DatasetWriter writer(dir, smallCamera());
+  writer.close();
+  EXPECT_NE(errorOf([&] { writer.write(syntheticFrame(32, 24, 0)); }).find("after close"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hf::io
