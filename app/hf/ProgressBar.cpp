@@ -76,7 +76,9 @@ void ProgressBar::report(const ProgressReport& progressReport) {
   const int tenth = int(std::floor(std::clamp(progressReport.fraction, 0.0, 1.0) * 10.0));
   bool due;
   if (terminal_) {
-    due = !drawn_ || now - lastDrawTime_ >= kTerminalInterval || (progressReport.fraction >= 1.0 && lastFraction_ < 1.0);
+    // Once at 100% the line stays as it is until finish(): "done in" must not flicker.
+    due = !drawn_ || (progressReport.fraction >= 1.0 && lastFraction_ < 1.0) ||
+          (now - lastDrawTime_ >= kTerminalInterval && lastFraction_ < 1.0);
   } else {
     due = !drawn_ || tenth > lastTenth_ ||
           (now - lastDrawTime_ >= kPlainInterval && progressReport.fraction > lastFraction_);
@@ -92,7 +94,7 @@ void ProgressBar::finish() {
   if (finished_) return;
   finished_ = true;
   // The last report may have been throttled away; show where the work really ended.
-  if (haveReport_ && (last_.fraction != lastFraction_ || terminal_)) draw(last_);
+  if (haveReport_ && (last_.fraction != lastFraction_ || last_.stage != lastStage_)) draw(last_);
   if (lineOpen_) out_ << "\n";
   lineOpen_ = false;
   out_.flush();
@@ -109,6 +111,7 @@ void ProgressBar::draw(const ProgressReport& progressReport) {
   out_.flush();
   drawn_ = true;
   lastFraction_ = progressReport.fraction;
+  lastStage_ = progressReport.stage;
 }
 
 }  // namespace hf::cli

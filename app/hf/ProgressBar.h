@@ -61,6 +61,7 @@ class ProgressBar {
   double lastDrawTime_ = 0.0;
   int lastTenth_ = -1;
   double lastFraction_ = -1.0;
+  std::string lastStage_;
 };
 
 }  // namespace hf::cli

@@ -1,0 +1,72 @@
+# Tests of the `hf` command line: GoogleTest suites of its parts linked in-process
+# (tests/app/*.cpp against hf_cli), and ctest entries that run the built binary through
+# check-hf.sh. Tests that need ../shared/data exit 77 and report as skipped without it.
+if(NOT TARGET hf_cli)
+  return()
+endif()
+
+file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(hf_test_app ${_sources})
+hf_target_defaults(hf_test_app)
+target_include_directories(hf_test_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../engine/common)
+target_link_libraries(hf_test_app PRIVATE hf_cli GTest::gtest_main)
+target_compile_definitions(hf_test_app PRIVATE HF_SHARED_DATA="${HF_SHARED_DATA}"
+                                               HF_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+gtest_discover_tests(hf_test_app DISCOVERY_TIMEOUT 60 PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+set(_check ${CMAKE_CURRENT_SOURCE_DIR}/check-hf.sh)
+set(_hf $<TARGET_FILE:hf>)
+set(_tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+set(_oni ${HF_SHARED_DATA}/oni/bin/data/test.oni)
+set(_7scenes ${HF_SHARED_DATA}/7scenes-redkitchen-000-299/data)
+set(_tumImages ${HF_SHARED_DATA}/tum/fr1-360-5frames/data_examples/TUM)
+# The folder name says fr1, so the TUM reader picks the Freiburg 1 calibration.
+set(_tum ${_tmp}/rgbd_dataset_freiburg1_360)
+
+# hf_cli_test(<name> <check-hf.sh arguments> -- <hf arguments>)
+function(hf_cli_test name)
+  add_test(NAME hf.${name} COMMAND sh ${_check} ${ARGN})
+  set_tests_properties(hf.${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endfunction()
+
+hf_cli_test(version --expect "^hf ${PROJECT_VERSION} " --expect "CUDA (yes|no)" --expect "OpenNI2 (yes|no)"
+            --expect "JPEG (yes|no)" -- ${_hf} --version)
+hf_cli_test(help --expect "^  info +" --expect "^  convert +" --expect "--device D" -- ${_hf} --help)
+hf_cli_test(verb_help --expect "^Usage: hf convert SOURCE DATASET" --expect "--frames N" -- ${_hf} convert --help)
+hf_cli_test(no_verb --exit 2 --expect "^Usage: hf" -- ${_hf})
+hf_cli_test(unknown_verb --exit 2 --one-line-stderr --expect "did you mean info" -- ${_hf} inf x)
+hf_cli_test(unknown_flag --exit 2 --one-line-stderr --expect "did you mean --json" --expect "valid options: --json"
+            -- ${_hf} info --jsn x)
+hf_cli_test(bad_number --exit 2 --one-line-stderr --expect "--every: 'two' is not a whole number"
+            -- ${_hf} convert x y --every two)
+hf_cli_test(bad_device --exit 2 --one-line-stderr --expect "'gpu' is not a device" -- ${_hf} info --device gpu x)
+hf_cli_test(bad_input --exit 1 --one-line-stderr --expect "^hf info: .*/nonexistent/source.* does not exist"
+            -- ${_hf} info /nonexistent/source)
+hf_cli_test(convert.bad_input --exit 1 --one-line-stderr --expect "/nonexistent/source"
+            -- ${_hf} convert /nonexistent/source ${_tmp}/never-written)
+
+hf_cli_test(info.7scenes --needs ${_7scenes} --expect "^kind +7scenes" --expect "^frames +300"
+            --expect "^resolution +640x480" --expect "^depth +frame 0: min [0-9.]+ m" --expect "^ground truth +yes"
+            -- ${_hf} info ${_7scenes})
+hf_cli_test(info.oni --needs ${_oni} --expect "^kind +oni" --expect "^frames +12" --expect "^resolution +640x480"
+            --expect "^intrinsics +fx=5[0-9][0-9]\\." --expect "^ground truth +no" -- ${_hf} info ${_oni})
+hf_cli_test(info.oni.json --needs ${_oni} --expect "\"frames\":12," --expect "\"live\":false" --expect "\"width\":640"
+            -- ${_hf} info --json ${_oni})
+
+add_test(NAME hf.tum.setup COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/make-tum-folder.sh ${_tumImages} ${_tum})
+set_tests_properties(hf.tum.setup PROPERTIES SKIP_RETURN_CODE 77 FIXTURES_SETUP hf_tum_folder)
+hf_cli_test(info.tum --needs ${_tumImages} --expect "^kind +tum" --expect "^frames +5" --expect "fr1 default"
+            --expect "^depth +frame 0: min 0\\.72[0-9] m" -- ${_hf} info ${_tum})
+set_tests_properties(hf.info.tum PROPERTIES FIXTURES_REQUIRED hf_tum_folder)
+
+hf_cli_test(convert.oni --needs ${_oni} --fresh ${_tmp}/oni-dataset --expect "^wrote 12 frames"
+            -- ${_hf} convert ${_oni} ${_tmp}/oni-dataset)
+set_tests_properties(hf.convert.oni PROPERTIES FIXTURES_SETUP hf_oni_dataset)
+hf_cli_test(info.converted --needs ${_oni} --expect "^kind +dataset" --expect "^frames +12"
+            --expect "^resolution +640x480" --expect "^depth +frame 0: min 0\\.6[0-9]+ m" -- ${_hf} info ${_tmp}/oni-dataset)
+set_tests_properties(hf.info.converted PROPERTIES FIXTURES_REQUIRED hf_oni_dataset)
+hf_cli_test(convert.refuses_existing --needs ${_oni} --exit 1 --one-line-stderr --expect "already holds a dataset"
+            -- ${_hf} convert ${_oni} ${_tmp}/oni-dataset)
+set_tests_properties(hf.convert.refuses_existing PROPERTIES FIXTURES_REQUIRED hf_oni_dataset)
+hf_cli_test(convert.every --needs ${_oni} --fresh ${_tmp}/oni-every3 --expect "^wrote 4 frames"
+            -- ${_hf} convert ${_oni} ${_tmp}/oni-every3 --every 3)
