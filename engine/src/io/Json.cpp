@@ -48,8 +48,10 @@ JsonDocument JsonDocument::parse(std::string_view text, std::string name) {
   result.document_ = std::make_unique<rapidjson::Document>();
   // Iterative parsing: deeply nested input must not exhaust the stack. NaN and Infinity
   // (which Python's json module writes) are parsed so that number() can name the field.
-  constexpr unsigned kFlags =
-      rapidjson::kParseIterativeFlag | rapidjson::kParseFullPrecisionFlag | rapidjson::kParseNanAndInfFlag;
+  // No kParseFullPrecisionFlag: its big-number path reads out of bounds on long
+  // mantissas (found by CameraJsonFuzz/FrameJsonFuzz); the default path is within one
+  // ulp of double, which still gives every float back exactly.
+  constexpr unsigned kFlags = rapidjson::kParseIterativeFlag | rapidjson::kParseNanAndInfFlag;
   result.document_->Parse<kFlags>(text.data(), text.size());
   if (result.document_->HasParseError()) {
     const auto [line, column] = lineAndColumn(text, result.document_->GetErrorOffset());

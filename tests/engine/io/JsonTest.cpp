@@ -117,6 +117,14 @@ TEST(Json, WriterIsCompactAndFloatsRoundTripExactly) {
   }
 }
 
+TEST(Json, VeryLongNumbersParseWithoutReadingOutOfBounds) {
+  // Found by fuzzing: rapidjson's full-precision path indexed past its power table.
+  const std::string number = "2.1444009999999499999999999994" + std::string(90, '0') + "9999949999999999994" +
+                             std::string(200, '0');
+  const JsonDocument doc = JsonDocument::parse("[" + number + "]", "long.json");
+  EXPECT_NEAR(doc.root().at(0).number(), 2.1444009999999499, 1e-12);
+}
+
 TEST(Json, WriterRefusesNonFiniteNumbers) {
   JsonWriter writer;
   writer.beginArray();

@@ -1,0 +1,27 @@
+# libFuzzer targets (the `fuzz` preset, clang): one executable per *Fuzz.cpp, linked
+# with -fsanitize=fuzzer,address,undefined. The engine itself is compiled with
+# coverage and sanitizer instrumentation (cmake/HfWarnings.cmake), so the fuzzer
+# sees and checks the parsers' code, not only the entry points.
+# Run: build/fuzz/tests/fuzz/<Name>Fuzz -max_total_time=60 [corpus folder]
+# Read either by add_subdirectory (tests/CMakeLists.txt) or by include at the end of
+# the top-level file (cmake/HfWarnings.cmake, when tests are off), once.
+get_property(_hf_fuzzers_added GLOBAL PROPERTY HF_FUZZERS_ADDED)
+if(_hf_fuzzers_added)
+  return()
+endif()
+set_property(GLOBAL PROPERTY HF_FUZZERS_ADDED TRUE)
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "HF_BUILD_FUZZERS needs clang (libFuzzer); configure with the `fuzz` preset")
+endif()
+
+file(GLOB _fuzzers CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/*Fuzz.cpp)
+foreach(source ${_fuzzers})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  hf_target_defaults(${name})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
+  target_link_libraries(${name} PRIVATE hf::engine)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/fuzz)
+endforeach()
