@@ -6,10 +6,14 @@
 #if HF_HAVE_OPENNI2
 
 #include <OpenNI.h>
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <deque>
 #include <filesystem>
 #include <mutex>
@@ -97,14 +101,26 @@ Intrinsics intrinsicsFromFov(int width, int height, float hfov, float vfov) {
   return intrinsics;
 }
 
+struct FileDescriptor {
+  int fd = -1;
+  FileDescriptor() = default;
+  FileDescriptor(const FileDescriptor&) = delete;
+  FileDescriptor& operator=(const FileDescriptor&) = delete;
+  ~FileDescriptor() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
 class OpenNISource final : public FrameSource {
  public:
   OpenNISource(std::string location, bool live) : location_(std::move(location)), live_(live) {
-    if (!live_) checkFile();
+    if (!live_) openFile();
     lease_ = std::make_unique<OpenNIRuntimeLease>();
     start();
   }
   ~OpenNISource() override { stop(); }
+  OpenNISource(const OpenNISource&) = delete;
+  OpenNISource& operator=(const OpenNISource&) = delete;
 
   std::optional<Frame> next() override {
     if (frameCount_ && position_ >= *frameCount_) return std::nullopt;
@@ -151,11 +167,19 @@ class OpenNISource final : public FrameSource {
   std::string location() const override { return location_; }
 
  private:
-  void checkFile() const {
+  // OpenNI2 keeps one device per URI: two sources opening the same path would share one
+  // player, each read advancing both. So the recording is opened here and OpenNI2 is given
+  // /proc/self/fd/N, a name unique while this source holds the descriptor (and short:
+  // OpenNI2 truncates URIs at 255 characters).
+  void openFile() {
     std::error_code error;
     if (!std::filesystem::is_regular_file(location_, error))
       throw Error("cannot play " + location_ + ": " +
                   (std::filesystem::exists(location_, error) ? "it is not a file" : "no such file"));
+    file_.fd = ::open(location_.c_str(), O_RDONLY | O_CLOEXEC);
+    if (file_.fd < 0) throw Error("cannot play " + location_ + ": " + std::strerror(errno));
+    const std::string alias = "/proc/self/fd/" + std::to_string(file_.fd);
+    uri_ = std::filesystem::exists(alias, error) ? alias : location_;
   }
 
   void start() {
@@ -177,6 +201,11 @@ class OpenNISource final : public FrameSource {
       throw Error("cannot start the colour stream of " + location_ + ": " + extendedError());
     checkModes();
     position_ = 0;
+    // The OniFile player thread sets its running flag when it gets going; if the device
+    // is closed before that (a source opened and dropped at once on a busy machine), the
+    // flag is set again after close() cleared it, close() kills the thread after 3 s and
+    // the process crashes later. A first frame proves the thread runs; it stays queued.
+    if (!live_) waitForFrame();
   }
 
   void stop() noexcept {
@@ -206,7 +235,7 @@ class OpenNISource final : public FrameSource {
       if (device_.open(openni::ANY_DEVICE) != openni::STATUS_OK)
         throw Error("cannot open the OpenNI2 device " + std::string(devices[0].getUri()) + ": " +
                     extendedError());
-    } else if (device_.open(location_.c_str()) != openni::STATUS_OK) {
+    } else if (device_.open(uri_.c_str()) != openni::STATUS_OK) {
       throw Error("cannot play " + location_ + ": OpenNI2 cannot open it as a recording: " + extendedError());
     }
     if (device_.isImageRegistrationModeSupported(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR))
@@ -375,6 +404,8 @@ class OpenNISource final : public FrameSource {
   std::unique_ptr<OpenNIRuntimeLease> lease_;
   std::string location_;
   bool live_ = false;
+  FileDescriptor file_;  // the recording, held open so that uri_ stays unique
+  std::string uri_;  // what OpenNI2 opens
   openni::Device device_;
   openni::VideoStream depth_;
   openni::VideoStream color_;

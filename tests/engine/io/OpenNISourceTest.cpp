@@ -135,18 +135,31 @@ TEST(OpenNISource, SeekOutsideTheRecordingIsAnError) {
   EXPECT_THROW(source->seek(-1), Error);
 }
 
-TEST(OpenNISource, SeveralSourcesShareTheRuntime) {
+TEST(OpenNISource, SourcesOfTheSameRecordingPlayIndependently) {
   HF_REQUIRE_OPENNI2();
   HF_REQUIRE_SHARED_DATA(path, kTestOni);
   auto first = openOpenNISource(path.string());
-  {
-    auto second = openOpenNISource(path.string());
-    ASSERT_TRUE(second->next().has_value());
+  auto second = openOpenNISource(path.string());
+  // OpenNI2 would hand both the same player; reading one must not advance the other.
+  for (std::int64_t i = 0; i < 12; ++i) {
+    const auto a = first->next();
+    const auto b = second->next();
+    ASSERT_TRUE(a && b) << "frame " << i;
+    EXPECT_EQ(a->index, i);
+    EXPECT_EQ(b->index, i);
+    EXPECT_DOUBLE_EQ(a->timestamp, b->timestamp);
   }
-  // Closing the second source must not shut OpenNI2 down under the first.
+  EXPECT_FALSE(first->next().has_value());
+}
+
+TEST(OpenNISource, ClosingOneSourceLeavesTheRuntimeToTheOthers) {
+  HF_REQUIRE_OPENNI2();
+  HF_REQUIRE_SHARED_DATA(path, kTestOni);
+  auto first = openOpenNISource(path.string());
+  ASSERT_TRUE(openOpenNISource(path.string())->next().has_value());
   EXPECT_EQ(readAll(*first).size(), 12u);
   first.reset();
-  // Nor may a later source find it shut down for good.
+  // The last source shut OpenNI2 down; a new one must bring it up again.
   EXPECT_EQ(readAll(*openOpenNISource(path.string())).size(), 12u);
 }
 
