@@ -18,7 +18,7 @@ namespace hf::cli {
 void declareConvert(ArgParser& parser) {
   parser.positional("SOURCE", "a TUM, 7-Scenes or dataset folder, an .oni file, or \"openni\"")
       .positional("DATASET", "the dataset folder to write (created if needed)")
-      .option({"--frames", "-n"}, "N", "write at most N frames (required for a live sensor)", "all")
+      .option({"--frames", "-n"}, "N", "write at most N frames (default: all; required for a live sensor)")
       .option({"--every", "-k"}, "K", "keep every K-th frame of the source", "1")
       .flag({"--append"}, "add the frames to an existing dataset with the same camera")
       .option({"--threads"}, "T", "writer threads (0: one per core)", "0")

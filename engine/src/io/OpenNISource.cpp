@@ -123,8 +123,11 @@ class OpenNISource final : public FrameSource {
   OpenNISource& operator=(const OpenNISource&) = delete;
 
   std::optional<Frame> next() override {
-    if (frameCount_ && position_ >= *frameCount_) return std::nullopt;
-    if (!readPair()) return std::nullopt;
+    if (ended_ || (frameCount_ && position_ >= *frameCount_)) return std::nullopt;
+    if (!readPair()) {
+      ended_ = true;  // a recording short of its frame count: do not wait again per call
+      return std::nullopt;
+    }
     Frame frame;
     frame.index = position_;
     frame.timestamp = double(pairedDepth_.getTimestamp()) * 1e-6;
@@ -201,6 +204,7 @@ class OpenNISource final : public FrameSource {
       throw Error("cannot start the colour stream of " + location_ + ": " + extendedError());
     checkModes();
     position_ = 0;
+    ended_ = false;
     // The OniFile player thread sets its running flag when it gets going; if the device
     // is closed before that (a source opened and dropped at once on a busy machine), the
     // flag is set again after close() cleared it, close() kills the thread after 3 s and
@@ -417,6 +421,7 @@ class OpenNISource final : public FrameSource {
   Intrinsics intrinsics_;
   std::optional<std::int64_t> frameCount_;
   std::int64_t position_ = 0;
+  bool ended_ = false;
   std::deque<openni::VideoFrameRef> depthQueue_, colorQueue_;
   openni::VideoFrameRef pairedDepth_, pairedColor_;
 };
