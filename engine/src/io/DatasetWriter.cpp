@@ -1,5 +1,7 @@
 #include "hf/io/DatasetWriter.h"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <system_error>
@@ -14,6 +16,13 @@ namespace hf::io {
 namespace {
 
 std::string sizeText(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
+
+// CPUs this process may run on (taskset, cgroups cpusets), which hardware_concurrency ignores.
+int availableCpus() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return int(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 // Frame numbers already in the folder (from frame-*.json, which is written last).
 std::set<std::int64_t> existingFrames(const std::filesystem::path& folder) {
@@ -58,9 +67,10 @@ DatasetWriter::DatasetWriter(const std::filesystem::path& folder, const DatasetI
     writeCameraFile(cameraPath, info_);
   }
   nextIndex_ = usedIndices_.empty() ? 0 : *usedIndices_.rbegin() + 1;
+  emptyMaskPng_ = encodePng(Image<std::uint16_t>(info_.intrinsics.width, info_.intrinsics.height, 0), options_.png);
 
   int threads = options_.threads;
-  if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads <= 0) threads = availableCpus();
   workers_.reserve(std::size_t(threads));
   for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { workerLoop(); });
 }
@@ -176,7 +186,7 @@ void DatasetWriter::writeFrame(const DatasetFrame& frame) const {
     writePng(color, frame.color, options_.png);
     writePng(depth, frame.depthMm, options_.png);
     if (frame.mask.empty())
-      writePng(mask, Image<std::uint16_t>(frame.color.width(), frame.color.height(), 0), options_.png);
+      writeFileAtomic(mask, emptyMaskPng_);
     else
       writePng(mask, frame.mask, options_.png);
     // The JSON goes last: readers find frames by it, so a frame is complete or absent.

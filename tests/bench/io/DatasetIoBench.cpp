@@ -78,35 +78,38 @@ struct Frames {
   bool real = false;
 };
 
-const Frames& inputFrames() {
-  static const Frames cached = [] {
-    Frames result;
-    result.real = true;
-    for (int i = 0; i < kDistinctFrames; ++i) {
-      std::optional<DatasetFrame> frame = sevenScenesFrame(i * 5);
-      if (!frame) {
-        result.real = false;
-        break;
-      }
-      result.frames.push_back(std::move(*frame));
-    }
-    if (!result.real) {
+Frames loadFrames(bool wantReal) {
+  Frames result;
+  result.real = wantReal;
+  for (int i = 0; wantReal && i < kDistinctFrames; ++i) {
+    std::optional<DatasetFrame> frame = sevenScenesFrame(i * 5);
+    if (!frame) {
+      result.real = false;
       result.frames.clear();
-      for (int i = 0; i < kDistinctFrames; ++i) result.frames.push_back(syntheticFrame(i));
+      break;
     }
-    for (int i = 0; i < kDistinctFrames; ++i) {
-      DatasetFrame& frame = result.frames[std::size_t(i)];
-      frame.mask = blobMask(i);
-      io::ObjectAnnotation object;
-      object.id = 1;
-      object.classId = 2;
-      object.cameraFromObject = poseFromTum(0.1f, -0.05f, 1.8f + 0.01f * float(i), 0.1f, 0.2f, 0.3f, 0.9f);
-      object.size = Eigen::Vector3f(0.45f, 0.5f, 0.9f);
-      frame.objects.push_back(object);
-    }
-    return result;
-  }();
-  return cached;
+    result.frames.push_back(std::move(*frame));
+  }
+  if (!result.real)
+    for (int i = 0; i < kDistinctFrames; ++i) result.frames.push_back(syntheticFrame(i));
+  for (int i = 0; i < kDistinctFrames; ++i) {
+    DatasetFrame& frame = result.frames[std::size_t(i)];
+    frame.mask = blobMask(i);
+    io::ObjectAnnotation object;
+    object.id = 1;
+    object.classId = 2;
+    object.cameraFromObject = poseFromTum(0.1f, -0.05f, 1.8f + 0.01f * float(i), 0.1f, 0.2f, 0.3f, 0.9f);
+    object.size = Eigen::Vector3f(0.45f, 0.5f, 0.9f);
+    frame.objects.push_back(object);
+  }
+  return result;
+}
+
+// 7-Scenes frames when the shared data is present, else synthetic ones.
+const Frames& inputFrames(bool synthetic = false) {
+  static const Frames real = loadFrames(true);
+  static const Frames generated = loadFrames(false);
+  return synthetic ? generated : real;
 }
 
 io::DatasetInfo camera() {
@@ -126,9 +129,17 @@ std::uintmax_t folderBytes(const std::filesystem::path& folder) {
   return bytes;
 }
 
-// Args: worker threads (0 = one per core), PNG compression level.
+// Args: worker threads (0 = one per core), PNG compression level, content (0: 7-Scenes
+// if present, 1: synthetic), mask (1: an object blob, 0: none, as `hf convert` writes).
 void BM_DatasetWrite(benchmark::State& state) {
-  const Frames& input = inputFrames();
+  const Frames& input = inputFrames(state.range(2) == 1);
+  const bool withMask = state.range(3) != 0;
+  std::vector<DatasetFrame> frames = input.frames;
+  if (!withMask)
+    for (auto& frame : frames) {
+      frame.mask = {};
+      frame.objects.clear();
+    }
   io::DatasetWriter::Options options;
   options.threads = int(state.range(0));
   options.png.compressionLevel = int(state.range(1));
@@ -139,7 +150,7 @@ void BM_DatasetWrite(benchmark::State& state) {
     std::filesystem::remove_all(folder);
     state.ResumeTiming();
     io::DatasetWriter writer(folder, camera(), options);
-    for (int i = 0; i < kFramesPerRun; ++i) writer.write(input.frames[std::size_t(i % kDistinctFrames)]);
+    for (int i = 0; i < kFramesPerRun; ++i) writer.write(frames[std::size_t(i % kDistinctFrames)]);
     writer.close();
     state.PauseTiming();
     bytes = folderBytes(folder);
@@ -150,7 +161,8 @@ void BM_DatasetWrite(benchmark::State& state) {
   state.counters["KiB/frame"] = double(bytes) / 1024.0 / kFramesPerRun;
   state.SetLabel(input.real ? "7-Scenes frames" : "synthetic frames");
 }
-BENCHMARK(BM_DatasetWrite)->ArgNames({"threads", "level"})->Args({0, 1})->Args({1, 1})->Args({0, 0})->Args({0, 6})
+BENCHMARK(BM_DatasetWrite)->ArgNames({"threads", "level", "synthetic", "mask"})
+    ->Args({0, 1, 0, 1})->Args({1, 1, 0, 1})->Args({0, 1, 0, 0})->Args({0, 1, 1, 1})->Args({0, 0, 0, 1})->Args({0, 6, 0, 1})
     ->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // The time a writer's caller spends per frame: only the copy into the queue, as long

@@ -1,6 +1,9 @@
 #include "hf/io/DatasetWriter.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <linux/fs.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -18,6 +21,42 @@ namespace {
 using test::errorOf;
 using test::smallCamera;
 using test::syntheticFrame;
+
+// Makes a folder unwritable while alive: by permissions, or for root (who ignores
+// them) by the ext4/xfs immutable flag.
+class UnwritableFolder {
+ public:
+  explicit UnwritableFolder(const std::filesystem::path& folder) : folder_(folder) {
+    if (::geteuid() != 0) {
+      std::filesystem::permissions(folder_, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+      active_ = true;
+    } else {
+      active_ = setImmutable(true);
+    }
+  }
+  ~UnwritableFolder() {
+    if (!active_) return;
+    if (::geteuid() != 0)
+      std::filesystem::permissions(folder_, std::filesystem::perms::owner_all);
+    else
+      setImmutable(false);
+  }
+  bool active() const { return active_; }
+
+ private:
+  bool setImmutable(bool on) {
+    const int fd = ::open(folder_.c_str(), O_RDONLY | O_DIRECTORY);
+    if (fd < 0) return false;
+    int flags = 0;
+    bool ok = ::ioctl(fd, FS_IOC_GETFLAGS, &flags) == 0;
+    flags = on ? (flags | FS_IMMUTABLE_FL) : (flags & ~FS_IMMUTABLE_FL);
+    ok = ok && ::ioctl(fd, FS_IOC_SETFLAGS, &flags) == 0;
+    ::close(fd);
+    return ok;
+  }
+  std::filesystem::path folder_;
+  bool active_ = false;
+};
 
 void expectSameFrame(const DatasetFrame& read, const DatasetFrame& written) {
   EXPECT_EQ(read.color, written.color);
@@ -145,13 +184,30 @@ TEST(DatasetWriter, APathUnderARegularFileIsAnErrorNamingIt) {
 }
 
 TEST(DatasetWriter, AReadOnlyFolderIsAnErrorLeavingNoFiles) {
-  if (::geteuid() == 0) GTEST_SKIP() << "running as root, which may write into read-only folders";
   const auto dir = hf::test::freshTempDir("dataset");
-  std::filesystem::permissions(dir, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
-  const std::string message = errorOf([&] { DatasetWriter writer(dir, smallCamera()); });
-  std::filesystem::permissions(dir, std::filesystem::perms::owner_all);
-  EXPECT_NE(message.find("camera.json"), std::string::npos) << message;
+  std::string message;
+  {
+    const UnwritableFolder guard(dir);
+    if (!guard.active()) GTEST_SKIP() << "cannot make a folder unwritable here (root without the immutable flag)";
+    message = errorOf([&] { DatasetWriter writer(dir, smallCamera()); });
+  }
+  EXPECT_NE(message.find((dir / "camera.json").string()), std::string::npos) << message;
   EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+TEST(DatasetWriter, AFolderThatBecomesReadOnlyFailsTheFrameAndLeavesNoFiles) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  DatasetWriter writer(dir, smallCamera(), test::writerOptions(1));
+  std::string message;
+  {
+    const UnwritableFolder guard(dir);
+    if (!guard.active()) GTEST_SKIP() << "cannot make a folder unwritable here (root without the immutable flag)";
+    writer.write(syntheticFrame(32, 24, 0));
+    message = errorOf([&] { writer.close(); });
+  }
+  EXPECT_NE(message.find((dir / "frame-000000.color.png").string()), std::string::npos) << message;
+  EXPECT_EQ(std::vector<std::filesystem::path>(std::filesystem::directory_iterator(dir), {}),
+            std::vector<std::filesystem::path>{dir / "camera.json"});
 }
 
 TEST(DatasetWriter, AFailedFrameLeavesNoPartialFilesAndCloseReportsIt) {

@@ -24,7 +24,7 @@ namespace hf::io {
 class DatasetWriter {
  public:
   struct Options {
-    int threads = 0;                 ///< worker threads; 0: one per core
+    int threads = 0;                 ///< worker threads; 0: one per CPU this process may use
     std::size_t queueCapacity = 32;  ///< frames waiting for a worker before write() blocks
     PngWriteOptions png;
     /// Add frames to a folder that already holds a dataset (its camera.json must match);
@@ -67,6 +67,7 @@ class DatasetWriter {
   std::filesystem::path folder_;
   DatasetInfo info_;
   Options options_;
+  std::vector<std::uint8_t> emptyMaskPng_;  // encoded once: frames without a mask share it
 
   mutable std::mutex mutex_;
   std::condition_variable notEmpty_;
