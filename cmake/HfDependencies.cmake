@@ -50,6 +50,19 @@ if(NOT HF_WITH_OPENNI2 STREQUAL "OFF")
 endif()
 hf_resolve(HF_WITH_OPENNI2 _openni_found "OpenNI2 (Debian libopenni2-dev)")
 
+# Assimp (mesh files for the synthetic generator: OBJ+MTL, glTF/GLB, DAE). Declared here,
+# not beside the other options, because only the synth module needs it.
+set(HF_WITH_ASSIMP AUTO CACHE STRING "Load mesh files in hf synth with Assimp (AUTO, ON, OFF)")
+set_property(CACHE HF_WITH_ASSIMP PROPERTY STRINGS AUTO ON OFF)
+set(_assimp_found OFF)
+if(NOT HF_WITH_ASSIMP STREQUAL "OFF")
+  find_package(assimp QUIET CONFIG)
+  if(TARGET assimp::assimp)
+    set(_assimp_found ON)
+  endif()
+endif()
+hf_resolve(HF_WITH_ASSIMP _assimp_found "Assimp (Debian libassimp-dev)")
+
 # CUDA: AUTO builds the backend when nvcc works.
 set(_cuda_found OFF)
 if(NOT HF_WITH_CUDA STREQUAL "OFF")

@@ -1,6 +1,6 @@
 # hf_engine: the Qt-free library. Sources are found per module so that adding a file
 # to a module needs no edit here; CUDA translation units (*.cu) join only CUDA builds.
-set(HF_ENGINE_MODULES core io)
+set(HF_ENGINE_MODULES core io synth)
 
 configure_file(include/hf/Config.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/hf/Config.h @ONLY)
 
@@ -30,6 +30,9 @@ endif()
 if(HF_HAVE_OPENNI2)
   target_include_directories(hf_engine SYSTEM PRIVATE ${HF_OPENNI2_INCLUDE_DIR})
   target_link_libraries(hf_engine PRIVATE ${HF_OPENNI2_LIBRARY})
+endif()
+if(HF_HAVE_ASSIMP)
+  target_link_libraries(hf_engine PRIVATE assimp::assimp)
 endif()
 if(HF_HAVE_CUDA)
   target_link_libraries(hf_engine PUBLIC CUDA::cudart_static)
