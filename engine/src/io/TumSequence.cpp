@@ -94,10 +94,12 @@ std::pair<Intrinsics, TumIntrinsicsOrigin> tumDefaultIntrinsics(const std::strin
   return {Intrinsics{525.0f, 525.0f, 319.5f, 239.5f, 640, 480}, TumIntrinsicsOrigin::RosDefault};
 }
 
-Intrinsics readIntrinsicsFile(const std::filesystem::path& path) {
+Intrinsics readIntrinsicsFile(const std::filesystem::path& path, bool* hasSize) {
   const std::string text = readFileText(path);
   const std::size_t first = text.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && text[first] == '{') return parseCameraJson(text, path.string()).intrinsics;
+  const bool json = first != std::string::npos && text[first] == '{';
+  if (hasSize) *hasSize = json;
+  if (json) return parseCameraJson(text, path.string()).intrinsics;
   Intrinsics k;
   bool found = false;
   detail::forEachLine(text, [&](std::size_t lineNumber, std::string_view line) {
@@ -154,11 +156,13 @@ TumSequence TumSequence::open(const std::filesystem::path& folder, const std::st
                 "within 20 ms");
 
   if (!intrinsicsFile.empty()) {
-    sequence.intrinsics_ = readIntrinsicsFile(intrinsicsFile);
+    sequence.intrinsics_ = readIntrinsicsFile(intrinsicsFile, &sequence.intrinsicsHaveSize_);
     sequence.origin_ = TumIntrinsicsOrigin::OptionsFile;
   } else if (std::filesystem::exists(folder / "camera.json", ec)) {
+    // Its depth_unit_m is not used: TUM depth is 1/5000 m by definition.
     sequence.intrinsics_ = readCameraFile(folder / "camera.json").intrinsics;
     sequence.origin_ = TumIntrinsicsOrigin::FolderCameraJson;
+    sequence.intrinsicsHaveSize_ = true;
   } else {
     std::filesystem::path absolute = std::filesystem::absolute(folder, ec).lexically_normal();
     if (absolute.filename().empty()) absolute = absolute.parent_path();

@@ -23,9 +23,7 @@ TumSource::TumSource(const std::filesystem::path& folder, const SourceOptions& o
   // a camera.json's size must match the frames.
   const std::filesystem::path& first = sequence_.frames().front().depth;
   const Image<std::uint16_t> depth = readPngGray16(first);
-  if (sequence_.intrinsicsOrigin() == TumIntrinsicsOrigin::FolderCameraJson ||
-      (sequence_.intrinsicsOrigin() == TumIntrinsicsOrigin::OptionsFile && !options.intrinsicsFile.empty() &&
-       std::filesystem::path(options.intrinsicsFile).extension() == ".json")) {
+  if (sequence_.intrinsicsHaveSize()) {
     checkSize(depth, intrinsics_, first);
   } else {
     intrinsics_.width = depth.width();

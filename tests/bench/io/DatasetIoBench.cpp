@@ -130,7 +130,8 @@ std::uintmax_t folderBytes(const std::filesystem::path& folder) {
 }
 
 // Args: worker threads (0 = one per core), PNG compression level, content (0: 7-Scenes
-// if present, 1: synthetic), mask (1: an object blob, 0: none, as `hf convert` writes).
+// if present, 1: synthetic), mask (1: an object blob, 0: none, as `hf convert` writes),
+// colour level (-1: the same as the others).
 void BM_DatasetWrite(benchmark::State& state) {
   const Frames& input = inputFrames(state.range(2) == 1);
   const bool withMask = state.range(3) != 0;
@@ -143,6 +144,7 @@ void BM_DatasetWrite(benchmark::State& state) {
   io::DatasetWriter::Options options;
   options.threads = int(state.range(0));
   options.png.compressionLevel = int(state.range(1));
+  if (state.range(4) >= 0) options.colorPng = io::PngWriteOptions{int(state.range(4))};
   const std::filesystem::path folder = benchFolder("write");
   std::uintmax_t bytes = 0;
   for (auto _ : state) {
@@ -161,8 +163,9 @@ void BM_DatasetWrite(benchmark::State& state) {
   state.counters["KiB/frame"] = double(bytes) / 1024.0 / kFramesPerRun;
   state.SetLabel(input.real ? "7-Scenes frames" : "synthetic frames");
 }
-BENCHMARK(BM_DatasetWrite)->ArgNames({"threads", "level", "synthetic", "mask"})
-    ->Args({0, 1, 0, 1})->Args({1, 1, 0, 1})->Args({0, 1, 0, 0})->Args({0, 1, 1, 1})->Args({0, 0, 0, 1})->Args({0, 6, 0, 1})
+BENCHMARK(BM_DatasetWrite)->ArgNames({"threads", "level", "synthetic", "mask", "colourLevel"})
+    ->Args({0, 1, 0, 1, -1})->Args({1, 1, 0, 1, -1})->Args({0, 1, 0, 0, -1})->Args({0, 1, 1, 1, -1})
+    ->Args({0, 1, 0, 1, 0})->Args({0, 0, 0, 1, -1})->Args({0, 6, 0, 1, -1})
     ->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // The time a writer's caller spends per frame: only the copy into the queue, as long

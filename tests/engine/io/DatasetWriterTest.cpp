@@ -102,6 +102,22 @@ TEST(DatasetWriter, FilesAreNamedAsDesignMdSays) {
     EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
 }
 
+TEST(DatasetWriter, ColourMayHaveItsOwnCompressionLevel) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  const DatasetFrame frame = syntheticFrame(32, 24, 3);
+  DatasetWriter::Options options = test::writerOptions(1);
+  options.png.compressionLevel = 9;
+  options.colorPng = PngWriteOptions{0};
+  {
+    DatasetWriter writer(dir, smallCamera(), options);
+    writer.write(frame);
+  }
+  // Level 0 stores the 32x24x3 bytes uncompressed.
+  EXPECT_GT(std::filesystem::file_size(dir / "frame-000000.color.png"), 32u * 24u * 3u);
+  EXPECT_LT(std::filesystem::file_size(dir / "frame-000000.mask.png"), 32u * 24u * 2u);
+  expectSameFrame(DatasetReader(dir).read(0), frame);
+}
+
 TEST(DatasetWriter, EmptyMaskIsWrittenAsAllBackground) {
   const auto dir = hf::test::freshTempDir("dataset");
   DatasetFrame frame = syntheticFrame(32, 24, 1);

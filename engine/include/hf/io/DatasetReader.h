@@ -41,9 +41,13 @@ class DatasetReader {
   /// True when `folder` itself holds camera.json and frame-*.json. Never throws.
   static bool isSequenceFolder(const std::filesystem::path& folder);
 
+  /// The folder it was opened on.
   const std::filesystem::path& folder() const { return folder_; }
+  /// Frames of all sequences together.
   std::int64_t frameCount() const { return frameCount_; }
+  /// Number of sequences (1 for a single dataset folder).
   int sequenceCount() const { return int(sequences_.size()); }
+  /// The sequences in sorted folder-name order.
   const std::vector<DatasetSequence>& sequences() const { return sequences_; }
   /// The camera of one sequence.
   const DatasetInfo& info(int sequence = 0) const;

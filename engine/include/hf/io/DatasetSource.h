@@ -15,6 +15,7 @@ class DatasetSource : public FrameSource {
   /// Scans the dataset; throws hf::Error naming the file when it is not one.
   explicit DatasetSource(const std::filesystem::path& folder);
 
+  /// The next frame: colour and depth in metres; timestamp index / 30 s; no pose.
   std::optional<Frame> next() override;
   std::optional<std::int64_t> frameCount() const override { return reader_.frameCount(); }
   void seek(std::int64_t index) override;
@@ -24,6 +25,7 @@ class DatasetSource : public FrameSource {
   SourceKind kind() const override { return SourceKind::Dataset; }
   std::string location() const override { return reader_.folder().string(); }
 
+  /// The reader underneath, for the object annotations and file paths.
   const DatasetReader& reader() const { return reader_; }
 
  private:

@@ -12,6 +12,7 @@
 #include <exception>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 #include <vector>
@@ -27,6 +28,9 @@ class DatasetWriter {
     int threads = 0;                 ///< worker threads; 0: one per CPU this process may use
     std::size_t queueCapacity = 32;  ///< frames waiting for a worker before write() blocks
     PngWriteOptions png;
+    /// Settings for the colour PNG only, when set (colour dominates the encoding time:
+    /// level 0 writes about 3x faster for about 1.7x the bytes per frame).
+    std::optional<PngWriteOptions> colorPng;
     /// Add frames to a folder that already holds a dataset (its camera.json must match);
     /// otherwise such a folder is refused.
     bool append = false;
@@ -40,6 +44,7 @@ class DatasetWriter {
   /// hf::Error when the folder holds a dataset and append is off, when appending with
   /// other intrinsics, or when it cannot be written.
   DatasetWriter(const std::filesystem::path& folder, const DatasetInfo& info, Options options);
+  /// A writer with the default options (all cores, queue of 32, fast PNG, no append).
   DatasetWriter(const std::filesystem::path& folder, const DatasetInfo& info)
       : DatasetWriter(folder, info, Options{}) {}
   DatasetWriter(const DatasetWriter&) = delete;
@@ -57,6 +62,7 @@ class DatasetWriter {
 
   /// Frames whose files are completely written so far.
   std::int64_t framesWritten() const;
+  /// The dataset folder written to.
   const std::filesystem::path& folder() const { return folder_; }
 
  private:

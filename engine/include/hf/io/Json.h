@@ -33,6 +33,7 @@ class JsonDocument {
 
   /// The top-level value, with an empty field path.
   JsonValue root() const;
+  /// The name errors start with (the file path, or what parse() was given).
   const std::string& name() const { return *name_; }
 
  private:
@@ -44,6 +45,7 @@ class JsonDocument {
 /// A value inside a JsonDocument (which must outlive it), with its field path.
 class JsonValue {
  public:
+  /// `value` and `source` must outlive this; `path` is its field path.
   JsonValue(const rapidjson::Value& value, const std::string& source, std::string path)
       : value_(&value), source_(&source), path_(std::move(path)) {}
 
@@ -54,6 +56,7 @@ class JsonValue {
   /// Throws hf::Error "<source>: field "<path>" <why>" (or "<source>: <why>" at the root).
   [[noreturn]] void fail(const std::string& why) const;
 
+  /// Type tests that never throw.
   bool isObject() const { return value_->IsObject(); }
   bool isArray() const { return value_->IsArray(); }
   bool isNumber() const { return value_->IsNumber(); }
@@ -85,7 +88,9 @@ class JsonValue {
   std::int64_t integer(std::int64_t lo = INT64_MIN, std::int64_t hi = INT64_MAX) const;
   /// An int in [lo, hi].
   int int32(int lo = INT32_MIN, int hi = INT32_MAX) const { return int(integer(lo, hi)); }
+  /// A string; throws for any other type.
   std::string string() const;
+  /// true or false; throws for any other type.
   bool boolean() const;
   /// An array of exactly `expectedLength` finite numbers.
   std::vector<double> numbers(std::size_t expectedLength) const;
@@ -101,19 +106,26 @@ class JsonValue {
 class JsonWriter {
  public:
   JsonWriter() : writer_(buffer_) {}
+  /// Opens / closes an object or an array.
   void beginObject() { writer_.StartObject(); }
   void endObject() { writer_.EndObject(); }
   void beginArray() { writer_.StartArray(); }
   void endArray() { writer_.EndArray(); }
+  /// The key of the next object member.
   void key(std::string_view name) { writer_.Key(name.data(), rapidjson::SizeType(name.size())); }
+  /// A string value (escaped as JSON needs).
   void value(std::string_view text) { writer_.String(text.data(), rapidjson::SizeType(text.size())); }
   void value(const char* text) { value(std::string_view(text)); }
+  /// true / false.
   void value(bool flag) { writer_.Bool(flag); }
+  /// An integer, written exactly.
   void value(int number) { writer_.Int(number); }
   void value(std::int64_t number) { writer_.Int64(number); }
-  /// Finite only; throws hf::Error for NaN or inf (JSON cannot hold them).
+  /// A finite number in its shortest round-trip text; throws hf::Error for NaN or inf
+  /// (JSON cannot hold them).
   void value(double number);
   void value(float number);
+  /// null.
   void valueNull() { writer_.Null(); }
   /// The text so far; complete once every object and array is closed.
   std::string text() const { return std::string(buffer_.GetString(), buffer_.GetSize()); }

@@ -32,6 +32,8 @@ class SevenScenesSource : public FrameSource {
   /// True when `folder` holds at least one frame-*.pose.txt. Never throws.
   static bool isSevenScenesFolder(const std::filesystem::path& folder);
 
+  /// The next frame: colour, depth in metres (0 and 65535 give 0), timestamp
+  /// fileIndex / 30 s, and the pose of pose.txt (T_world_camera, metres).
   std::optional<Frame> next() override;
   std::optional<std::int64_t> frameCount() const override { return std::int64_t(frames_.size()); }
   void seek(std::int64_t index) override;

@@ -45,8 +45,9 @@ std::string toString(TumIntrinsicsOrigin origin);
 /// containing "freiburg1"/"fr1" (likewise 2, 3) gives that camera, else the ROS default
 /// (525, 525, 319.5, 239.5).
 std::pair<Intrinsics, TumIntrinsicsOrigin> tumDefaultIntrinsics(const std::string& folderName);
-/// Intrinsics from a file: a camera.json, or one line `fx fy cx cy` (size 640x480).
-Intrinsics readIntrinsicsFile(const std::filesystem::path& path);
+/// Intrinsics from a file: a camera.json, or one line `fx fy cx cy` (pixels; size
+/// 640x480). `hasSize`, when given, says whether the file stated the size (camera.json).
+Intrinsics readIntrinsicsFile(const std::filesystem::path& path, bool* hasSize = nullptr);
 
 /// One associated frame.
 struct TumFrameEntry {
@@ -64,9 +65,14 @@ class TumSequence {
   static TumSequence open(const std::filesystem::path& folder, const std::string& intrinsicsFile = {});
 
   const std::filesystem::path& folder() const { return folder_; }
+  /// Frames associated by time, sorted by depth timestamp.
   const std::vector<TumFrameEntry>& frames() const { return frames_; }
+  /// Pixels; the size is 640x480 unless the intrinsics came from a camera.json.
   const Intrinsics& intrinsics() const { return intrinsics_; }
   TumIntrinsicsOrigin intrinsicsOrigin() const { return origin_; }
+  /// True when the intrinsics came from a camera.json, which states the frame size.
+  bool intrinsicsHaveSize() const { return intrinsicsHaveSize_; }
+  /// True when groundtruth.txt exists and holds poses.
   bool hasGroundTruth() const { return hasGroundTruth_; }
 
  private:
@@ -74,6 +80,7 @@ class TumSequence {
   std::vector<TumFrameEntry> frames_;
   Intrinsics intrinsics_;
   TumIntrinsicsOrigin origin_ = TumIntrinsicsOrigin::RosDefault;
+  bool intrinsicsHaveSize_ = false;
   bool hasGroundTruth_ = false;
 };
 

@@ -16,6 +16,8 @@ class TumSource : public FrameSource {
   /// the intrinsics' size); throws hf::Error naming the file.
   explicit TumSource(const std::filesystem::path& folder, const SourceOptions& options = {});
 
+  /// The next frame: colour, depth in metres (PNG / 5000), depth timestamp, and the
+  /// ground-truth pose at that time when groundtruth.txt has one.
   std::optional<Frame> next() override;
   std::optional<std::int64_t> frameCount() const override { return std::int64_t(sequence_.frames().size()); }
   void seek(std::int64_t index) override;
@@ -24,6 +26,7 @@ class TumSource : public FrameSource {
   SourceKind kind() const override { return SourceKind::Tum; }
   std::string location() const override { return sequence_.folder().string(); }
 
+  /// The parsed lists, association and ground truth.
   const TumSequence& sequence() const { return sequence_; }
   /// Where the intrinsics came from (file, camera.json, fr1/2/3 or ROS default).
   TumIntrinsicsOrigin intrinsicsOrigin() const { return sequence_.intrinsicsOrigin(); }
