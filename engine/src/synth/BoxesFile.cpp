@@ -1,0 +1,85 @@
+#include "hf/synth/BoxesFile.h"
+
+#include <cmath>
+#include <set>
+
+#include "hf/core/Error.h"
+#include "hf/io/AtomicFile.h"
+#include "hf/io/Json.h"
+
+namespace hf::synth {
+
+std::string boxesToJson(const std::vector<WorldBox>& boxes) {
+  io::JsonWriter w;
+  w.beginObject();
+  w.key("version");
+  w.value(1);
+  w.key("origin");
+  w.value("base_centre");
+  w.key("boxes");
+  w.beginArray();
+  for (const WorldBox& box : boxes) {
+    w.beginObject();
+    w.key("id");
+    w.value(box.id);
+    w.key("class");
+    w.value(box.classId);
+    if (!box.model.empty()) {
+      w.key("model");
+      w.value(box.model);
+    }
+    w.key("pose");
+    w.beginArray();
+    for (float v : poseToTum(box.worldFromObject)) w.value(v);
+    w.endArray();
+    w.key("size");
+    w.beginArray();
+    for (int k = 0; k < 3; ++k) w.value(box.size[k]);
+    w.endArray();
+    w.endObject();
+  }
+  w.endArray();
+  w.endObject();
+  return w.text();
+}
+
+std::vector<WorldBox> parseBoxesJson(std::string_view text, const std::string& name) {
+  const io::JsonDocument document = io::JsonDocument::parse(text, name);
+  const io::JsonValue root = document.root();
+  root.requireOnlyKeys({"version", "origin", "boxes"});
+  if (root.field("version").int32() != 1) root.field("version").fail("must be 1");
+  if (root.field("origin").string() != "base_centre") root.field("origin").fail("must be \"base_centre\"");
+  const io::JsonValue list = root.field("boxes");
+  list.requireArray();
+  std::vector<WorldBox> boxes;
+  std::set<int> ids;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const io::JsonValue b = list.at(i);
+    b.requireOnlyKeys({"id", "class", "model", "pose", "size"});
+    WorldBox box;
+    box.id = b.field("id").int32(1, 65535);
+    if (!ids.insert(box.id).second) b.field("id").fail("repeats the id " + std::to_string(box.id));
+    box.classId = b.field("class").int32(1, 65535);
+    if (auto model = b.optionalField("model")) box.model = model->string();
+    const std::vector<double> pose = b.field("pose").numbers(7);
+    box.worldFromObject = poseFromTum(float(pose[0]), float(pose[1]), float(pose[2]), float(pose[3]), float(pose[4]),
+                                      float(pose[5]), float(pose[6]), name + ": " + b.field("pose").path());
+    const std::vector<double> size = b.field("size").numbers(3);
+    for (int k = 0; k < 3; ++k) {
+      if (!(size[std::size_t(k)] > 0.0)) b.field("size").at(std::size_t(k)).fail("must be > 0");
+      box.size[k] = float(size[std::size_t(k)]);
+    }
+    boxes.push_back(box);
+  }
+  return boxes;
+}
+
+void writeBoxesFile(const std::filesystem::path& path, const std::vector<WorldBox>& boxes) {
+  io::writeFileAtomic(path, boxesToJson(boxes));
+}
+
+std::vector<WorldBox> readBoxesFile(const std::filesystem::path& path) {
+  return parseBoxesJson(io::readFileText(path), path.string());
+}
+
+}  // namespace hf::synth
