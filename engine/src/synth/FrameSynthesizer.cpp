@@ -13,11 +13,11 @@ void synthesizeFrame(const BuiltScene& scene, const Intrinsics& intrinsics, cons
   }
   {
     ScopedTimer timer(timings, "depth noise");
-    noise.applyDepth(out.truth, intrinsics, frame, out.sensorDepth);
+    noise.applyDepth(out.truth, intrinsics, frame, out.sensorDepth, &out.workspace);
   }
   {
     ScopedTimer timer(timings, "colour noise");
-    noise.applyColour(out.truth.radiance, frame, timeSeconds, out.sensorColour);
+    noise.applyColour(out.truth.radiance, frame, timeSeconds, out.sensorColour, &out.workspace);
     encodeSrgb(out.truth.radiance, out.truthColour);
   }
   ScopedTimer timer(timings, "annotate");

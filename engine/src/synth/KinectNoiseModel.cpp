@@ -23,34 +23,15 @@ void requireRange(bool ok, const std::string& context, const std::string& what) 
   if (!ok) throw Error(context + ": " + what);
 }
 
-// Horizontal then vertical Gaussian blur with clamped borders.
-void blur(const Image<Eigen::Vector3f>& in, float sigma, Image<Eigen::Vector3f>& out) {
+// Normalised Gaussian weights for radius ceil(3 sigma).
+std::vector<float> gaussianWeights(float sigma) {
   const int radius = std::max(1, int(std::ceil(3.0f * sigma)));
   std::vector<float> weights(std::size_t(2 * radius + 1));
   float sum = 0.0f;
-  for (int i = -radius; i <= radius; ++i) sum += weights[std::size_t(i + radius)] = std::exp(-0.5f * float(i * i) / (sigma * sigma));
+  for (int i = -radius; i <= radius; ++i)
+    sum += weights[std::size_t(i + radius)] = std::exp(-0.5f * float(i * i) / (sigma * sigma));
   for (float& w : weights) w /= sum;
-  const int width = in.width(), height = in.height();
-  Image<Eigen::Vector3f> temp(width, height, Eigen::Vector3f::Zero());
-  out.resize(width, height, Eigen::Vector3f::Zero());
-  parallelFor<Backend::Cpu>(height, [&](std::int64_t y) {
-    const Eigen::Vector3f* row = in.row(int(y));
-    Eigen::Vector3f* dst = temp.row(int(y));
-    for (int x = 0; x < width; ++x) {
-      Eigen::Vector3f acc = Eigen::Vector3f::Zero();
-      for (int i = -radius; i <= radius; ++i) acc += weights[std::size_t(i + radius)] * row[std::clamp(x + i, 0, width - 1)];
-      dst[x] = acc;
-    }
-  });
-  parallelFor<Backend::Cpu>(height, [&](std::int64_t y) {
-    Eigen::Vector3f* dst = out.row(int(y));
-    for (int x = 0; x < width; ++x) dst[x] = Eigen::Vector3f::Zero();
-    for (int i = -radius; i <= radius; ++i) {
-      const Eigen::Vector3f* src = temp.row(std::clamp(int(y) + i, 0, height - 1));
-      const float w = weights[std::size_t(i + radius)];
-      for (int x = 0; x < width; ++x) dst[x] += w * src[x];
-    }
-  });
+  return weights;
 }
 
 }  // namespace
@@ -99,6 +80,9 @@ KinectNoiseModel::KinectNoiseModel(const KinectNoiseParameters& parameters, std:
   parameters_.validate("Kinect noise parameters");
   CounterRng rng(seed, kStreamExposure, 0);
   for (float& phase : exposurePhase_) phase = rng.uniform(0.0f, 6.28318530718f);
+  for (int i = 0; i <= 256; ++i)
+    lateralSigmaByCos_[i] = kernels::lateralSigma(std::acos(float(i) / 256.0f), parameters_.lateral.sigmaPixels,
+                                                  parameters_.lateral.angleCoefficientPixels);
 }
 
 float KinectNoiseModel::axialSigma(float z) const {
@@ -122,22 +106,31 @@ float KinectNoiseModel::exposureGain(double t) const {
 }
 
 void KinectNoiseModel::applyDepth(const RenderResult& clean, const Intrinsics& intrinsics, std::int64_t frame,
-                                  Image<float>& noisy) const {
+                                  Image<float>& noisy, NoiseWorkspace* workspace) const {
   const int width = clean.depth.width(), height = clean.depth.height();
   HF_REQUIRE(intrinsics.width == width && intrinsics.height == height,
              "applyDepth: the render is " + std::to_string(width) + "x" + std::to_string(height) +
                  ", the intrinsics " + std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height));
+  NoiseWorkspace local;
+  NoiseWorkspace& ws = workspace ? *workspace : local;
   const KinectNoiseParameters& p = parameters_;
   const std::int64_t pixels = std::int64_t(width) * height;
   noisy.resize(width, height, 0.0f);
   const float* depth = clean.depth.data();
   const float* incidence = clean.incidenceCos.data();
+  ws.measurable.resize(std::size_t(pixels));
+  ws.rowEdgeDistance.resize(std::size_t(pixels));
+  std::uint8_t* measurable = ws.measurable.data();
+  std::uint8_t* rowEdgeDistance = ws.rowEdgeDistance.data();
 
-  // 1. Which surface points the sensor can measure at all: lit by the projector and
-  // not seen at a grazing angle.
-  std::vector<std::uint8_t> measurable(std::size_t(pixels), 0);
+  // Pass 1, per row: which points the sensor can measure at all (lit by the projector,
+  // not at a grazing angle), and each pixel's distance along the row to a depth edge.
   const float cosLimit = std::cos(p.grazing.maxAngleDegrees * 0.01745329252f);
   const float shadowFocalBaseline = intrinsics.fx * p.shadow.baselineMetres;
+  const int radius = p.edgeDropout.enabled ? p.edgeDropout.radiusPixels : 0;
+  const std::uint8_t far = std::uint8_t(radius + 1);
+  const float jump = p.edgeDropout.jumpFraction;
+  auto isJump = [jump](float a, float b) { return (a > 0.0f) != (b > 0.0f) || std::abs(a - b) > jump * std::min(a, b); };
   parallelFor<Backend::Cpu>(height, [&](std::int64_t y) {
     const std::int64_t rowStart = y * width;
     // Scan from the right: a point is shadowed when a point to its right lands on the
@@ -146,138 +139,166 @@ void KinectNoiseModel::applyDepth(const RenderResult& clean, const Intrinsics& i
     for (int x = width - 1; x >= 0; --x) {
       const std::int64_t i = rowStart + x;
       const float z = depth[i];
-      if (!(z > 0.0f)) continue;
-      bool ok = !p.grazing.enabled || incidence[i] >= cosLimit;
-      if (p.shadow.enabled) {
+      bool ok = z > 0.0f;
+      if (ok && p.grazing.enabled) ok = incidence[i] >= cosLimit;
+      if (z > 0.0f && p.shadow.enabled) {
         const float column = float(x) - shadowFocalBaseline / z;
         if (minProjectorColumn < column - 1e-3f) ok = false;
         minProjectorColumn = std::min(minProjectorColumn, column);
       }
-      measurable[std::size_t(i)] = ok ? 1 : 0;
+      measurable[i] = ok ? 1 : 0;
+    }
+    if (!p.edgeDropout.enabled) return;
+    // Edge pixels of this row (a 4-neighbour across a depth jump), then the distance
+    // to the nearest one along the row, both ways, capped at radius + 1.
+    std::uint8_t* distance = rowEdgeDistance + rowStart;
+    std::uint8_t last = far;
+    for (int x = 0; x < width; ++x) {
+      const std::int64_t i = rowStart + x;
+      const float z = depth[i];
+      const bool edge = z > 0.0f && ((x > 0 && isJump(z, depth[i - 1])) || (x + 1 < width && isJump(z, depth[i + 1])) ||
+                                     (y > 0 && isJump(z, depth[i - width])) ||
+                                     (y + 1 < height && isJump(z, depth[i + width])));
+      last = edge ? 0 : std::uint8_t(std::min<int>(far, last + 1));
+      distance[x] = last;
+    }
+    last = far;
+    for (int x = width - 1; x >= 0; --x) {
+      last = distance[x] == 0 ? 0 : std::uint8_t(std::min<int>(far, last + 1));
+      distance[x] = std::min(distance[x], last);
     }
   });
 
-  // 2. Chebyshev distance (capped at radius + 1) to the nearest depth discontinuity.
-  const int radius = p.edgeDropout.enabled ? p.edgeDropout.radiusPixels : 0;
-  std::vector<std::uint8_t> edgeDistance;
-  if (p.edgeDropout.enabled) {
-    const std::uint8_t far = std::uint8_t(radius + 1);
-    std::vector<std::uint8_t> edge(std::size_t(pixels), 0), rowDistance(std::size_t(pixels), far);
-    edgeDistance.assign(std::size_t(pixels), far);
-    const float jump = p.edgeDropout.jumpFraction;
-    auto isJump = [&](float a, float b) { return (a > 0.0f) != (b > 0.0f) || std::abs(a - b) > jump * std::min(a, b); };
-    parallelFor<Backend::Cpu>(height, [&](std::int64_t y) {
-      for (int x = 0; x < width; ++x) {
-        const std::int64_t i = y * width + x;
-        const float z = depth[i];
-        if (!(z > 0.0f)) continue;
-        const bool e = (x > 0 && isJump(z, depth[i - 1])) || (x + 1 < width && isJump(z, depth[i + 1])) ||
-                       (y > 0 && isJump(z, depth[i - width])) || (y + 1 < height && isJump(z, depth[i + width]));
-        edge[std::size_t(i)] = e ? 1 : 0;
-      }
-    });
-    parallelFor<Backend::Cpu>(height, [&](std::int64_t y) {
-      for (int x = 0; x < width; ++x) {
-        std::uint8_t best = far;
-        for (int dx = -radius; dx <= radius; ++dx) {
-          const int xx = x + dx;
-          if (xx >= 0 && xx < width && edge[std::size_t(y * width + xx)]) best = std::min(best, std::uint8_t(std::abs(dx)));
-        }
-        rowDistance[std::size_t(y * width + x)] = best;
-      }
-    });
-    parallelFor<Backend::Cpu>(height, [&](std::int64_t y) {
-      for (int x = 0; x < width; ++x) {
-        std::uint8_t best = far;
-        for (int dy = -radius; dy <= radius; ++dy) {
-          const std::int64_t yy = y + dy;
-          if (yy < 0 || yy >= height) continue;
-          best = std::min(best, std::max(std::uint8_t(std::abs(dy)), rowDistance[std::size_t(yy * width + x)]));
-        }
-        edgeDistance[std::size_t(y * width + x)] = best;
-      }
-    });
-  }
-
-  // 3. Per pixel: lateral displacement, axial noise, quantisation, dropouts, range.
+  // Pass 2, per pixel: lateral displacement, axial noise, quantisation, edge dropouts,
+  // range. One Philox block gives all of a pixel's random numbers.
   const auto& q = p.quantisation;
   const float quantFocalBaseline = q.focalPixels * q.baselineMetres;
+  const kernels::GaussianTable& gauss = kernels::GaussianTable::instance();
   float* out = noisy.data();
-  const std::uint64_t frameBase = std::uint64_t(frame) * std::uint64_t(pixels);
-  parallelFor<Backend::Cpu>(pixels, [&](std::int64_t i) {
-    CounterRng rng(seed_, kernels::kStreamDepth, frameBase + std::uint64_t(i));
-    float lateralX, lateralY, axial, unused;
-    kernels::gaussianPair(rng, lateralX, lateralY);
-    kernels::gaussianPair(rng, axial, unused);
-    const int x = int(i % width), y = int(i / width);
-    std::int64_t source = i;
-    if (p.lateral.enabled && depth[i] > 0.0f) {
-      const float theta = std::acos(std::clamp(incidence[i], 0.0f, 1.0f));
-      const float sigma = kernels::lateralSigma(theta, p.lateral.sigmaPixels, p.lateral.angleCoefficientPixels);
-      const int sx = std::clamp(x + int(std::lround(lateralX * sigma)), 0, width - 1);
-      const int sy = std::clamp(y + int(std::lround(lateralY * sigma)), 0, height - 1);
-      source = std::int64_t(sy) * width + sx;
-    }
-    float z = depth[source];
-    if (!(z > 0.0f) || !measurable[std::size_t(source)]) {
+  // One Philox block (four words) serves two horizontally adjacent pixels.
+  const std::int64_t pairsPerRow = (width + 1) / 2;
+  const std::uint64_t frameBase = std::uint64_t(frame) * std::uint64_t(pairsPerRow * height);
+  parallelFor<Backend::Cpu>(height, [&](std::int64_t row) {
+    const int y = int(row);
+    std::uint32_t words[4] = {0, 0, 0, 0};
+    int wordsPair = -1;
+    for (int x = 0; x < width; ++x) {
+      const std::int64_t i = std::int64_t(y) * width + x;
       out[i] = 0.0f;
-      return;
-    }
-    if (p.axial.enabled) {
-      float sigma = kernels::axialSigma(z, p.axial.a, p.axial.b, p.axial.z0);
-      if (q.enabled) {
-        // Nguyen's sigma_z was measured on quantised depth: leave room for the
-        // quantisation's own variance (step^2 / 12).
-        const float step = kernels::quantisationStep(z, quantFocalBaseline, q.stepsPerPixel);
-        sigma = std::sqrt(std::max(0.0f, sigma * sigma - step * step / 12.0f));
+      if (!(depth[i] > 0.0f)) continue;
+      if (wordsPair != x / 2) {
+        wordsPair = x / 2;
+        CounterRng rng(seed_, kernels::kStreamDepth, frameBase + std::uint64_t(y * pairsPerRow + wordsPair));
+        for (std::uint32_t& w : words) w = rng.nextU32();
       }
-      z += sigma * axial;
-    }
-    if (q.enabled && z > 0.0f) z = kernels::quantiseDepth(z, quantFocalBaseline, q.stepsPerPixel);
-    if (p.edgeDropout.enabled) {
-      const int distance = edgeDistance[std::size_t(i)];
-      if (distance <= radius) {
-        const float probability = p.edgeDropout.probability * float(radius + 1 - distance) / float(radius + 1);
-        if (rng.uniform() < probability) z = 0.0f;
+      // Per pixel: a word of two lateral normals, a word of an axial normal (low half)
+      // and a dropout uniform (high half).
+      const std::uint32_t lateralWord = words[2 * (x & 1)], axialWord = words[2 * (x & 1) + 1];
+      const std::uint32_t dropoutBits = axialWord >> 16;
+      std::int64_t source = i;
+      if (p.lateral.enabled) {
+        float lateralX, lateralY;
+        gauss.pair(lateralWord, lateralX, lateralY);
+        const float sigma = lateralSigmaByCos_[int(std::clamp(incidence[i], 0.0f, 1.0f) * 256.0f + 0.5f)];
+        const int sx = std::clamp(x + kernels::roundToInt(lateralX * sigma), 0, width - 1);
+        const int sy = std::clamp(y + kernels::roundToInt(lateralY * sigma), 0, height - 1);
+        source = std::int64_t(sy) * width + sx;
       }
+      float z = depth[source];
+      if (!(z > 0.0f) || !measurable[source]) continue;
+      if (p.axial.enabled) {
+        float sigma = kernels::axialSigma(z, p.axial.a, p.axial.b, p.axial.z0);
+        if (q.enabled) {
+          // Nguyen's sigma_z was measured on quantised depth: leave room for the
+          // quantisation's own variance (step^2 / 12).
+          const float step = kernels::quantisationStep(z, quantFocalBaseline, q.stepsPerPixel);
+          sigma = std::sqrt(std::max(0.0f, sigma * sigma - step * step / 12.0f));
+        }
+        z += sigma * gauss.normal(axialWord & 0xFFFFu);
+      }
+      if (q.enabled && z > 0.0f) z = kernels::quantiseDepth(z, quantFocalBaseline, q.stepsPerPixel);
+      if (p.edgeDropout.enabled) {
+        // Chebyshev distance to an edge: the smallest row distance within the radius.
+        int distance = far;
+        for (int dy = -radius; dy <= radius; ++dy) {
+          const int yy = y + dy;
+          if (yy < 0 || yy >= height) continue;
+          distance = std::min(distance, std::max(std::abs(dy), int(rowEdgeDistance[std::int64_t(yy) * width + x])));
+        }
+        if (distance <= radius) {
+          const float probability = p.edgeDropout.probability * float(radius + 1 - distance) / float(radius + 1);
+          if ((float(dropoutBits) + 0.5f) * (1.0f / 65536.0f) < probability) z = 0.0f;
+        }
+      }
+      if (p.range.enabled && (z < p.range.minMetres || z > p.range.maxMetres)) z = 0.0f;
+      out[i] = z > 0.0f ? z : 0.0f;
     }
-    if (p.range.enabled && (z < p.range.minMetres || z > p.range.maxMetres)) z = 0.0f;
-    out[i] = z > 0.0f ? z : 0.0f;
   });
 }
 
 void KinectNoiseModel::applyColour(const Image<Eigen::Vector3f>& radiance, std::int64_t frame, double timeSeconds,
-                                   Image<Rgb8>& noisy) const {
+                                   Image<Rgb8>& noisy, NoiseWorkspace* workspace) const {
+  NoiseWorkspace local;
+  NoiseWorkspace& ws = workspace ? *workspace : local;
   const KinectNoiseParameters& p = parameters_;
   const int width = radiance.width(), height = radiance.height();
-  const std::int64_t pixels = std::int64_t(width) * height;
-  Image<Eigen::Vector3f> blurred;
-  const Image<Eigen::Vector3f>* source = &radiance;
+  const std::vector<float> weights = p.blur.enabled ? gaussianWeights(p.blur.sigmaPixels) : std::vector<float>{1.0f};
+  const int radius = int(weights.size() / 2);
+  // Pass 1: horizontal blur.
   if (p.blur.enabled) {
-    blur(radiance, p.blur.sigmaPixels, blurred);
-    source = &blurred;
+    if (!ws.blurRows.sameSize(width, height)) ws.blurRows.resize(width, height, Eigen::Vector3f::Zero());
+    parallelFor<Backend::Cpu>(height, [&](std::int64_t y) {
+      const Eigen::Vector3f* row = radiance.row(int(y));
+      Eigen::Vector3f* dst = ws.blurRows.row(int(y));
+      for (int x = 0; x < width; ++x) {
+        Eigen::Vector3f acc = Eigen::Vector3f::Zero();
+        if (x >= radius && x + radius < width) {
+          for (int k = -radius; k <= radius; ++k) acc += weights[std::size_t(k + radius)] * row[x + k];
+        } else {
+          for (int k = -radius; k <= radius; ++k) acc += weights[std::size_t(k + radius)] * row[std::clamp(x + k, 0, width - 1)];
+        }
+        dst[x] = acc;
+      }
+    });
   }
+  // Pass 2, per row: vertical blur, exposure, sensor noise, sRGB encoding.
+  const Image<Eigen::Vector3f>& rows = p.blur.enabled ? ws.blurRows : radiance;
   const float gain = exposureGain(timeSeconds);
   const SrgbTables& tables = SrgbTables::instance();
+  const kernels::GaussianTable& gauss = kernels::GaussianTable::instance();
   noisy.resize(width, height);
-  const Eigen::Vector3f* in = source->data();
-  Rgb8* out = noisy.data();
-  const std::uint64_t frameBase = std::uint64_t(frame) * std::uint64_t(pixels);
+  // One Philox block serves two horizontally adjacent pixels (three normals each).
+  const std::int64_t pairsPerRow = (width + 1) / 2;
+  const std::uint64_t frameBase = std::uint64_t(frame) * std::uint64_t(pairsPerRow * height);
   const bool noise = p.colourNoise.enabled;
   const float read2 = p.colourNoise.readSigma * p.colourNoise.readSigma, shot = p.colourNoise.shotGain;
-  parallelFor<Backend::Cpu>(pixels, [&](std::int64_t i) {
-    Eigen::Vector3f value = gain * in[i];
-    if (noise) {
-      CounterRng rng(seed_, kernels::kStreamColour, frameBase + std::uint64_t(i));
-      float n[4];
-      kernels::gaussianPair(rng, n[0], n[1]);
-      kernels::gaussianPair(rng, n[2], n[3]);
-      for (int c = 0; c < 3; ++c) {
-        const float v = std::max(0.0f, value[c]);
-        value[c] = v + n[c] * std::sqrt(read2 + shot * v);
+  parallelFor<Backend::Cpu>(height, [&](std::int64_t y) {
+    const Eigen::Vector3f* taps[64];
+    for (int k = -radius; k <= radius; ++k) taps[k + radius] = rows.row(std::clamp(int(y) + k, 0, height - 1));
+    Rgb8* out = noisy.row(int(y));
+    std::uint32_t words[4] = {0, 0, 0, 0};
+    for (int x = 0; x < width; ++x) {
+      Eigen::Vector3f value = Eigen::Vector3f::Zero();
+      for (int k = 0; k <= 2 * radius; ++k) value += weights[std::size_t(k)] * taps[k][x];
+      value *= gain;
+      if (noise) {
+        if ((x & 1) == 0) {
+          CounterRng rng(seed_, kernels::kStreamColour, frameBase + std::uint64_t(y * pairsPerRow + x / 2));
+          for (std::uint32_t& w : words) w = rng.nextU32();
+        }
+        float n[3], unused;
+        gauss.pair(words[x & 1], n[0], n[1]);
+        if (x & 1)
+          gauss.pair(words[2], unused, n[2]);
+        else
+          gauss.pair(words[2], n[2], unused);
+        for (int c = 0; c < 3; ++c) {
+          const float v = std::max(0.0f, value[c]);
+          value[c] = v + n[c] * std::sqrt(read2 + shot * v);
+        }
       }
+      out[x] = Rgb8{tables.encode(value.x()), tables.encode(value.y()), tables.encode(value.z())};
     }
-    out[i] = Rgb8{tables.encode(value.x()), tables.encode(value.y()), tables.encode(value.z())};
   });
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hf/core/Error.h"
+#include "hf/core/ParallelFor.h"
 #include "hf/core/Random.h"
 
 namespace hf::synth {
@@ -153,11 +154,13 @@ std::shared_ptr<const Texture> makeProceduralTexture(const std::string& kind, co
   const std::vector<FractalNoise> noise = {FractalNoise(seed, 4, 4), FractalNoise(seed ^ 0x9E3779B97F4A7C15ull, 32, 3),
                                            FractalNoise(seed ^ 0xC2B2AE3D27D4EB4Full, 8, 1)};
   Image<Rgb8> texels(size, size);
-  for (int y = 0; y < size; ++y)
+  // Every texel is a pure function of its position: rows can run on any thread.
+  parallelFor<Backend::Cpu>(size, [&](std::int64_t y) {
     for (int x = 0; x < size; ++x) {
       const float s = (float(x) + 0.5f) / float(size), t = (float(y) + 0.5f) / float(size);
-      texels(x, y) = toRgb8(found->shader(s, t, baseColour, noise));
+      texels(x, int(y)) = toRgb8(found->shader(s, t, baseColour, noise));
     }
+  });
   return std::make_shared<const Texture>(std::move(texels), kind);
 }
 

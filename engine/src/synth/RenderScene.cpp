@@ -1,5 +1,7 @@
 #include "hf/synth/RenderScene.h"
 
+#include <cmath>
+
 #include "hf/core/Error.h"
 
 namespace hf::synth {
@@ -49,6 +51,21 @@ void RenderScene::build(const BvhOptions& options) {
     const float length = normal.norm();
     faceNormals_[i] = length > 0.0f ? Eigen::Vector3f(normal / length) : Eigen::Vector3f::UnitZ();
   }
+  // Texel density per triangle, for choosing mipmap levels: sqrt(texture area / surface area).
+  texelsPerMetre_.assign(n, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Material& material = materials_[triangleMaterial_[i]];
+    if (!material.texture) continue;
+    const Eigen::Vector3i& t = triangles_[i];
+    const Eigen::Vector2f a = uvs_[std::size_t(t[0])], b = uvs_[std::size_t(t[1])], c = uvs_[std::size_t(t[2])];
+    const float uvArea = std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) *
+                         std::abs(material.uvTransform.leftCols<2>().determinant());
+    const Eigen::Vector3f& p0 = positions_[std::size_t(t[0])];
+    const float worldArea = (positions_[std::size_t(t[1])] - p0).cross(positions_[std::size_t(t[2])] - p0).norm();
+    if (worldArea > 0.0f)
+      texelsPerMetre_[i] = std::sqrt(uvArea / worldArea) *
+                           std::sqrt(float(material.texture->width()) * float(material.texture->height()));
+  }
   bvh_ = Bvh::build(bounds, options);
   packed_.resize(n);
   for (std::size_t slot = 0; slot < n; ++slot) {
@@ -67,7 +84,8 @@ void RenderScene::build(const BvhOptions& options) {
   built_ = true;
 }
 
-void RenderScene::surfaceAt(std::uint32_t id, float u, float v, Eigen::Vector3f& albedo, Eigen::Vector3f& normal) const {
+void RenderScene::surfaceAt(std::uint32_t id, float u, float v, float footprintMetres, Eigen::Vector3f& albedo,
+                            Eigen::Vector3f& normal) const {
   const Eigen::Vector3i& tri = triangles_[id];
   const float w = 1.0f - u - v;
   const std::size_t a = std::size_t(tri[0]), b = std::size_t(tri[1]), c = std::size_t(tri[2]);
@@ -76,7 +94,8 @@ void RenderScene::surfaceAt(std::uint32_t id, float u, float v, Eigen::Vector3f&
   if (material.texture) {
     const Eigen::Vector2f uv = w * uvs_[a] + u * uvs_[b] + v * uvs_[c];
     const Eigen::Vector2f mapped = material.uvTransform * uv.homogeneous();
-    albedo = albedo.cwiseProduct(material.texture->sample(mapped.x(), mapped.y()));
+    const int level = Texture::levelFor(footprintMetres * texelsPerMetre_[id]);
+    albedo = albedo.cwiseProduct(material.texture->sample(mapped.x(), mapped.y(), level));
   }
   normal = w * normals_[a] + u * normals_[b] + v * normals_[c];
   const float length2 = normal.squaredNorm();

@@ -72,6 +72,59 @@ Eigen::Vector3f irradianceAt(const Lighting& lighting, const Eigen::Vector3f& p,
   return e;
 }
 
+// Writes every output of pixel (x, y) from its closest hit (or the room face behind it).
+void shadePixel(const RenderScene& scene, const Eigen::Vector3f& origin, const Eigen::Vector3f& d, float pixelAngle,
+                const Hit& hit, float roomT, int face, int x, int y, RenderResult& out) {
+  Eigen::Vector3f albedo, n, ng;
+  std::uint32_t triangle = kNoSurface;
+  std::uint16_t instance = 0, cls = 0;
+  float t = hit.t;
+  const float length = d.norm();
+  // The size of the pixel on the surface: its angle times the distance, stretched by
+  // obliquity (square root: an isotropic mipmap level between sharp and blurred).
+  auto footprint = [&](float distance, const Eigen::Vector3f& normal) {
+    const float cosine = std::max(0.1f, std::abs(normal.dot(d)) / length);
+    return pixelAngle * distance / std::sqrt(cosine);
+  };
+  if (hit.hit()) {
+    triangle = scene.packedTriangles()[hit.slot].id;
+    ng = scene.faceNormal(triangle);
+    scene.surfaceAt(triangle, hit.u, hit.v, footprint(t * length, ng), albedo, n);
+    instance = scene.instanceOf(triangle);
+    cls = scene.classOf(triangle);
+  } else if (face >= 0) {
+    t = roomT;
+    triangle = kRoomSurfaceBase + std::uint32_t(face);
+    const RoomSurface& surface = scene.room()->faces[std::size_t(face)];
+    const Eigen::Vector3f p = origin + roomT * d;
+    albedo = surface.material.albedo;
+    if (surface.material.texture) {
+      const Eigen::Vector2f uv = roomUv(face, p) / surface.uvMetres;
+      const Texture& texture = *surface.material.texture;
+      const float texelsPerMetre = float(texture.width()) / surface.uvMetres;
+      const int level = Texture::levelFor(footprint(t * length, roomNormal(face)) * texelsPerMetre);
+      albedo = albedo.cwiseProduct(texture.sample(uv.x(), uv.y(), level));
+    }
+    n = ng = roomNormal(face);
+  }
+  if (triangle == kNoSurface) {
+    out.radiance(x, y) = Eigen::Vector3f::Zero();
+    out.depth(x, y) = 0.0f;
+    out.incidenceCos(x, y) = 0.0f;
+  } else {
+    // Both sides of a surface are lit: turn the normals towards the camera.
+    if (ng.dot(d) > 0.0f) ng = -ng;
+    if (n.dot(d) > 0.0f) n = -n;
+    const Eigen::Vector3f p = origin + t * d;
+    out.radiance(x, y) = albedo.cwiseProduct(irradianceAt(scene.lighting(), p, n));
+    out.depth(x, y) = t;
+    out.incidenceCos(x, y) = std::min(1.0f, -ng.dot(d) / length);
+  }
+  out.triangleId(x, y) = triangle;
+  out.instanceId(x, y) = instance;
+  out.classId(x, y) = cls;
+}
+
 }  // namespace
 
 void RenderResult::resize(int width, int height) {
@@ -99,69 +152,56 @@ void render(const RenderScene& scene, const Intrinsics& intrinsics, const Pose& 
   const BvhNode* nodes = scene.bvh().nodes().data();
   const PackedTriangle* packed = scene.packedTriangles().data();
   const bool hasTriangles = !scene.bvh().empty();
-  const Lighting& lighting = scene.lighting();
   const int tilesX = (width + kTile - 1) / kTile, tilesY = (height + kTile - 1) / kTile;
   const int tiles = tilesX * tilesY;
+  const float pixelAngle = 1.0f / std::sqrt(intrinsics.fx * intrinsics.fy);  // radians
 
   // Dynamic scheduling: tiles with furniture cost many times more than tiles of wall.
 #pragma omp parallel for schedule(dynamic, 1)
   for (int tile = 0; tile < tiles; ++tile) {
     const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
     const int x1 = std::min(x0 + kTile, width), y1 = std::min(y0 + kTile, height);
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) {
-        // A camera-frame direction with z = 1, so the hit distance t is the depth z.
-        const Eigen::Vector3f dCamera((float(x) - intrinsics.cx) / intrinsics.fx,
-                                      (float(y) - intrinsics.cy) / intrinsics.fy, 1.0f);
-        const Eigen::Vector3f d = rotation * dCamera;
-        Hit hit;
-        float roomT = 3.0e38f;
-        int face = -1;
-        if (scene.room()) {
-          roomExit(*scene.room(), origin, d, roomT, face);
-          if (face >= 0) hit.t = roomT;
-        }
-        if (hasTriangles) {
+    // 2x2 pixel blocks traced as one packet; lanes outside the image stay inactive.
+    for (int by = y0; by < y1; by += 2)
+      for (int bx = x0; bx < x1; bx += 2) {
+        RayPacket4 packet;
+        HitPacket4 hits;
+        Eigen::Vector3f directions[4];
+        float roomT[4];
+        int faces[4];
+        bool active[4];
+        for (int lane = 0; lane < 4; ++lane) {
+          const int x = bx + (lane & 1), y = by + (lane >> 1);
+          active[lane] = x < x1 && y < y1;
+          // A camera-frame direction with z = 1, so the hit distance t is the depth z.
+          const Eigen::Vector3f dCamera((float(x) - intrinsics.cx) / intrinsics.fx,
+                                        (float(y) - intrinsics.cy) / intrinsics.fy, 1.0f);
+          const Eigen::Vector3f d = rotation * dCamera;
+          directions[lane] = d;
           const Ray ray = makeRay(origin.data(), d.data());
-          traverseClosest(nodes, packed, ray, kNearT, hit);
-        }
-        Eigen::Vector3f albedo, n, ng;
-        std::uint32_t triangle = kNoSurface;
-        std::uint16_t instance = 0, cls = 0;
-        if (hit.hit()) {
-          triangle = packed[hit.slot].id;
-          scene.surfaceAt(triangle, hit.u, hit.v, albedo, n);
-          ng = scene.faceNormal(triangle);
-          instance = scene.instanceOf(triangle);
-          cls = scene.classOf(triangle);
-        } else if (face >= 0) {
-          hit.t = roomT;
-          triangle = kRoomSurfaceBase + std::uint32_t(face);
-          const RoomSurface& surface = scene.room()->faces[std::size_t(face)];
-          const Eigen::Vector3f p = origin + roomT * d;
-          albedo = surface.material.albedo;
-          if (surface.material.texture) {
-            const Eigen::Vector2f uv = roomUv(face, p) / surface.uvMetres;
-            albedo = albedo.cwiseProduct(surface.material.texture->sample(uv.x(), uv.y()));
+          for (int k = 0; k < 3; ++k) {
+            packet.o[k][lane] = ray.o[k];
+            packet.d[k][lane] = ray.d[k];
+            packet.inv[k][lane] = ray.inv[k];
           }
-          n = ng = roomNormal(face);
+          roomT[lane] = 3.0e38f;
+          faces[lane] = -1;
+          if (scene.room()) roomExit(*scene.room(), origin, d, roomT[lane], faces[lane]);
+          hits.t[lane] = !active[lane] ? -1.0f : (faces[lane] >= 0 ? roomT[lane] : 3.0e38f);
+          hits.slot[lane] = -1;
+          hits.u[lane] = hits.v[lane] = 0.0f;
         }
-        if (triangle == kNoSurface) {
-          out.radiance(x, y) = Eigen::Vector3f::Zero();
-          out.depth(x, y) = 0.0f;
-          out.incidenceCos(x, y) = 0.0f;
-        } else {
-          // Both sides of a surface are lit: turn the normals towards the camera.
-          if (ng.dot(d) > 0.0f) ng = -ng;
-          if (n.dot(d) > 0.0f) n = -n;
-          const Eigen::Vector3f p = origin + hit.t * d;
-          out.radiance(x, y) = albedo.cwiseProduct(irradianceAt(lighting, p, n));
-          out.depth(x, y) = hit.t;
-          out.incidenceCos(x, y) = std::min(1.0f, -ng.dot(d) / d.norm());
+        if (hasTriangles) traverseClosest4(nodes, packed, packet, kNearT, hits);
+        for (int lane = 0; lane < 4; ++lane) {
+          if (!active[lane]) continue;
+          Hit hit;
+          hit.t = hits.t[lane];
+          hit.slot = hits.slot[lane] < 0 ? ~0u : std::uint32_t(hits.slot[lane]);
+          hit.u = hits.u[lane];
+          hit.v = hits.v[lane];
+          shadePixel(scene, origin, directions[lane], pixelAngle, hit, roomT[lane], faces[lane], bx + (lane & 1),
+                     by + (lane >> 1), out);
         }
-        out.triangleId(x, y) = triangle;
-        out.instanceId(x, y) = instance;
-        out.classId(x, y) = cls;
       }
   }
 }

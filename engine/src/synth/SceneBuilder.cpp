@@ -35,7 +35,7 @@ RoomSurface surfaceOf(const SurfaceSpec& spec, std::uint64_t seed) {
     surface.material.albedo = linear(spec.colour);
   } else if (!spec.texture.empty()) {
     // The procedural texture carries the colour itself, so the albedo stays white.
-    surface.material.texture = makeProceduralTexture(spec.texture, spec.colour, seed, 512);
+    surface.material.texture = makeProceduralTexture(spec.texture, spec.colour, seed, 256);
     surface.material.albedo = Eigen::Vector3f::Ones();
   } else {
     surface.material.albedo = linear(spec.colour);
@@ -93,8 +93,9 @@ BuiltScene buildScene(const SceneSet& scenes, const Scene& scene, ModelLibrary& 
   const std::uint64_t seed = scenes.seed * 0x9E3779B97F4A7C15ull + stableHash(scene.name);
   room.faces[int(RoomFace::Floor)] = surfaceOf(scene.room.floor, seed + 1);
   room.faces[int(RoomFace::Ceiling)] = surfaceOf(scene.room.ceiling, seed + 2);
+  const RoomSurface walls = surfaceOf(scene.room.walls, seed + 3);  // one texture shared by four walls
   for (RoomFace wall : {RoomFace::WallMinusX, RoomFace::WallPlusX, RoomFace::WallMinusY, RoomFace::WallPlusY})
-    room.faces[int(wall)] = surfaceOf(scene.room.walls, seed + 3);
+    room.faces[int(wall)] = walls;
   built.geometry.setRoom(room);
 
   Lighting lighting;

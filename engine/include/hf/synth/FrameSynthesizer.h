@@ -24,6 +24,7 @@ struct SyntheticFrame {
   Image<Rgb8> sensorColour;  ///< 8-bit sRGB (blur, exposure, sensor noise)
   /// Objects with at least one mask pixel: id, class, T_camera_object (metres) and box size.
   std::vector<io::ObjectAnnotation> visibleObjects;
+  NoiseWorkspace workspace;  ///< scratch, reused from frame to frame
 };
 
 /// Renders frame `frame` at time t (seconds) seen from T_world_camera into `out`,

@@ -20,6 +20,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <vector>
 
 #include "hf/core/Image.h"
 #include "hf/core/Intrinsics.h"
@@ -85,6 +86,12 @@ struct KinectNoiseParameters {
   void validate(const std::string& context) const;
 };
 
+/// Scratch images of the noise model, kept between frames to avoid reallocation.
+struct NoiseWorkspace {
+  std::vector<std::uint8_t> measurable, rowEdgeDistance;
+  Image<Eigen::Vector3f> blurRows;
+};
+
 class KinectNoiseModel {
  public:
   /// `seed` selects the random numbers (use one per sequence).
@@ -102,15 +109,16 @@ class KinectNoiseModel {
   /// Noisy depth (metres, 0 = no depth) of a noise-free render; `frame` selects the
   /// random numbers.
   void applyDepth(const RenderResult& clean, const Intrinsics& intrinsics, std::int64_t frame,
-                  Image<float>& noisy) const;
+                  Image<float>& noisy, NoiseWorkspace* workspace = nullptr) const;
   /// Noisy 8-bit sRGB colour of a render's linear radiance at time t (seconds).
   void applyColour(const Image<Eigen::Vector3f>& radiance, std::int64_t frame, double timeSeconds,
-                   Image<Rgb8>& noisy) const;
+                   Image<Rgb8>& noisy, NoiseWorkspace* workspace = nullptr) const;
 
  private:
   KinectNoiseParameters parameters_;
   std::uint64_t seed_;
   float exposurePhase_[3];
+  float lateralSigmaByCos_[257];  ///< sigma_L (pixels) at incidence cosine i / 256
 };
 
 /// Noise-free 8-bit sRGB of linear radiance (the ground-truth colour).

@@ -151,3 +151,127 @@ HF_HD_INLINE void traverseClosest(const BvhNode* nodes,           // [nodes]
 }
 
 }  // namespace hf::synth
+
+#if !defined(__CUDACC__)
+namespace hf::synth {
+
+/// Four rays traced together (a 2x2 pixel block): primary rays of neighbouring pixels
+/// visit nearly the same nodes, so one SIMD box test serves all four. GCC/Clang vector
+/// extensions map to SSE on x86-64 and NEON on ARM.
+using Float4 = float __attribute__((vector_size(16)));
+using Int4 = int __attribute__((vector_size(16)));
+
+struct RayPacket4 {
+  Float4 o[3];    ///< origins, metres
+  Float4 d[3];    ///< directions
+  Float4 inv[3];  ///< 1 / d (zero components replaced as in makeRay)
+};
+
+struct HitPacket4 {
+  Float4 t;      ///< in units of each ray's direction; initialise to each ray's tMax
+  Int4 slot;     ///< packed triangle index, -1: no hit
+  Float4 u, v;
+};
+
+inline bool anyLane(Int4 mask) { return (mask[0] | mask[1] | mask[2] | mask[3]) != 0; }
+inline Float4 min4(Float4 a, Float4 b) { return a < b ? a : b; }
+inline Float4 max4(Float4 a, Float4 b) { return a > b ? a : b; }
+inline float minLane(Float4 a) {
+  const float ab = a[0] < a[1] ? a[0] : a[1], cd = a[2] < a[3] ? a[2] : a[3];
+  return ab < cd ? ab : cd;
+}
+inline float maxLane(Float4 a) {
+  const float ab = a[0] > a[1] ? a[0] : a[1], cd = a[2] > a[3] ? a[2] : a[3];
+  return ab > cd ? ab : cd;
+}
+
+/// Per-lane entry distance into a node's box; lanes that miss (or enter beyond their
+/// current hit) get 3e38.
+inline Float4 intersectNode4(const RayPacket4& ray, const BvhNode& node, Float4 tMax) {
+  Float4 tNear = Float4{0, 0, 0, 0}, tFar = tMax;
+  for (int k = 0; k < 3; ++k) {
+    const Float4 t0 = (node.lo[k] - ray.o[k]) * ray.inv[k];
+    const Float4 t1 = (node.hi[k] - ray.o[k]) * ray.inv[k];
+    tNear = max4(tNear, min4(t0, t1));
+    tFar = min4(tFar, max4(t0, t1));
+  }
+  const Float4 miss = Float4{3.0e38f, 3.0e38f, 3.0e38f, 3.0e38f};
+  return tNear <= tFar ? tNear : miss;
+}
+
+/// Möller–Trumbore for four rays against one triangle; updates the lanes it hits closer.
+inline void intersectTriangle4(const RayPacket4& ray, const PackedTriangle& tri, int slot, float tMin, HitPacket4& hit) {
+  const Float4 px = ray.d[1] * tri.e2[2] - ray.d[2] * tri.e2[1];
+  const Float4 py = ray.d[2] * tri.e2[0] - ray.d[0] * tri.e2[2];
+  const Float4 pz = ray.d[0] * tri.e2[1] - ray.d[1] * tri.e2[0];
+  const Float4 det = tri.e1[0] * px + tri.e1[1] * py + tri.e1[2] * pz;
+  const Int4 valid = (det > 1e-20f) | (det < -1e-20f);
+  if (!anyLane(valid)) return;
+  const Float4 invDet = 1.0f / (valid ? det : Float4{1, 1, 1, 1});
+  const Float4 sx = ray.o[0] - tri.v0[0], sy = ray.o[1] - tri.v0[1], sz = ray.o[2] - tri.v0[2];
+  const Float4 bu = (sx * px + sy * py + sz * pz) * invDet;
+  const Float4 qx = sy * tri.e1[2] - sz * tri.e1[1];
+  const Float4 qy = sz * tri.e1[0] - sx * tri.e1[2];
+  const Float4 qz = sx * tri.e1[1] - sy * tri.e1[0];
+  const Float4 bv = (ray.d[0] * qx + ray.d[1] * qy + ray.d[2] * qz) * invDet;
+  const Float4 t = (tri.e2[0] * qx + tri.e2[1] * qy + tri.e2[2] * qz) * invDet;
+  const Int4 inside = valid & (bu >= -kTriangleEdgeTolerance) & (bv >= -kTriangleEdgeTolerance) &
+                      (bu + bv <= 1.0f + kTriangleEdgeTolerance) & (t > tMin) & (t < hit.t);
+  if (!anyLane(inside)) return;
+  hit.t = inside ? t : hit.t;
+  hit.u = inside ? bu : hit.u;
+  hit.v = inside ? bv : hit.v;
+  hit.slot = inside ? Int4{slot, slot, slot, slot} : hit.slot;
+}
+
+/// Closest hits of four rays over a BVH (see traverseClosest); a lane whose hit.t
+/// starts at 0 or below takes no part.
+inline void traverseClosest4(const BvhNode* nodes,           // [nodes]
+                             const PackedTriangle* triangles,  // [triangles], leaf order
+                             const RayPacket4& ray, float tMin, HitPacket4& hit) {
+  constexpr int kStackSize = 64;
+  std::uint32_t stackNode[kStackSize];
+  float stackNear[kStackSize];
+  int top = 0;
+  if (minLane(intersectNode4(ray, nodes[0], hit.t)) >= 3.0e38f) return;
+  std::uint32_t current = 0;
+  for (;;) {
+    const BvhNode& node = nodes[current];
+    if (node.count != 0) {
+      for (std::uint32_t i = node.leftFirst; i < node.leftFirst + node.count; ++i)
+        intersectTriangle4(ray, triangles[i], int(i), tMin, hit);
+    } else {
+      std::uint32_t nearChild = node.leftFirst, farChild = node.leftFirst + 1;
+      float nearT = minLane(intersectNode4(ray, nodes[nearChild], hit.t));
+      float farT = minLane(intersectNode4(ray, nodes[farChild], hit.t));
+      if (farT < nearT) {
+        const float swapT = nearT;
+        nearT = farT;
+        farT = swapT;
+        const std::uint32_t swapNode = nearChild;
+        nearChild = farChild;
+        farChild = swapNode;
+      }
+      if (nearT < 3.0e38f) {
+        if (farT < 3.0e38f && top < kStackSize) {
+          stackNode[top] = farChild;
+          stackNear[top] = farT;
+          ++top;
+        }
+        current = nearChild;
+        continue;
+      }
+    }
+    // Pop the next node some lane may still hit closer than its current hit.
+    const float farthestHit = maxLane(hit.t);
+    for (;;) {
+      if (top == 0) return;
+      --top;
+      if (stackNear[top] < farthestHit) break;
+    }
+    current = stackNode[top];
+  }
+}
+
+}  // namespace hf::synth
+#endif

@@ -86,8 +86,10 @@ class RenderScene {
   /// Unit geometric normal (counter-clockwise side) of a triangle.
   const Eigen::Vector3f& faceNormal(std::uint32_t id) const { return faceNormals_[id]; }
 
-  /// Linear RGB albedo and unit shading normal at barycentrics (u, v) of a triangle.
-  void surfaceAt(std::uint32_t id, float u, float v, Eigen::Vector3f& albedo, Eigen::Vector3f& normal) const;
+  /// Linear RGB albedo and unit shading normal at barycentrics (u, v) of a triangle;
+  /// `footprintMetres` (the size of one pixel on the surface) picks the mipmap level.
+  void surfaceAt(std::uint32_t id, float u, float v, float footprintMetres, Eigen::Vector3f& albedo,
+                 Eigen::Vector3f& normal) const;
 
  private:
   std::optional<Room> room_;
@@ -99,6 +101,7 @@ class RenderScene {
   std::vector<std::uint16_t> triangleInstance_, triangleClass_;
   std::vector<Material> materials_;
   std::vector<Eigen::Vector3f> faceNormals_;
+  std::vector<float> texelsPerMetre_;  ///< per triangle: level-0 texels per metre of surface (0: untextured)
   Bvh bvh_;
   std::vector<PackedTriangle> packed_;
   bool built_ = false;
