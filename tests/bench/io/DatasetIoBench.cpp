@@ -185,21 +185,23 @@ void BM_DatasetWriteCallerCost(benchmark::State& state) {
 }
 BENCHMARK(BM_DatasetWriteCallerCost)->Iterations(200)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
-const std::filesystem::path& readFolder() {
-  static const std::filesystem::path folder = [] {
-    const std::filesystem::path path = benchFolder("read");
-    std::filesystem::remove_all(path);
-    io::DatasetWriter writer(path, camera());
-    for (int i = 0; i < kFramesPerRun; ++i) writer.write(inputFrames().frames[std::size_t(i % kDistinctFrames)]);
-    writer.close();
-    return path;
-  }();
-  return folder;
+// A dataset of kFramesPerRun frames, its colour PNGs at `colourLevel`, the rest at 1.
+std::filesystem::path writeReadFolder(int colourLevel) {
+  const std::filesystem::path path = benchFolder("read-" + std::to_string(colourLevel));
+  std::filesystem::remove_all(path);
+  io::DatasetWriter::Options options;
+  options.colorPng = io::PngWriteOptions{colourLevel};
+  io::DatasetWriter writer(path, camera(), options);
+  for (int i = 0; i < kFramesPerRun; ++i) writer.write(inputFrames().frames[std::size_t(i % kDistinctFrames)]);
+  writer.close();
+  return path;
 }
 
-// Arg: reader threads sharing one DatasetReader (read() is const and thread-safe).
+// Args: reader threads sharing one DatasetReader (read() is const and thread-safe),
+// colour PNG level of the dataset.
 void BM_DatasetRead(benchmark::State& state) {
-  const io::DatasetReader reader(readFolder());
+  const std::filesystem::path folder = writeReadFolder(int(state.range(1)));
+  const io::DatasetReader reader(folder);
   const int threads = int(state.range(0));
   for (auto _ : state) {
     std::atomic<std::int64_t> next{0};
@@ -210,10 +212,12 @@ void BM_DatasetRead(benchmark::State& state) {
       });
     for (auto& worker : workers) worker.join();
   }
+  std::filesystem::remove_all(folder);
   state.counters["frames/s"] =
       benchmark::Counter(double(state.iterations() * reader.frameCount()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_DatasetRead)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DatasetRead)->ArgNames({"threads", "colourLevel"})->ArgsProduct({{1, 2}, {1, 0}})
+    ->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // Where a frame's write time goes, single-threaded: each encoder on its own.
 void BM_EncodeFrameParts(benchmark::State& state) {
