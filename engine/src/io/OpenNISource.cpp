@@ -33,6 +33,21 @@ std::string extendedError() {
   return text.substr(first, last - first + 1);
 }
 
+// Under AddressSanitizer the runtime stays up until exit: shutdown() unloads the driver
+// libraries, whose leaks LeakSanitizer then reports from unknown modules, where no
+// suppression (below) can reach them.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kKeepRuntimeToExit = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kKeepRuntimeToExit = true;
+#else
+constexpr bool kKeepRuntimeToExit = false;
+#endif
+#else
+constexpr bool kKeepRuntimeToExit = false;
+#endif
+
 // OpenNI::initialize() and shutdown() act on the whole process: the first source alive
 // initialises, the last one to close shuts down, so several sources (or a source
 // reopened by seek) never pull the runtime from under each other.
@@ -50,7 +65,7 @@ class OpenNIRuntimeLease {
   }
   ~OpenNIRuntimeLease() {
     std::lock_guard lock(mutex());
-    if (--count() == 0) openni::OpenNI::shutdown();
+    if (--count() == 0 && !kKeepRuntimeToExit) openni::OpenNI::shutdown();
   }
   OpenNIRuntimeLease(const OpenNIRuntimeLease&) = delete;
   OpenNIRuntimeLease& operator=(const OpenNIRuntimeLease&) = delete;
@@ -230,21 +245,33 @@ class OpenNISource final : public FrameSource {
 
   void openDevice() {
     if (live_) {
-      openni::Array<openni::DeviceInfo> devices;
-      openni::OpenNI::enumerateDevices(&devices);
-      if (devices.getSize() == 0)
+      const std::string uri = firstLiveDeviceUri();
+      if (uri.empty())
         throw Error(
             "no OpenNI2 device found: is the sensor plugged in and powered, and may this user open "
             "it (udev rules for /dev/bus/usb)? To play a recording, pass the path of an .oni file");
-      if (device_.open(openni::ANY_DEVICE) != openni::STATUS_OK)
-        throw Error("cannot open the OpenNI2 device " + std::string(devices[0].getUri()) + ": " +
-                    extendedError());
+      if (device_.open(uri.c_str()) != openni::STATUS_OK)
+        throw Error("cannot open the OpenNI2 device " + uri + ": " + extendedError());
     } else if (device_.open(uri_.c_str()) != openni::STATUS_OK) {
       throw Error("cannot play " + location_ + ": OpenNI2 cannot open it as a recording: " + extendedError());
     }
     if (device_.isImageRegistrationModeSupported(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR))
       device_.setImageRegistrationMode(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR);
     if (live_) device_.setDepthColorSyncEnabled(true);
+  }
+
+  // OpenNI2 lists every recording opened in this process among its devices, and keeps it
+  // there after it is closed, so ANY_DEVICE could mean a file. Sensors have URIs such as
+  // "1d27/0601@1/4"; recordings have absolute paths.
+  static std::string firstLiveDeviceUri() {
+    openni::Array<openni::DeviceInfo> devices;
+    openni::OpenNI::enumerateDevices(&devices);
+    for (int i = 0; i < devices.getSize(); ++i) {
+      const std::string uri = devices[i].getUri();
+      std::error_code error;
+      if (!uri.empty() && uri.front() != '/' && !std::filesystem::is_regular_file(uri, error)) return uri;
+    }
+    return {};
   }
 
   void createStreams() {
@@ -433,6 +460,17 @@ std::unique_ptr<FrameSource> openOpenNISource(const std::string& location) {
 }
 
 }  // namespace hf::io
+
+#if defined(__SANITIZE_ADDRESS__) || (defined(__has_feature) && __has_feature(address_sanitizer))
+// LeakSanitizer's documented hook, read at exit: the OpenNI2 runtime and its drivers keep
+// some allocations for good; those are theirs and must not fail the sanitizer tests.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOpenNI2.so\nleak:libOniFile.so\nleak:libPS1080.so\nleak:libPSLink.so\nleak:libDummyDevice.so\n";
+}
+// Without this, every run that used OpenNI2 would end with a table of the suppressions,
+// breaking the one-line error output of `hf`.
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
+#endif
 
 #else  // HF_HAVE_OPENNI2
 

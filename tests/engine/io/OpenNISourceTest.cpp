@@ -185,6 +185,20 @@ TEST(OpenNISource, NoLiveDeviceIsAClearError) {
   }
 }
 
+TEST(OpenNISource, AnOpenRecordingIsNotTakenForALiveDevice) {
+  HF_REQUIRE_OPENNI2();
+  HF_REQUIRE_SHARED_DATA(path, kTestOni);
+  // OpenNI2 lists open recordings among its devices; "openni" must still mean a sensor.
+  auto recording = openOpenNISource(path.string());
+  try {
+    auto live = openOpenNISource("openni");
+    EXPECT_EQ(live->kind(), SourceKind::OpenNIDevice);
+    EXPECT_FALSE(live->frameCount().has_value()) << "a live device was opened as a recording";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("no OpenNI2 device found"), std::string::npos) << error.what();
+  }
+}
+
 TEST(OpenNISource, WithoutOpenNI2TheErrorSaysHowToGetIt) {
   if (HF_HAVE_OPENNI2) GTEST_SKIP() << "built with OpenNI2";
   try {
