@@ -130,7 +130,28 @@ void KinectNoiseModel::applyDepth(const RenderResult& clean, const Intrinsics& i
   const int radius = p.edgeDropout.enabled ? p.edgeDropout.radiusPixels : 0;
   const std::uint8_t far = std::uint8_t(radius + 1);
   const float jump = p.edgeDropout.jumpFraction;
-  auto isJump = [jump](float a, float b) { return (a > 0.0f) != (b > 0.0f) || std::abs(a - b) > jump * std::min(a, b); };
+  // A depth edge between pixels a and b = a + step: one of them sees nothing, or the jump
+  // exceeds `jump` of the depth and three times the steps on either side (a slanted floor
+  // changes depth fast, but evenly).
+  auto isJump = [&](int x, int y, int dx, int dy) {
+    const int xb = x + dx, yb = y + dy;
+    if (xb < 0 || yb < 0 || xb >= width || yb >= height) return false;
+    const float a = depth[std::int64_t(y) * width + x], b = depth[std::int64_t(yb) * width + xb];
+    if ((a > 0.0f) != (b > 0.0f)) return true;
+    const float d = std::abs(a - b);
+    if (!(d > jump * std::min(a, b))) return false;
+    float neighbourStep = 3.0e38f;
+    const int xp = x - dx, yp = y - dy, xn = xb + dx, yn = yb + dy;
+    if (xp >= 0 && yp >= 0 && xp < width && yp < height) {
+      const float p0 = depth[std::int64_t(yp) * width + xp];
+      if (p0 > 0.0f) neighbourStep = std::min(neighbourStep, std::abs(a - p0));
+    }
+    if (xn >= 0 && yn >= 0 && xn < width && yn < height) {
+      const float n0 = depth[std::int64_t(yn) * width + xn];
+      if (n0 > 0.0f) neighbourStep = std::min(neighbourStep, std::abs(n0 - b));
+    }
+    return neighbourStep > 1e30f || d > 3.0f * neighbourStep;
+  };
   parallelFor<Backend::Cpu>(height, [&](std::int64_t y) {
     const std::int64_t rowStart = y * width;
     // Scan from the right: a point is shadowed when a point to its right lands on the
@@ -156,9 +177,9 @@ void KinectNoiseModel::applyDepth(const RenderResult& clean, const Intrinsics& i
     for (int x = 0; x < width; ++x) {
       const std::int64_t i = rowStart + x;
       const float z = depth[i];
-      const bool edge = z > 0.0f && ((x > 0 && isJump(z, depth[i - 1])) || (x + 1 < width && isJump(z, depth[i + 1])) ||
-                                     (y > 0 && isJump(z, depth[i - width])) ||
-                                     (y + 1 < height && isJump(z, depth[i + width])));
+      const int yi = int(y);
+      const bool edge = z > 0.0f && (isJump(x, yi, -1, 0) || isJump(x, yi, 1, 0) || isJump(x, yi, 0, -1) ||
+                                     isJump(x, yi, 0, 1));
       last = edge ? 0 : std::uint8_t(std::min<int>(far, last + 1));
       distance[x] = last;
     }

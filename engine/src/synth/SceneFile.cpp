@@ -334,8 +334,8 @@ Scene parseScene(const JsonValue& value, const SceneSet& set, const std::filesys
       } else if (type == "directional") {
         light.kind = LightSpec::Kind::Directional;
         light.vector = vector3(l.field("direction"));
+        // Kept as written (the builder normalises it), so writing gives the same text back.
         if (!(light.vector.norm() > 1e-6f)) l.field("direction").fail("must not be zero");
-        light.vector.normalize();
         if (l.has("position")) l.field("position").fail("is for point lights");
       } else {
         l.field("type").fail("must be \"point\" or \"directional\", got \"" + type + "\"");
@@ -545,8 +545,13 @@ SceneSet parseSceneJson(std::string_view text, const std::string& name, const st
             std::to_string(kFormatVersion) + ")");
   SceneSet set;
   if (auto f = root.optionalField("seed")) set.seed = std::uint64_t(f->integer(0, INT64_MAX));
-  set.modelsFolder = folder;
-  if (auto f = root.optionalField("models_dir")) set.modelsFolder = resolve(folder, f->string());
+  // Relative model files are found in models_dir (itself relative to the scene file's
+  // folder), or beside the scene file when there is none.
+  std::filesystem::path modelFiles = folder;
+  if (auto f = root.optionalField("models_dir"); f && !f->string().empty()) {
+    set.modelsFolder = resolve(folder, f->string());
+    modelFiles = set.modelsFolder;
+  }
   if (auto f = root.optionalField("camera")) {
     f->requireOnlyKeys({"fx", "fy", "cx", "cy", "width", "height"});
     Intrinsics& k = set.camera;
@@ -566,7 +571,7 @@ SceneSet parseSceneJson(std::string_view text, const std::string& name, const st
       const JsonValue nameField = m.field("name");
       const std::string modelName = nameOf(nameField);
       if (set.models.count(modelName)) nameField.fail("repeats the model name \"" + modelName + "\"");
-      set.models.emplace(modelName, parseModel(m, set.modelsFolder));
+      set.models.emplace(modelName, parseModel(m, modelFiles));
     }
   }
   const JsonValue scenes = root.field("scenes");
@@ -574,7 +579,7 @@ SceneSet parseSceneJson(std::string_view text, const std::string& name, const st
   if (scenes.size() == 0) scenes.fail("must hold at least one scene");
   std::set<std::string> sceneNames;
   for (std::size_t i = 0; i < scenes.size(); ++i) {
-    Scene scene = parseScene(scenes.at(i), set, set.modelsFolder);
+    Scene scene = parseScene(scenes.at(i), set, modelFiles);
     if (!sceneNames.insert(scene.name).second)
       scenes.at(i).field("name").fail("repeats the scene name \"" + scene.name + "\"");
     set.scenes.push_back(std::move(scene));
