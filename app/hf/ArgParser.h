@@ -121,7 +121,9 @@ class ArgParser {
   std::string usage() const;
   /// Every option name, as typed, in declaration order (with -h and --help).
   std::vector<std::string> optionNames() const;
+  /// The command as messages name it, e.g. "hf convert".
   const std::string& command() const { return command_; }
+  /// The declared options, in declaration order.
   const std::vector<OptionSpec>& options() const { return options_; }
 
  private:
