@@ -20,8 +20,4 @@ if(HF_BUILD_FUZZERS)
   add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fsanitize=fuzzer-no-link,address,undefined>
                       $<$<COMPILE_LANGUAGE:CXX>:-fno-omit-frame-pointer>)
   add_link_options(-fsanitize=address,undefined)
-  # tests/CMakeLists.txt adds tests/fuzz only when HF_BUILD_TESTS is on, which the fuzz
-  # preset turns off: read it at the end of the top-level file (it skips itself when
-  # it was added already).
-  cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL include ${CMAKE_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)
 endif()

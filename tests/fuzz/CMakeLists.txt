@@ -3,13 +3,6 @@
 # coverage and sanitizer instrumentation (cmake/HfWarnings.cmake), so the fuzzer
 # sees and checks the parsers' code, not only the entry points.
 # Run: build/fuzz/tests/fuzz/<Name>Fuzz -max_total_time=60 [corpus folder]
-# Read either by add_subdirectory (tests/CMakeLists.txt) or by include at the end of
-# the top-level file (cmake/HfWarnings.cmake, when tests are off), once.
-get_property(_hf_fuzzers_added GLOBAL PROPERTY HF_FUZZERS_ADDED)
-if(_hf_fuzzers_added)
-  return()
-endif()
-set_property(GLOBAL PROPERTY HF_FUZZERS_ADDED TRUE)
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "HF_BUILD_FUZZERS needs clang (libFuzzer); configure with the `fuzz` preset")
 endif()

@@ -183,7 +183,7 @@ void DatasetWriter::writeFrame(const DatasetFrame& frame) const {
   const std::filesystem::path mask = folder_ / (stem + ".mask.png");
   const std::filesystem::path json = folder_ / (stem + ".json");
   try {
-    writePng(color, frame.color, options_.colorPng.value_or(options_.png));
+    writePng(color, frame.color, options_.colorPng);
     writePng(depth, frame.depthMm, options_.png);
     if (frame.mask.empty())
       writeFileAtomic(mask, emptyMaskPng_);

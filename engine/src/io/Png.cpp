@@ -6,6 +6,7 @@
 #include "hf/io/Png.h"
 
 #include <png.h>
+#include <zlib.h>
 
 #include <csetjmp>
 #include <cstring>
@@ -146,12 +147,17 @@ void writeToMemory(png_structp png, png_bytep data, png_size_t count) {
 }
 void flushMemory(png_structp) {}
 
-bool pngWrite(WriteSession& s, int width, int height, int bitDepth, int colorType, int level, png_bytep* rows) {
+bool pngWrite(WriteSession& s, int width, int height, int bitDepth, int colorType, const PngWriteOptions& options,
+              png_bytep* rows) {
+  const int level = options.compressionLevel;
   if (setjmp(png_jmpbuf(s.png))) return false;
   png_set_write_fn(s.png, s.out, writeToMemory, flushMemory);
   png_set_IHDR(s.png, s.info, png_uint_32(width), png_uint_32(height), bitDepth, colorType, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(s.png, level);
+  png_set_compression_strategy(s.png, options.strategy == PngStrategy::HuffmanOnly ? Z_HUFFMAN_ONLY
+                                      : options.strategy == PngStrategy::Rle       ? Z_RLE
+                                                                                   : Z_DEFAULT_STRATEGY);
   // Adaptive filtering tries all five filters per row; at fast levels one cheap filter
   // (Sub) gives nearly the same size in a fraction of the time.
   if (level <= 3) png_set_filter(s.png, PNG_FILTER_TYPE_BASE, level == 0 ? PNG_FILTER_NONE : PNG_FILTER_SUB);
@@ -178,7 +184,7 @@ std::vector<std::uint8_t> encode(const Image<T>& image, int bitDepth, int colorT
   std::vector<png_bytep> rows(std::size_t(image.height()));
   for (int y = 0; y < image.height(); ++y)
     rows[std::size_t(y)] = reinterpret_cast<png_bytep>(const_cast<T*>(image.row(y)));
-  if (!pngWrite(s, image.width(), image.height(), bitDepth, colorType, options.compressionLevel, rows.data()))
+  if (!pngWrite(s, image.width(), image.height(), bitDepth, colorType, options, rows.data()))
     throw Error(std::string("encodePng: ") + s.sink.message);
   return out;
 }

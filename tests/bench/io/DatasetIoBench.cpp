@@ -131,7 +131,7 @@ std::uintmax_t folderBytes(const std::filesystem::path& folder) {
 
 // Args: worker threads (0 = one per core), PNG compression level, content (0: 7-Scenes
 // if present, 1: synthetic), mask (1: an object blob, 0: none, as `hf convert` writes),
-// colour level (-1: the same as the others).
+// colour level (-1: the writer's default, stored).
 void BM_DatasetWrite(benchmark::State& state) {
   const Frames& input = inputFrames(state.range(2) == 1);
   const bool withMask = state.range(3) != 0;
@@ -165,7 +165,7 @@ void BM_DatasetWrite(benchmark::State& state) {
 }
 BENCHMARK(BM_DatasetWrite)->ArgNames({"threads", "level", "synthetic", "mask", "colourLevel"})
     ->Args({0, 1, 0, 1, -1})->Args({1, 1, 0, 1, -1})->Args({0, 1, 0, 0, -1})->Args({0, 1, 1, 1, -1})
-    ->Args({0, 1, 0, 1, 0})->Args({0, 0, 0, 1, -1})->Args({0, 6, 0, 1, -1})
+    ->Args({0, 1, 0, 1, 1})->Args({0, 0, 0, 1, 0})->Args({0, 6, 0, 1, 6})
     ->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // The time a writer's caller spends per frame: only the copy into the queue, as long

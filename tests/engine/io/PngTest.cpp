@@ -44,6 +44,14 @@ TEST(Png, ColourRoundTripIsExactAtEveryLevel) {
   for (int level : {0, 1, 6, 9}) EXPECT_EQ(decodePngRgb(encodePng(image, {level}), "mem"), image) << level;
 }
 
+TEST(Png, EveryStrategyRoundTripsExactly) {
+  for (PngStrategy strategy : {PngStrategy::Default, PngStrategy::HuffmanOnly, PngStrategy::Rle}) {
+    const PngWriteOptions options{1, strategy};
+    EXPECT_EQ(decodePngRgb(encodePng(gradientColor(50, 20), options), "c"), gradientColor(50, 20));
+    EXPECT_EQ(decodePngGray16(encodePng(rampDepth(50, 20), options), "d"), rampDepth(50, 20));
+  }
+}
+
 TEST(Png, SixteenBitRoundTripKeepsByteOrder) {
   const auto image = rampDepth(64, 48);
   const auto decoded = decodePngGray16(encodePng(image), "mem");

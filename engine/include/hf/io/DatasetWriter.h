@@ -27,10 +27,13 @@ class DatasetWriter {
   struct Options {
     int threads = 0;                 ///< worker threads; 0: one per CPU this process may use
     std::size_t queueCapacity = 32;  ///< frames waiting for a worker before write() blocks
+    /// Depth and mask PNGs: zlib level 1 (depth compresses 5x, masks 100x).
     PngWriteOptions png;
-    /// Settings for the colour PNG only, when set (colour dominates the encoding time:
-    /// level 0 writes about 3x faster for about 1.7x the bytes per frame).
-    std::optional<PngWriteOptions> colorPng;
+    /// The colour PNG. Stored uncompressed by default: deflate on camera colour costs
+    /// 14-19 ms a frame for a 1.8x size gain, which alone would cap a 2-core writer
+    /// below 120 frames/s and a reader below 200 (measured, README "Performance").
+    /// Give {1} or higher for smaller datasets.
+    PngWriteOptions colorPng{0};
     /// Add frames to a folder that already holds a dataset (its camera.json must match);
     /// otherwise such a folder is refused.
     bool append = false;

@@ -13,10 +13,15 @@
 
 namespace hf::io {
 
+/// How zlib looks for redundancy. After PNG's row filters, camera colour has almost no
+/// repeated strings, so Huffman coding alone keeps nearly all of the gain at a fraction
+/// of the time; run-length suits masks and depth with large constant areas.
+enum class PngStrategy { Default, HuffmanOnly, Rle };
+
 struct PngWriteOptions {
-  /// zlib level 0..9; 1 is the fast default for dataset frames (about 3x faster than 6
-  /// for ~10% larger files).
+  /// zlib level 0..9 (0 stores uncompressed); 1 is fast, 9 smallest.
   int compressionLevel = 1;
+  PngStrategy strategy = PngStrategy::Default;
 };
 
 /// Colour PNG as 8-bit RGB: RGB, RGBA (alpha dropped), grey and palette images are
