@@ -90,6 +90,7 @@ SynthSummary writeSyntheticDataset(const SceneSet& scenes, const std::filesystem
       datasetOptions.threads = threads;
       datasetOptions.queueCapacity = 8;
       datasetOptions.png.compressionLevel = options.pngLevel;
+      datasetOptions.colorPng.compressionLevel = options.pngLevel;
       datasetOptions.keepFrameIndex = true;
       io::DatasetWriter dataset(out / "dataset" / name, io::DatasetInfo{scenes.camera, io::kMillimetre},
                                 datasetOptions);
