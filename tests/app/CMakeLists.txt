@@ -70,3 +70,11 @@ hf_cli_test(convert.refuses_existing --needs ${_oni} --exit 1 --one-line-stderr 
 set_tests_properties(hf.convert.refuses_existing PROPERTIES FIXTURES_REQUIRED hf_oni_dataset)
 hf_cli_test(convert.every --needs ${_oni} --fresh ${_tmp}/oni-every3 --expect "^wrote 4 frames"
             -- ${_hf} convert ${_oni} ${_tmp}/oni-every3 --every 3)
+
+# `hf info` on the output folder of `hf synth` lists the sources inside it.
+hf_cli_test(synth.tiny --fresh ${_tmp}/synth-tiny --expect "^wrote [0-9]+ frames" -- ${_hf} synth --preset tiny
+            --procedural --out ${_tmp}/synth-tiny)
+set_tests_properties(hf.synth.tiny PROPERTIES FIXTURES_SETUP hf_synth_tiny)
+hf_cli_test(info.folder_of_sources --expect "^sources +[1-9]" --expect "^  dataset +[0-9]+ frames"
+            --expect "^  tum +[0-9]+ frames .*\\(ground truth\\)" -- ${_hf} info ${_tmp}/synth-tiny)
+set_tests_properties(hf.info.folder_of_sources PROPERTIES FIXTURES_REQUIRED hf_synth_tiny)

@@ -1,7 +1,9 @@
 // hf info SOURCE: what a source holds — kind, frame count, resolution, intrinsics, the
 // depth range of its first frame and whether it has ground-truth camera poses.
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -115,6 +117,75 @@ void printJson(const SourceInfo& info, std::ostream& out) {
   out << json.text() << "\n";
 }
 
+// Sources below a folder that is not one itself (such as the output of `hf synth`,
+// which holds dataset/ and tum/<sequence>/), searched `levels` deep, in name order.
+void findSources(const std::filesystem::path& folder, int levels, std::vector<std::string>& found) {
+  std::vector<std::filesystem::path> children;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_directory(ec)) children.push_back(it->path());
+  std::sort(children.begin(), children.end());
+  for (const auto& child : children) {
+    try {
+      io::detectSourceKind(child.string());
+      found.push_back(child.string());
+    } catch (const Error&) {
+      if (levels > 1) findSources(child, levels - 1, found);
+    }
+  }
+}
+
+int printFolderOfSources(const std::string& location, const std::vector<std::string>& sources, bool asJson,
+                         std::ostream& out) {
+  io::JsonWriter json;
+  if (asJson) {
+    json.beginObject();
+    json.key("folder");
+    json.value(location);
+    json.key("sources");
+    json.beginArray();
+  } else {
+    out << "folder        " << location << "\n" << "sources       " << sources.size() << "\n";
+  }
+  for (const std::string& path : sources) {
+    const auto source = io::openFrameSource(path);
+    const auto frames = source->frameCount();
+    const Intrinsics k = source->intrinsics();
+    const std::string relative = std::filesystem::relative(path, location).string();
+    if (asJson) {
+      json.beginObject();
+      json.key("source");
+      json.value(relative);
+      json.key("kind");
+      json.value(io::toString(source->kind()));
+      json.key("frames");
+      if (frames)
+        json.value(*frames);
+      else
+        json.valueNull();
+      json.key("width");
+      json.value(k.width);
+      json.key("height");
+      json.value(k.height);
+      json.key("ground_truth");
+      json.value(source->hasGroundTruth());
+      json.endObject();
+    } else {
+      char line[512];
+      std::snprintf(line, sizeof line, "  %-8s %6s frames  %dx%d  %s%s\n", io::toString(source->kind()).c_str(),
+                    frames ? std::to_string(*frames).c_str() : "live", k.width, k.height, relative.c_str(),
+                    source->hasGroundTruth() ? "  (ground truth)" : "");
+      out << line;
+    }
+  }
+  if (asJson) {
+    json.endArray();
+    json.endObject();
+    out << json.text() << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 void declareInfo(ArgParser& parser) {
@@ -122,13 +193,30 @@ void declareInfo(ArgParser& parser) {
       .flag({"--json"}, "print one JSON object instead of text")
       .option({"--intrinsics"}, "FILE", "intrinsics of a TUM folder: a camera.json or one line `fx fy cx cy`")
       .epilog("Depth statistics are of the first frame, in metres; valid pixels have depth > 0.\n"
+              "A folder that holds sources (such as the output of hf synth) lists them, two levels deep.\n"
               "Example: hf info ../shared/data/oni/bin/data/test.oni --json");
 }
 
 int runInfo(const VerbContext& context) {
   io::SourceOptions options;
   if (auto file = context.args.optionalValue("--intrinsics")) options.intrinsicsFile = *file;
-  const SourceInfo info = inspect(context.args.positional("SOURCE"), options);
+  const std::string location = context.args.positional("SOURCE");
+  std::error_code ec;
+  if (std::filesystem::is_directory(location, ec)) {
+    bool isSource = true;
+    try {
+      io::detectSourceKind(location);
+    } catch (const Error&) {
+      isSource = false;
+    }
+    if (!isSource) {
+      std::vector<std::string> sources;
+      findSources(location, 2, sources);
+      if (sources.empty()) io::detectSourceKind(location);  // rethrows the reason it is none
+      return printFolderOfSources(location, sources, context.args.flag("--json"), context.out);
+    }
+  }
+  const SourceInfo info = inspect(location, options);
   if (context.args.flag("--json"))
     printJson(info, context.out);
   else
