@@ -75,10 +75,7 @@ void printText(const SourceInfo& info, std::ostream& out) {
 void printJson(const SourceInfo& info, std::ostream& out) {
   const Intrinsics& k = info.intrinsics;
   io::JsonWriter json;
-  auto field = [&json](const char* key, const auto& value) {
-    json.key(key);
-    json.value(value);
-  };
+  auto field = [&json](const char* key, const auto& value) { json.field(key, value); };
   json.beginObject();
   field("source", info.location);
   field("kind", info.kind);
@@ -140,8 +137,7 @@ int printFolderOfSources(const std::string& location, const std::vector<std::str
   io::JsonWriter json;
   if (asJson) {
     json.beginObject();
-    json.key("folder");
-    json.value(location);
+    json.field("folder", location);
     json.key("sources");
     json.beginArray();
   } else {
@@ -154,21 +150,16 @@ int printFolderOfSources(const std::string& location, const std::vector<std::str
     const std::string relative = std::filesystem::relative(path, location).string();
     if (asJson) {
       json.beginObject();
-      json.key("source");
-      json.value(relative);
-      json.key("kind");
-      json.value(io::toString(source->kind()));
+      json.field("source", relative);
+      json.field("kind", io::toString(source->kind()));
       json.key("frames");
       if (frames)
         json.value(*frames);
       else
         json.valueNull();
-      json.key("width");
-      json.value(k.width);
-      json.key("height");
-      json.value(k.height);
-      json.key("ground_truth");
-      json.value(source->hasGroundTruth());
+      json.field("width", k.width);
+      json.field("height", k.height);
+      json.field("ground_truth", source->hasGroundTruth());
       json.endObject();
     } else {
       char line[512];

@@ -39,26 +39,23 @@ DatasetInfo readCameraFile(const std::filesystem::path& path) {
   return parseCameraJson(readFileText(path), path.string());
 }
 
+void writeIntrinsicsFields(JsonWriter& writer, const Intrinsics& k) {
+  writer.field("fx", k.fx);
+  writer.field("fy", k.fy);
+  writer.field("cx", k.cx);
+  writer.field("cy", k.cy);
+  writer.field("width", k.width);
+  writer.field("height", k.height);
+}
+
 std::string cameraJson(const DatasetInfo& info) {
   info.intrinsics.validate("camera.json");
   HF_REQUIRE(std::isfinite(info.depthUnitMetres) && info.depthUnitMetres > 0,
              "camera.json: depth unit must be positive, got " + std::to_string(info.depthUnitMetres));
   JsonWriter writer;
   writer.beginObject();
-  writer.key("fx");
-  writer.value(info.intrinsics.fx);
-  writer.key("fy");
-  writer.value(info.intrinsics.fy);
-  writer.key("cx");
-  writer.value(info.intrinsics.cx);
-  writer.key("cy");
-  writer.value(info.intrinsics.cy);
-  writer.key("width");
-  writer.value(info.intrinsics.width);
-  writer.key("height");
-  writer.value(info.intrinsics.height);
-  writer.key("depth_unit_m");
-  writer.value(info.depthUnitMetres);
+  writeIntrinsicsFields(writer, info.intrinsics);
+  writer.field("depth_unit_m", info.depthUnitMetres);
   writer.endObject();
   return writer.text();
 }

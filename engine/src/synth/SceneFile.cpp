@@ -6,6 +6,7 @@
 
 #include "hf/core/Error.h"
 #include "hf/io/AtomicFile.h"
+#include "hf/io/CameraFile.h"
 #include "hf/io/Json.h"
 #include "hf/synth/ProceduralMeshes.h"
 #include "hf/synth/ProceduralTextures.h"
@@ -602,18 +603,7 @@ std::string sceneToJson(const SceneSet& set) {
   w.value(set.modelsFolder.string());
   w.key("camera");
   w.beginObject();
-  w.key("fx");
-  w.value(set.camera.fx);
-  w.key("fy");
-  w.value(set.camera.fy);
-  w.key("cx");
-  w.value(set.camera.cx);
-  w.key("cy");
-  w.value(set.camera.cy);
-  w.key("width");
-  w.value(set.camera.width);
-  w.key("height");
-  w.value(set.camera.height);
+  io::writeIntrinsicsFields(w, set.camera);
   w.endObject();
   w.key("noise");
   writeNoise(w, set.noise);

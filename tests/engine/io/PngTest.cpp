@@ -30,6 +30,12 @@ Image<std::uint16_t> rampDepth(int w, int h) {
   return image;
 }
 
+int entryCount(const std::filesystem::path& dir) {
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++entries;
+  return entries;
+}
+
 std::string errorOf(const std::function<void()>& f) {
   try {
     f();
@@ -69,12 +75,7 @@ TEST(Png, FileWriteIsAtomicAndReadsBack) {
   const auto dir = test::freshTempDir("png");
   writePng(dir / "c.png", gradientColor(20, 10));
   EXPECT_EQ(readPngRgb(dir / "c.png"), gradientColor(20, 10));
-  int entries = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    (void)entry;
-    ++entries;
-  }
-  EXPECT_EQ(entries, 1) << "a temporary file was left behind";
+  EXPECT_EQ(entryCount(dir), 1) << "a temporary file was left behind";
 }
 
 TEST(Png, EightBitDepthWhereSixteenIsExpectedIsNamed) {
@@ -150,12 +151,7 @@ TEST(AtomicFile, FailedRenameLeavesNoTemporaryBehind) {
   const std::string message = errorOf([&] { writeFileAtomic(dir / "target", std::string(100, 'x')); });
   EXPECT_NE(message.find("target"), std::string::npos) << message;
   EXPECT_NE(message.find("rename"), std::string::npos) << message;
-  int entries = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    (void)entry;
-    ++entries;
-  }
-  EXPECT_EQ(entries, 1) << "a temporary file was left behind";
+  EXPECT_EQ(entryCount(dir), 1) << "a temporary file was left behind";
 }
 
 // A file-size limit makes write() fail part-way with EFBIG, as a full disk fails with
@@ -174,12 +170,7 @@ TEST(AtomicFile, WriteThatFailsPartWayKeepsThePreviousFile) {
   std::signal(SIGXFSZ, previousHandler);
   EXPECT_NE(message.find("frame.json"), std::string::npos) << message;
   EXPECT_EQ(readFileText(dir / "frame.json"), "[]");
-  int entries = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    (void)entry;
-    ++entries;
-  }
-  EXPECT_EQ(entries, 1) << "a temporary file was left behind";
+  EXPECT_EQ(entryCount(dir), 1) << "a temporary file was left behind";
 }
 
 TEST(Jpeg, SevenScenesColourFrameDecodes) {

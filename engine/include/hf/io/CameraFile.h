@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "hf/io/DatasetFrame.h"
+#include "hf/io/Json.h"
 
 namespace hf::io {
 
@@ -18,6 +19,9 @@ DatasetInfo parseCameraJson(std::string_view text, const std::string& name);
 DatasetInfo readCameraFile(const std::filesystem::path& path);
 /// Compact JSON text of `info` (floats written shortest round-trip).
 std::string cameraJson(const DatasetInfo& info);
+/// The members fx, fy, cx, cy, width, height of `k` into the open object of `writer`
+/// (the camera.json layout, shared by every file that states intrinsics).
+void writeIntrinsicsFields(JsonWriter& writer, const Intrinsics& k);
 /// Writes camera.json atomically; throws hf::Error naming the file.
 void writeCameraFile(const std::filesystem::path& path, const DatasetInfo& info);
 

@@ -127,6 +127,12 @@ class JsonWriter {
   void value(float number);
   /// null.
   void valueNull() { writer_.Null(); }
+  /// An object member: the key, then its value.
+  template <class T>
+  void field(std::string_view name, const T& v) {
+    key(name);
+    value(v);
+  }
   /// The text so far; complete once every object and array is closed.
   std::string text() const { return std::string(buffer_.GetString(), buffer_.GetSize()); }
 
