@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -28,6 +29,24 @@ inline std::string errorOf(const std::function<void()>& f) {
 inline void writeText(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
+}
+
+/// Valid-pixel share and range (metres) of a depth image; valid means depth > 0.
+struct DepthStats {
+  double validFraction = 0;
+  float min = 0, max = 0;
+};
+inline DepthStats depthStats(const Image<float>& depth) {
+  float lo = 1e9f, hi = 0;
+  std::int64_t valid = 0;
+  for (std::int64_t i = 0; i < depth.pixelCount(); ++i) {
+    const float z = depth.data()[i];
+    if (z <= 0) continue;
+    ++valid;
+    lo = std::min(lo, z);
+    hi = std::max(hi, z);
+  }
+  return {double(valid) / double(std::max<std::int64_t>(1, depth.pixelCount())), valid ? lo : 0.0f, hi};
 }
 
 /// Files whose name contains ".tmp" under `folder` (temporaries of atomic writes).

@@ -40,19 +40,11 @@ TEST(SevenScenesSource, RedKitchenHasThreeHundredFramesWithSaneDepthAndPoses) {
   EXPECT_EQ(frame->color.width(), 640);
   EXPECT_EQ(frame->color.height(), 480);
   EXPECT_EQ(frame->depth.width(), 640);
-  float lo = 1e9f, hi = 0;
-  std::int64_t valid = 0;
-  for (std::int64_t i = 0; i < frame->depth.pixelCount(); ++i) {
-    const float z = frame->depth.data()[i];
-    if (z <= 0) continue;
-    ++valid;
-    lo = std::min(lo, z);
-    hi = std::max(hi, z);
-  }
+  const test::DepthStats stats = test::depthStats(frame->depth);
   // The data's README: frame 0 is 89% valid, 0.80-3.49 m.
-  EXPECT_NEAR(double(valid) / double(frame->depth.pixelCount()), 0.89, 0.02);
-  EXPECT_NEAR(lo, 0.80, 0.01);
-  EXPECT_NEAR(hi, 3.49, 0.01);
+  EXPECT_NEAR(stats.validFraction, 0.89, 0.02);
+  EXPECT_NEAR(stats.min, 0.80, 0.01);
+  EXPECT_NEAR(stats.max, 3.49, 0.01);
   ASSERT_TRUE(frame->groundTruthPose);
   EXPECT_TRUE(isFinite(*frame->groundTruthPose));
   EXPECT_NEAR(frame->groundTruthPose->translation().x(), -0.34045634f, 1e-6f);

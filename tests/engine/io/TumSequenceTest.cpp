@@ -147,19 +147,11 @@ TEST(TumSource, Fr1FramesHaveColourAndDepthInMetres) {
   EXPECT_EQ(frame->color.width(), 640);
   EXPECT_EQ(frame->depth.height(), 480);
   EXPECT_FALSE(frame->groundTruthPose);
-  float lo = 1e9f, hi = 0;
-  std::int64_t valid = 0;
-  for (std::int64_t i = 0; i < frame->depth.pixelCount(); ++i) {
-    const float z = frame->depth.data()[i];
-    if (z <= 0) continue;
-    ++valid;
-    lo = std::min(lo, z);
-    hi = std::max(hi, z);
-  }
+  const test::DepthStats stats = test::depthStats(frame->depth);
   // The data's README: 81% valid, 0.72-3.20 m.
-  EXPECT_NEAR(double(valid) / double(frame->depth.pixelCount()), 0.81, 0.02);
-  EXPECT_NEAR(lo, 0.72, 0.01);
-  EXPECT_NEAR(hi, 3.20, 0.01);
+  EXPECT_NEAR(stats.validFraction, 0.81, 0.02);
+  EXPECT_NEAR(stats.min, 0.72, 0.01);
+  EXPECT_NEAR(stats.max, 3.20, 0.01);
   int count = 1;
   while (source.next()) ++count;
   EXPECT_EQ(count, 5);
