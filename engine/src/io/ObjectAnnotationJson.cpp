@@ -60,10 +60,8 @@ std::string objectAnnotationsToJson(const std::vector<ObjectAnnotation>& objects
     const ObjectAnnotation& object = objects[i];
     validateObjectAnnotation(object, "object " + std::to_string(i));
     writer.beginObject();
-    writer.key("id");
-    writer.value(object.id);
-    writer.key("class");
-    writer.value(object.classId);
+    writer.field("id", object.id);
+    writer.field("class", object.classId);
     writer.key("object_transform");
     writer.beginArray();
     for (float value : poseToTum(object.cameraFromObject)) writer.value(value);

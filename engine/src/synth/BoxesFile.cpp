@@ -12,21 +12,16 @@ namespace hf::synth {
 std::string boxesToJson(const std::vector<WorldBox>& boxes) {
   io::JsonWriter w;
   w.beginObject();
-  w.key("version");
-  w.value(1);
-  w.key("origin");
-  w.value("base_centre");
+  w.field("version", 1);
+  w.field("origin", "base_centre");
   w.key("boxes");
   w.beginArray();
   for (const WorldBox& box : boxes) {
     w.beginObject();
-    w.key("id");
-    w.value(box.id);
-    w.key("class");
-    w.value(box.classId);
+    w.field("id", box.id);
+    w.field("class", box.classId);
     if (!box.model.empty()) {
-      w.key("model");
-      w.value(box.model);
+      w.field("model", box.model);
     }
     w.key("pose");
     w.beginArray();

@@ -416,12 +416,9 @@ void writeList(JsonWriter& w, const std::vector<float>& values) {
 void writeJitter(JsonWriter& w, const Jitter& jitter) {
   w.key("jitter");
   w.beginObject();
-  w.key("position_m");
-  w.value(jitter.positionMetres);
-  w.key("rotation_deg");
-  w.value(jitter.rotationDegrees);
-  w.key("period_s");
-  w.value(jitter.periodSeconds);
+  w.field("position_m", jitter.positionMetres);
+  w.field("rotation_deg", jitter.rotationDegrees);
+  w.field("period_s", jitter.periodSeconds);
   w.endObject();
 }
 
@@ -430,15 +427,12 @@ void writeSurface(JsonWriter& w, const SurfaceSpec& surface) {
   w.key("colour");
   writeVector(w, surface.colour);
   if (!surface.texture.empty()) {
-    w.key("texture");
-    w.value(surface.texture);
+    w.field("texture", surface.texture);
   }
   if (!surface.textureFile.empty()) {
-    w.key("texture_file");
-    w.value(surface.textureFile.string());
+    w.field("texture_file", surface.textureFile.string());
   }
-  w.key("tile_m");
-  w.value(surface.tileMetres);
+  w.field("tile_m", surface.tileMetres);
   w.endObject();
 }
 
@@ -454,25 +448,20 @@ void writePlacement(JsonWriter& w, const Placement& placement) {
     w.value(placement.position.x());
     w.value(placement.position.y());
     w.endArray();
-    w.key("yaw_deg");
-    w.value(placement.yawDegrees);
-    w.key("on");
-    w.value(placement.on);
+    w.field("yaw_deg", placement.yawDegrees);
+    w.field("on", placement.on);
     if (!placement.against.empty()) {
-      w.key("against");
-      w.value(placement.against);
+      w.field("against", placement.against);
     }
   }
-  w.key("scale");
-  w.value(placement.scale);
+  w.field("scale", placement.scale);
 }
 
 void writeNoise(JsonWriter& w, const KinectNoiseParameters& n) {
   auto section = [&](const char* name, bool enabled) {
     w.key(name);
     w.beginObject();
-    w.key("enabled");
-    w.value(enabled);
+    w.field("enabled", enabled);
   };
   auto field = [&](const char* name, auto value) {
     w.key(name);
@@ -595,12 +584,9 @@ SceneSet readSceneFile(const std::filesystem::path& path) {
 std::string sceneToJson(const SceneSet& set) {
   JsonWriter w;
   w.beginObject();
-  w.key("version");
-  w.value(kFormatVersion);
-  w.key("seed");
-  w.value(std::int64_t(set.seed));
-  w.key("models_dir");
-  w.value(set.modelsFolder.string());
+  w.field("version", kFormatVersion);
+  w.field("seed", std::int64_t(set.seed));
+  w.field("models_dir", set.modelsFolder.string());
   w.key("camera");
   w.beginObject();
   io::writeIntrinsicsFields(w, set.camera);
@@ -611,27 +597,18 @@ std::string sceneToJson(const SceneSet& set) {
   w.beginArray();
   for (const auto& [name, model] : set.models) {
     w.beginObject();
-    w.key("name");
-    w.value(name);
+    w.field("name", name);
     if (!model.file.empty()) {
-      w.key("file");
-      w.value(model.file.string());
+      w.field("file", model.file.string());
     } else {
-      w.key("procedural");
-      w.value(model.procedural);
-      w.key("detail");
-      w.value(model.detail);
-      w.key("seed");
-      w.value(std::int64_t(model.seed));
+      w.field("procedural", model.procedural);
+      w.field("detail", model.detail);
+      w.field("seed", std::int64_t(model.seed));
     }
-    w.key("up");
-    w.value(model.frame.up == UpAxis::Y ? "y" : "z");
-    w.key("metres_per_unit");
-    w.value(model.frame.metresPerUnit);
-    w.key("yaw_deg");
-    w.value(model.frame.yawRadians / 0.017453292519943295f);
-    w.key("height_m");
-    w.value(model.frame.targetHeight);
+    w.field("up", model.frame.up == UpAxis::Y ? "y" : "z");
+    w.field("metres_per_unit", model.frame.metresPerUnit);
+    w.field("yaw_deg", model.frame.yawRadians / 0.017453292519943295f);
+    w.field("height_m", model.frame.targetHeight);
     w.endObject();
   }
   w.endArray();
@@ -639,8 +616,7 @@ std::string sceneToJson(const SceneSet& set) {
   w.beginArray();
   for (const Scene& scene : set.scenes) {
     w.beginObject();
-    w.key("name");
-    w.value(scene.name);
+    w.field("name", scene.name);
     w.key("room");
     w.beginObject();
     w.key("size_m");
@@ -661,12 +637,10 @@ std::string sceneToJson(const SceneSet& set) {
     w.beginArray();
     for (const LightSpec& light : scene.lights) {
       w.beginObject();
-      w.key("type");
-      w.value(light.kind == LightSpec::Kind::Point ? "point" : "directional");
+      w.field("type", light.kind == LightSpec::Kind::Point ? "point" : "directional");
       w.key(light.kind == LightSpec::Kind::Point ? "position" : "direction");
       writeVector(w, light.vector);
-      w.key("intensity");
-      w.value(light.intensity);
+      w.field("intensity", light.intensity);
       w.key("colour");
       writeVector(w, light.colour);
       w.endObject();
@@ -676,10 +650,8 @@ std::string sceneToJson(const SceneSet& set) {
     w.beginArray();
     for (const PropSpec& prop : scene.props) {
       w.beginObject();
-      w.key("name");
-      w.value(prop.name);
-      w.key("model");
-      w.value(prop.model);
+      w.field("name", prop.name);
+      w.field("model", prop.model);
       writePlacement(w, prop.placement);
       w.endObject();
     }
@@ -688,12 +660,9 @@ std::string sceneToJson(const SceneSet& set) {
     w.beginArray();
     for (const ObjectSpec& object : scene.objects) {
       w.beginObject();
-      w.key("id");
-      w.value(object.id);
-      w.key("class");
-      w.value(object.classId);
-      w.key("model");
-      w.value(object.model);
+      w.field("id", object.id);
+      w.field("class", object.classId);
+      w.field("model", object.model);
       writePlacement(w, object.placement);
       w.endObject();
     }
@@ -702,17 +671,13 @@ std::string sceneToJson(const SceneSet& set) {
     w.beginArray();
     for (const SequenceSpec& sequence : scene.sequences) {
       w.beginObject();
-      w.key("name");
-      w.value(sequence.name);
-      w.key("frames");
-      w.value(sequence.frames);
-      w.key("duration_s");
-      w.value(float(sequence.durationSeconds));
+      w.field("name", sequence.name);
+      w.field("frames", sequence.frames);
+      w.field("duration_s", float(sequence.durationSeconds));
       w.key("trajectory");
       w.beginObject();
       if (const auto* orbit = std::get_if<OrbitTrajectory>(&sequence.trajectory)) {
-        w.key("type");
-        w.value("orbit");
+        w.field("type", "orbit");
         w.key("target");
         writeVector(w, orbit->target);
         w.key("azimuth_deg");
@@ -724,8 +689,7 @@ std::string sceneToJson(const SceneSet& set) {
         writeJitter(w, orbit->jitter);
       } else {
         const auto& walk = std::get<WalkTrajectory>(sequence.trajectory);
-        w.key("type");
-        w.value("walk");
+        w.field("type", "walk");
         w.key("waypoints");
         w.beginArray();
         for (const Eigen::Vector3f& p : walk.waypoints) writeVector(w, p);
