@@ -1,0 +1,70 @@
+#pragma once
+// FusionOptions: every setting of the KinectFusion engine, in metres and radians.
+// The defaults are the thesis's annotation tool (2 m cube, 256 voxels per side) with
+// KinectFusion's tracking settings (ICP 10/5/4 iterations, coarse to fine).
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "hf/core/Pose.h"
+
+namespace hf::fusion {
+
+struct FusionOptions {
+  // --- TSDF volume ---
+  float volumeSize = 2.0f;  ///< edge length of the cubic volume, metres
+  int voxelsPerSide = 256;  ///< voxels along each edge (256 and 512 are the usual choices)
+  /// Truncation distance of the signed distance, metres; 0 picks 4 voxels, at least 1 cm.
+  float truncation = 0.0f;
+  float maxWeight = 128.0f;  ///< running-average weight cap (older frames fade beyond it)
+  bool colorVolume = true;   ///< keep an RGB volume (for colour renders and mesh colours)
+  /// T_world_volume: the volume's corner voxel sits at the origin of the volume frame,
+  /// voxels run along +x, +y, +z. Absent: axis-aligned with the first camera, centred
+  /// on its optical axis, its near face `volumeNearDistance` in front of the camera.
+  std::optional<Pose> volumePose;
+  float volumeNearDistance = 0.2f;  ///< metres; used only when volumePose is absent; may be negative
+  /// T_world_camera of the first frame (and after reset()); absent: identity, so the
+  /// world frame is the first camera's.
+  std::optional<Pose> initialPose;
+
+  // --- depth preprocessing ---
+  float minDepth = 0.3f;  ///< metres; depth outside [minDepth, maxDepth] counts as missing
+  float maxDepth = 5.0f;
+  float bilateralSigmaSpace = 2.0f;    ///< pixels (5x5 window)
+  float bilateralSigmaDepth = 0.03f;   ///< metres
+  /// Neighbours further apart than this along z (metres, at 1 m; scales with depth)
+  /// make a normal invalid (depth edges).
+  float normalDepthJump = 0.05f;
+
+  // --- ICP tracking (point-to-plane, frame-to-model, projective association) ---
+  /// Iterations per pyramid level, finest level first (level 0 = full resolution).
+  std::array<int, 3> icpIterations{10, 5, 4};
+  float icpDistanceThreshold = 0.10f;  ///< metres: pairs further apart are rejected
+  float icpAngleThreshold = 0.35f;     ///< radians (20 deg): pairs whose normals differ more are rejected
+
+  // --- tracking failure detection ---
+  float minInlierFraction = 0.10f;   ///< inliers / valid live pixels at level 0, below: Lost
+  int minInliers = 100;              ///< absolute minimum of inliers at level 0
+  float maxResidual = 0.02f;         ///< RMS point-to-plane residual (metres) above which: Lost
+  float maxTranslation = 0.20f;      ///< metres per frame: more is implausible motion
+  float maxRotation = 0.35f;         ///< radians per frame (20 deg): more is implausible motion
+  /// Consecutive lost frames after which the volume is cleared and fusion restarts at
+  /// the last good pose (state Reset); 0 never resets automatically.
+  int resetAfterLostFrames = 0;
+
+  // --- raycasting ---
+  /// March step in free space, as a fraction of the truncation distance.
+  float raycastStepFactor = 0.8f;
+
+  /// Time each stage (synchronising the GPU after each) into KinectFusion::timings().
+  bool profile = false;
+
+  /// The truncation distance actually used (metres), resolving 0 to its default.
+  float effectiveTruncation() const;
+  float voxelSize() const { return volumeSize / float(voxelsPerSide); }
+  /// Throws hf::Error naming the field for a value out of range.
+  void validate() const;
+};
+
+}  // namespace hf::fusion
