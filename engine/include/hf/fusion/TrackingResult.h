@@ -18,7 +18,7 @@ enum class TrackingState {
 
 enum class LostReason {
   None,
-  NoDepth,            ///< too few valid depth pixels in the frame
+  NoDepth,            ///< under 1% of the pixels (or under minInliers) have valid depth
   TooFewInliers,      ///< too few live points matched the model
   LargeResidual,      ///< RMS point-to-plane residual above the limit
   ImplausibleMotion,  ///< the estimated motion since the last good pose is too large

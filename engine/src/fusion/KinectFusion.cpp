@@ -1,0 +1,478 @@
+// KinectFusion: the per-frame pipeline (preprocess, track, integrate, raycast) over the
+// backend dispatchers of FusionBackends.h, with tracking-failure checks.
+
+#include "hf/fusion/KinectFusion.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <unistd.h>
+
+#include "fusion/Buffer.h"
+#include "fusion/FusionBackends.h"
+#include "fusion/MarchingCubes.h"
+#include "hf/Config.h"
+#include "hf/core/Error.h"
+
+namespace hf::fusion {
+
+namespace detail {
+std::uint64_t hostPhysicalMemory() {
+  const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
+  return pages > 0 && pageSize > 0 ? std::uint64_t(pages) * std::uint64_t(pageSize) : 0;
+}
+}  // namespace detail
+
+using namespace detail;
+
+namespace {
+
+constexpr int kLevels = 3;
+
+std::string frameName(std::int64_t index) { return "frame " + std::to_string(index); }
+
+/// exp of a twist (omega, t) as a rigid transform (rotation by Rodrigues, translation as is:
+/// the small-step update of point-to-plane ICP).
+Pose twistToPose(const Eigen::Matrix<double, 6, 1>& xi) {
+  const Eigen::Vector3d omega = xi.head<3>();
+  const double angle = omega.norm();
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  if (angle > 0.0) rotation = Eigen::AngleAxisd(angle, omega / angle).toRotationMatrix();
+  Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
+  result.linear() = rotation;
+  result.translation() = xi.tail<3>();
+  return result.cast<float>();
+}
+
+/// Re-orthonormalises the rotation of a pose (accumulated float updates drift).
+Pose orthonormalised(const Pose& pose) {
+  Pose result = pose;
+  const Eigen::Quaternionf q(pose.linear());
+  result.linear() = q.normalized().toRotationMatrix();
+  return result;
+}
+
+}  // namespace
+
+struct KinectFusion::State {
+  Intrinsics intrinsics;
+  FusionOptions options;
+  Device device;
+  VolumeParams volume;
+  Pose volumePose = Pose::Identity();
+  Pose initialPose = Pose::Identity();
+
+  Buffer<TsdfVoxel> tsdf;
+  Buffer<ColorVoxel> colors;
+
+  Buffer<float> rawDepth, cleanDepth;
+  Buffer<Rgb8> colorImage;
+  std::array<Buffer<float>, kLevels> depthLevels;
+  std::array<Buffer<Float3>, kLevels> liveVertices, liveNormals;
+  std::array<Intrinsics, kLevels> levelIntrinsics;
+  Buffer<Float3> modelVertices, modelNormals;
+  Buffer<double> icpScratch;
+  Pose modelPose = Pose::Identity();
+
+  Pose pose = Pose::Identity();
+  bool empty = true;
+  std::int64_t frames = 0;
+  int lostRun = 0;
+  StageTimings timings;
+
+  /// Runs `work` timed as `stage` (synchronising a GPU first when profiling).
+  template <class F>
+  void timed(const char* stage, F&& work) {
+    ScopedTimer timer(&timings, stage);
+    work();
+    if (options.profile) synchronize(device);
+  }
+
+  void checkFrame(const io::Frame& frame) const {
+    if (!frame.depth.sameSize(intrinsics.width, intrinsics.height))
+      throw Error("fusion: " + frameName(frame.index) + " has a " + std::to_string(frame.depth.width()) + "x" +
+                  std::to_string(frame.depth.height()) + " depth image, but the fusion was set up for " +
+                  std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height));
+    if (!frame.color.empty() && !frame.color.sameSize(frame.depth))
+      throw Error("fusion: " + frameName(frame.index) + " has a " + std::to_string(frame.color.width()) + "x" +
+                  std::to_string(frame.color.height()) + " colour image for a " + std::to_string(frame.depth.width()) +
+                  "x" + std::to_string(frame.depth.height()) + " depth image");
+  }
+
+  int countValid(const Image<float>& depth) const {
+    const float lo = options.minDepth, hi = options.maxDepth;
+    const float* d = depth.data();
+    int count = 0;
+    for (std::int64_t i = 0; i < depth.pixelCount(); ++i) count += (d[i] >= lo && d[i] <= hi) ? 1 : 0;
+    return count;
+  }
+
+  void useDevice() const {
+#if HF_HAVE_CUDA
+    if (device.isCuda()) useCudaDevice(device.index());
+#endif
+  }
+
+  void uploadAndPreprocess(const io::Frame& frame) {
+    timed("preprocess", [&] {
+      rawDepth.upload(frame.depth.data());
+      const bool withColor = options.colorVolume && !frame.color.empty();
+      if (withColor) colorImage.upload(frame.color.data());
+      const int w = intrinsics.width, h = intrinsics.height;
+      detail::cleanDepth(device, rawDepth.data(), cleanDepth.data(), std::int64_t(w) * h, options.minDepth,
+                         options.maxDepth);
+      bilateralFilter(device, cleanDepth.data(), depthLevels[0].data(), w, h, options.bilateralSigmaSpace,
+                      options.bilateralSigmaDepth);
+      for (int level = 1; level < kLevels; ++level)
+        downsample(device, depthLevels[level - 1].data(), depthLevels[level].data(), levelIntrinsics[level - 1].width,
+                   levelIntrinsics[level - 1].height, options.bilateralSigmaDepth);
+      for (int level = 0; level < kLevels; ++level) {
+        const Intrinsics& k = levelIntrinsics[level];
+        vertexNormalMap(device, depthLevels[level].data(), liveVertices[level].data(), liveNormals[level].data(),
+                        k.width, k.height, k.fx, k.fy, k.cx, k.cy, options.normalDepthJump);
+      }
+    });
+  }
+
+  void integrateAt(const Pose& T_world_camera, bool withColor) {
+    timed("integrate", [&] {
+      IntegrateParams p;
+      p.volume = volume;
+      p.cameraFromVolume = Rigid3f::fromPose(T_world_camera.inverse() * volumePose);
+      p.fx = intrinsics.fx;
+      p.fy = intrinsics.fy;
+      p.cx = intrinsics.cx;
+      p.cy = intrinsics.cy;
+      p.width = intrinsics.width;
+      p.height = intrinsics.height;
+      p.minDepth = options.minDepth;
+      p.maxDepth = options.maxDepth;
+      detail::integrate(device, p, cleanDepth.data(), withColor ? colorImage.data() : nullptr, tsdf.data(),
+                        withColor ? colors.data() : nullptr);
+    });
+  }
+
+  RaycastParams raycastParams(const Pose& T_world_camera, const Intrinsics& k) const {
+    RaycastParams p;
+    p.volume = volume;
+    p.volumeFromCamera = Rigid3f::fromPose(volumePose.inverse() * T_world_camera);
+    p.cameraFromWorld = Rigid3f::fromPose(T_world_camera.inverse());
+    p.fx = k.fx;
+    p.fy = k.fy;
+    p.cx = k.cx;
+    p.cy = k.cy;
+    p.width = k.width;
+    p.height = k.height;
+    p.minDepth = options.minDepth;
+    p.stepFactor = options.raycastStepFactor;
+    return p;
+  }
+
+  void raycastModel(const Pose& T_world_camera) {
+    timed("raycast", [&] {
+      detail::raycast(device, raycastParams(T_world_camera, intrinsics), tsdf.data(), nullptr, cleanDepth.data(),
+                      modelVertices.data(), modelNormals.data(), nullptr, nullptr, nullptr);
+    });
+    modelPose = T_world_camera;
+  }
+
+  /// ICP of the live pyramid against the model maps, from the last good pose.
+  void track(TrackingResult& result) {
+    ScopedTimer timer(&timings, "track");
+    Pose estimate = pose;
+    const Pose modelFromWorld = modelPose.inverse();
+    double lastSums[kIcpTerms] = {};
+    Eigen::Matrix<double, 6, 6> lastA = Eigen::Matrix<double, 6, 6>::Zero();
+    bool evaluatedFinest = false;
+    for (int level = kLevels - 1; level >= 0; --level) {
+      const Intrinsics& k = levelIntrinsics[level];
+      for (int iteration = 0; iteration < options.icpIterations[level]; ++iteration) {
+        IcpParams p;
+        p.worldFromLive = Rigid3f::fromPose(estimate);
+        p.modelFromWorld = Rigid3f::fromPose(modelFromWorld);
+        p.fx = intrinsics.fx;
+        p.fy = intrinsics.fy;
+        p.cx = intrinsics.cx;
+        p.cy = intrinsics.cy;
+        p.modelWidth = intrinsics.width;
+        p.modelHeight = intrinsics.height;
+        p.liveWidth = k.width;
+        p.liveHeight = k.height;
+        p.distanceThreshold = options.icpDistanceThreshold;
+        p.cosAngleThreshold = std::cos(options.icpAngleThreshold);
+        double sums[kIcpTerms];
+        icpReduce(device, p, liveVertices[level].data(), liveNormals[level].data(), modelVertices.data(),
+                  modelNormals.data(), icpScratch.data(), sums);
+        Eigen::Matrix<double, 6, 6> A;
+        Eigen::Matrix<double, 6, 1> b;
+        int t = 0;
+        for (int i = 0; i < 6; ++i)
+          for (int j = i; j < 6; ++j) A(i, j) = A(j, i) = sums[t++];
+        for (int i = 0; i < 6; ++i) b(i) = sums[21 + i];
+        if (level == 0) {
+          std::copy(sums, sums + kIcpTerms, lastSums);
+          lastA = A;
+          evaluatedFinest = true;
+        }
+        if (sums[27] < 6.0) break;  // nothing to solve at this level
+        const Eigen::Matrix<double, 6, 1> xi = A.ldlt().solve(b);
+        if (!xi.allFinite()) break;
+        estimate = orthonormalised(twistToPose(xi) * estimate);
+        if (xi.head<3>().norm() < 1e-6 && xi.tail<3>().norm() < 1e-6) break;
+      }
+    }
+    timer.stop();
+
+    const double inliers = evaluatedFinest ? lastSums[27] : 0.0;
+    result.inliers = int(inliers);
+    result.residualRms = inliers > 0 ? float(std::sqrt(lastSums[28] / inliers)) : 0.0f;
+    const Pose motion = pose.inverse() * estimate;
+    result.motionTranslation = motion.translation().norm();
+    result.motionRotation = Eigen::AngleAxisf(motion.linear()).angle();
+
+    const double needed = std::max<double>(options.minInliers, options.minInlierFraction * result.validPixels);
+    char text[200];
+    if (!evaluatedFinest || inliers < needed) {
+      std::snprintf(text, sizeof text, "too few inliers (%d < %.0f)", result.inliers, needed);
+      result.reason = LostReason::TooFewInliers;
+    } else if (result.residualRms > options.maxResidual) {
+      std::snprintf(text, sizeof text, "large residual (%.1f mm RMS > %.1f mm)", 1e3 * result.residualRms,
+                    1e3 * options.maxResidual);
+      result.reason = LostReason::LargeResidual;
+    } else if (result.motionTranslation > options.maxTranslation || result.motionRotation > options.maxRotation) {
+      std::snprintf(text, sizeof text, "implausible motion (%.3f m, %.1f deg in one frame)", result.motionTranslation,
+                    result.motionRotation * 180.0 / M_PI);
+      result.reason = LostReason::ImplausibleMotion;
+    } else {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(lastA, Eigen::EigenvaluesOnly);
+      const double smallest = eigen.eigenvalues()(0), largest = eigen.eigenvalues()(5);
+      if (!(largest > 0.0) || smallest < 1e-7 * largest) {
+        std::snprintf(text, sizeof text, "degenerate geometry (ICP condition %.1e)", largest > 0 ? smallest / largest : 0.0);
+        result.reason = LostReason::Degenerate;
+      } else {
+        result.state = TrackingState::Tracked;
+        result.pose = estimate;
+        return;
+      }
+    }
+    result.state = TrackingState::Lost;
+    result.pose = pose;
+    result.message = frameName(result.frameIndex) + ": lost: " + text;
+  }
+
+  void clearVolume() {
+    tsdf.zero();
+    colors.zero();
+  }
+};
+
+std::uint64_t volumeBytes(int voxelsPerSide, bool colorVolume) {
+  const std::uint64_t voxels = std::uint64_t(voxelsPerSide) * voxelsPerSide * voxelsPerSide;
+  return voxels * (sizeof(TsdfVoxel) + (colorVolume ? sizeof(ColorVoxel) : 0));
+}
+
+KinectFusion::KinectFusion(const Intrinsics& intrinsics, const FusionOptions& options, const Device& device)
+    : state_(std::make_unique<State>()) {
+  intrinsics.validate("fusion intrinsics");
+  HF_REQUIRE(intrinsics.width >= 16 && intrinsics.height >= 16,
+             "fusion: images must be at least 16x16 pixels, got " + std::to_string(intrinsics.width) + "x" +
+                 std::to_string(intrinsics.height));
+  options.validate();
+  State& s = *state_;
+  s.intrinsics = intrinsics;
+  s.options = options;
+  s.device = device;
+  s.useDevice();
+  s.initialPose = options.initialPose.value_or(Pose::Identity());
+  s.pose = s.initialPose;
+  if (options.volumePose) {
+    s.volumePose = *options.volumePose;
+  } else {
+    Pose cameraFromVolume = Pose::Identity();
+    cameraFromVolume.translation() =
+        Eigen::Vector3f(-0.5f * options.volumeSize, -0.5f * options.volumeSize, options.volumeNearDistance);
+    s.volumePose = s.initialPose * cameraFromVolume;
+  }
+  s.volume.n = options.voxelsPerSide;
+  s.volume.voxelSize = options.voxelSize();
+  s.volume.truncation = options.effectiveTruncation();
+  s.volume.maxWeight = options.maxWeight;
+  s.volume.worldFromVolume = Rigid3f::fromPose(s.volumePose);
+  s.volume.volumeFromWorld = Rigid3f::fromPose(s.volumePose.inverse());
+
+  const std::size_t voxels = std::size_t(s.volume.voxelCount());
+  const std::string volumeName = "fusion volume (" + std::to_string(options.voxelsPerSide) + "^3 voxels)";
+  s.tsdf = Buffer<TsdfVoxel>(device, voxels, volumeName + " TSDF");
+  if (options.colorVolume) s.colors = Buffer<ColorVoxel>(device, voxels, volumeName + " colour");
+
+  const std::size_t pixels = std::size_t(intrinsics.width) * intrinsics.height;
+  s.rawDepth = Buffer<float>(device, pixels);
+  s.cleanDepth = Buffer<float>(device, pixels);
+  if (options.colorVolume) s.colorImage = Buffer<Rgb8>(device, pixels);
+  for (int level = 0; level < kLevels; ++level) {
+    s.levelIntrinsics[level] = intrinsics.pyramidLevel(level);
+    const std::size_t n = std::size_t(s.levelIntrinsics[level].width) * s.levelIntrinsics[level].height;
+    s.depthLevels[level] = Buffer<float>(device, n);
+    s.liveVertices[level] = Buffer<Float3>(device, n);
+    s.liveNormals[level] = Buffer<Float3>(device, n);
+  }
+  s.modelVertices = Buffer<Float3>(device, pixels);
+  s.modelNormals = Buffer<Float3>(device, pixels);
+  if (device.isCuda()) s.icpScratch = Buffer<double>(device, kIcpScratchDoubles);
+}
+
+KinectFusion::~KinectFusion() = default;
+KinectFusion::KinectFusion(KinectFusion&&) noexcept = default;
+KinectFusion& KinectFusion::operator=(KinectFusion&&) noexcept = default;
+
+TrackingResult KinectFusion::processFrame(const io::Frame& frame) {
+  State& s = *state_;
+  s.checkFrame(frame);
+  s.useDevice();
+  TrackingResult result;
+  result.frameIndex = frame.index;
+  result.timestamp = frame.timestamp;
+  result.pose = s.pose;
+  result.validPixels = s.countValid(frame.depth);
+  ++s.frames;
+
+  const int needed = std::max<int>(s.options.minInliers, int(frame.depth.pixelCount() / 100));
+  if (result.validPixels < needed) {
+    result.state = TrackingState::Lost;
+    result.reason = LostReason::NoDepth;
+    result.message = frameName(frame.index) + ": lost: no depth (" + std::to_string(result.validPixels) +
+                     " valid pixels < " + std::to_string(needed) + ")";
+    if (!s.empty) ++s.lostRun;
+    return result;
+  }
+  s.uploadAndPreprocess(frame);
+  const bool withColor = s.options.colorVolume && !frame.color.empty();
+
+  if (s.empty) {
+    s.pose = s.initialPose;
+    result.state = TrackingState::First;
+  } else {
+    s.track(result);
+    if (result.state == TrackingState::Lost) {
+      ++s.lostRun;
+      if (s.options.resetAfterLostFrames > 0 && s.lostRun >= s.options.resetAfterLostFrames) {
+        s.clearVolume();
+        result.state = TrackingState::Reset;
+        result.message = frameName(frame.index) + ": reset after " + std::to_string(s.lostRun) +
+                         " lost frames; the model restarts at the last good pose";
+        result.pose = s.pose;
+      } else {
+        return result;
+      }
+    } else {
+      s.pose = result.pose;
+    }
+  }
+  s.lostRun = 0;
+  result.pose = s.pose;
+  s.integrateAt(s.pose, withColor);
+  s.raycastModel(s.pose);
+  s.empty = false;
+  result.integrated = true;
+  return result;
+}
+
+TrackingResult KinectFusion::integrateAtPose(const io::Frame& frame, const Pose& T_world_camera) {
+  State& s = *state_;
+  s.checkFrame(frame);
+  HF_REQUIRE(isFinite(T_world_camera), "fusion: " + frameName(frame.index) + ": the given pose is not finite");
+  s.useDevice();
+  TrackingResult result;
+  result.frameIndex = frame.index;
+  result.timestamp = frame.timestamp;
+  result.validPixels = s.countValid(frame.depth);
+  result.state = s.empty ? TrackingState::First : TrackingState::Tracked;
+  ++s.frames;
+  s.uploadAndPreprocess(frame);
+  s.pose = T_world_camera;
+  result.pose = T_world_camera;
+  s.integrateAt(T_world_camera, s.options.colorVolume && !frame.color.empty());
+  s.raycastModel(T_world_camera);
+  s.empty = false;
+  s.lostRun = 0;
+  result.integrated = true;
+  return result;
+}
+
+void KinectFusion::reset() {
+  State& s = *state_;
+  s.useDevice();
+  s.clearVolume();
+  s.empty = true;
+  s.pose = s.initialPose;
+  s.frames = 0;
+  s.lostRun = 0;
+}
+
+Pose KinectFusion::pose() const { return state_->pose; }
+Pose KinectFusion::volumePose() const { return state_->volumePose; }
+std::int64_t KinectFusion::frameCount() const { return state_->frames; }
+bool KinectFusion::empty() const { return state_->empty; }
+const FusionOptions& KinectFusion::options() const { return state_->options; }
+const Intrinsics& KinectFusion::intrinsics() const { return state_->intrinsics; }
+const Device& KinectFusion::device() const { return state_->device; }
+const StageTimings& KinectFusion::timings() const { return state_->timings; }
+std::uint64_t KinectFusion::volumeBytes() const {
+  return fusion::volumeBytes(state_->options.voxelsPerSide, state_->options.colorVolume);
+}
+
+RaycastImages KinectFusion::raycast(const Pose& T_world_camera, const Intrinsics& intrinsics) const {
+  const State& s = *state_;
+  intrinsics.validate("raycast intrinsics");
+  HF_REQUIRE(isFinite(T_world_camera), "fusion raycast: the pose is not finite");
+  s.useDevice();
+  const std::size_t pixels = std::size_t(intrinsics.width) * intrinsics.height;
+  Buffer<Float3> vertices(s.device, pixels), normals(s.device, pixels);
+  Buffer<float> depth(s.device, pixels);
+  Buffer<Rgb8> shaded(s.device, pixels), color;
+  if (s.options.colorVolume) color = Buffer<Rgb8>(s.device, pixels);
+  detail::raycast(s.device, s.raycastParams(T_world_camera, intrinsics), s.tsdf.data(),
+                  s.options.colorVolume ? s.colors.data() : nullptr, nullptr, vertices.data(), normals.data(),
+                  depth.data(), shaded.data(), s.options.colorVolume ? color.data() : nullptr);
+  RaycastImages images;
+  images.pose = T_world_camera;
+  images.intrinsics = intrinsics;
+  images.vertices = Image<Float3>(intrinsics.width, intrinsics.height);
+  images.normals = Image<Float3>(intrinsics.width, intrinsics.height);
+  images.depth = Image<float>(intrinsics.width, intrinsics.height);
+  images.shaded = Image<Rgb8>(intrinsics.width, intrinsics.height);
+  vertices.download(images.vertices.data());
+  normals.download(images.normals.data());
+  depth.download(images.depth.data());
+  shaded.download(images.shaded.data());
+  if (s.options.colorVolume) {
+    images.color = Image<Rgb8>(intrinsics.width, intrinsics.height);
+    color.download(images.color.data());
+  }
+  return images;
+}
+
+SurfaceMesh KinectFusion::extractMesh(const Progress* progress) const {
+  const State& s = *state_;
+  s.useDevice();
+  std::vector<TsdfVoxel> tsdf;
+  std::vector<ColorVoxel> colors;
+  const TsdfVoxel* tsdfHost = s.tsdf.data();
+  const ColorVoxel* colorHost = s.options.colorVolume ? s.colors.data() : nullptr;
+  if (s.device.isCuda()) {
+    tsdf.resize(s.tsdf.size());
+    s.tsdf.download(tsdf.data());
+    tsdfHost = tsdf.data();
+    if (colorHost) {
+      colors.resize(s.colors.size());
+      s.colors.download(colors.data());
+      colorHost = colors.data();
+    }
+  }
+  return marchingCubes(s.volume, tsdfHost, colorHost, progress);
+}
+
+}  // namespace hf::fusion

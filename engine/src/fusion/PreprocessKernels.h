@@ -1,0 +1,90 @@
+#pragma once
+// Per-pixel maths of depth preprocessing, shared by the CPU and CUDA backends:
+// depth clean-up, bilateral filter, 2x2 pyramid downsampling, vertex and normal maps.
+// Depth is metres with 0 = none; vertices and normals are camera-frame Float3 with
+// x = NaN where invalid.
+
+#include <cmath>
+
+#include "hf/core/HostDevice.h"
+#include "hf/fusion/Float3.h"
+
+namespace hf::fusion::detail {
+
+inline constexpr int kBilateralRadius = 2;  // 5x5 window
+
+/// The depth a kernel may use: d when finite and in [minDepth, maxDepth], else 0.
+HF_HD_INLINE float cleanDepth(float d, float minDepth, float maxDepth) {
+  return (d >= minDepth && d <= maxDepth) ? d : 0.0f;  // NaN fails both comparisons
+}
+
+/// Bilateral filter of one pixel over a 5x5 window of cleaned depth; 0 stays 0.
+/// invSpace2 = 1 / (2 sigma_space^2) (pixels), invDepth2 = 1 / (2 sigma_depth^2) (metres).
+HF_HD_INLINE float bilateralPixel(const float* depth,  // [h, w], cleaned
+                                  int w, int h, int x, int y, float invSpace2, float invDepth2) {
+  const float centre = depth[y * w + x];
+  if (centre <= 0.0f) return 0.0f;
+  float sum = 0.0f, weightSum = 0.0f;
+  for (int dy = -kBilateralRadius; dy <= kBilateralRadius; ++dy) {
+    const int yy = y + dy;
+    if (yy < 0 || yy >= h) continue;
+    for (int dx = -kBilateralRadius; dx <= kBilateralRadius; ++dx) {
+      const int xx = x + dx;
+      if (xx < 0 || xx >= w) continue;
+      const float d = depth[yy * w + xx];
+      if (d <= 0.0f) continue;
+      const float diff = d - centre;
+      const float wgt = expf(-float(dx * dx + dy * dy) * invSpace2 - diff * diff * invDepth2);
+      sum += wgt * d;
+      weightSum += wgt;
+    }
+  }
+  return sum / weightSum;  // the centre itself has weight 1
+}
+
+/// One pixel of the next pyramid level: the mean of the 2x2 block's depths within
+/// 3 sigma_depth of the block's top-left depth (KinectFusion's edge-preserving pyrDown).
+HF_HD_INLINE float downsamplePixel(const float* depth,  // [h, w] finer level
+                                   int w, int x, int y, float sigmaDepth) {
+  const float centre = depth[(2 * y) * w + 2 * x];
+  if (centre <= 0.0f) return 0.0f;
+  float sum = 0.0f;
+  int count = 0;
+  for (int dy = 0; dy < 2; ++dy)
+    for (int dx = 0; dx < 2; ++dx) {
+      const float d = depth[(2 * y + dy) * w + 2 * x + dx];
+      if (d > 0.0f && fabsf(d - centre) < 3.0f * sigmaDepth) {
+        sum += d;
+        ++count;
+      }
+    }
+  return sum / float(count);
+}
+
+/// The camera-frame point at pixel (x, y), or invalid without depth.
+HF_HD_INLINE Float3 vertexPixel(float d, int x, int y, float fx, float fy, float cx, float cy) {
+  if (d <= 0.0f) return Float3::invalid();
+  return Float3{(float(x) - cx) * d / fx, (float(y) - cy) * d / fy, d};
+}
+
+/// The unit normal at pixel (x, y) from central differences of the vertex map, facing
+/// the camera; invalid at the border, next to missing depth, or across a depth jump
+/// larger than depthJump * z^2 (metres; Kinect noise grows with z^2).
+HF_HD_INLINE Float3 normalPixel(const Float3* vertices,  // [h, w]
+                                int w, int h, int x, int y, float depthJump) {
+  if (x < 1 || y < 1 || x >= w - 1 || y >= h - 1) return Float3::invalid();
+  const Float3 c = vertices[y * w + x];
+  const Float3 l = vertices[y * w + x - 1], r = vertices[y * w + x + 1];
+  const Float3 u = vertices[(y - 1) * w + x], d = vertices[(y + 1) * w + x];
+  if (!c.valid() || !l.valid() || !r.valid() || !u.valid() || !d.valid()) return Float3::invalid();
+  const float jump = depthJump * c.z * c.z;
+  if (fabsf(r.z - l.z) > 2.0f * jump || fabsf(d.z - u.z) > 2.0f * jump) return Float3::invalid();
+  Float3 n = cross(r - l, d - u);
+  const float len = norm(n);
+  if (!(len > 0.0f)) return Float3::invalid();
+  n = (1.0f / len) * n;
+  if (dot(n, c) > 0.0f) n = -1.0f * n;
+  return n;
+}
+
+}  // namespace hf::fusion::detail
