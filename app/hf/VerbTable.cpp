@@ -12,12 +12,18 @@ void declareConvert(ArgParser& parser);
 int runConvert(const VerbContext& context);
 void declareSynth(ArgParser& parser);
 int runSynth(const VerbContext& context);
+void declareFuse(ArgParser& parser);
+int runFuse(const VerbContext& context);
+void declareAte(ArgParser& parser);
+int runAte(const VerbContext& context);
 
 const std::vector<Verb>& verbTable() {
   static const std::vector<Verb> table = {
       {"info", "frames, resolution, intrinsics and depth range of a source", declareInfo, runInfo},
       {"convert", "any source into a dataset folder", declareConvert, runConvert},
       {"synth", "synthetic RGB-D benchmarks with exact ground truth", declareSynth, runSynth},
+      {"fuse", "KinectFusion: trajectory (TUM format), mesh, timings", declareFuse, runFuse},
+      {"ate", "absolute trajectory error of an estimate against ground truth", declareAte, runAte},
   };
   return table;
 }
