@@ -1,0 +1,156 @@
+#pragma once
+// The forest's split features (thesis §2.3, §4.1) and their per-pixel response, the
+// one source of truth for training (CPU and CUDA) and detection.
+//
+// A feature compares two rectangular regions around a query pixel q of depth d(q):
+//
+//     θ(q) = φ1(q + o1 / d(q)) − φ2(q + o2 / d(q))
+//
+// where φk is the mean of channel ck over a rectangle centred at q + ok/d(q) with
+// half-extents rk/d(q). Offsets ok and half-extents rk are integers in pixel·metres
+// (a pixel offset at 1 m depth), so the feature covers the same metric patch at any
+// distance. Pixel offsets are truncated towards zero: dx = int(o.x / d); half-extents
+// likewise, so a region is (2·int(r.x/d)+1) × (2·int(r.y/d)+1) pixels.
+//
+//   * Depth features compare mean depth with mean depth; only valid pixels (depth > 0)
+//     count; θ is in metres.
+//   * Colour features compare any colour channel with any other (RGB, 0..255, or
+//     CIELab L*, a*, b*); θ is in the channel's units.
+//
+// A region is clipped to the image; when nothing is left (fully outside), or a depth
+// region holds no valid pixel, θ is NaN. The split test is `θ <= τ` → left child,
+// otherwise right, so NaN responses always go right.
+//
+// Region sums come from integral images (thesis Figure 4.1): FeatureImagesView points
+// at 5 planes of (H+1) × (W+1) uint32 values, I(x, y) = sum of the channel over
+// [0, x) × [0, y), accumulated modulo 2^32. A region sum is d − c − b + a (also modulo
+// 2^32), which is exact as long as the true region sum fits in 32 bits, and identical on
+// every backend and for any summation order.
+//
+//   plane 0  depth in millimetres (0 where invalid)             — unsigned sums
+//   plane 1  valid-depth count (1 where depth > 0)              — unsigned sums
+//   plane 2..4 colour channel 0..2: R, G, B as 0..255, or CIELab as round(16·L*),
+//            round(16·a*), round(16·b*)                          — signed sums
+//              (two's complement; `colourScale` converts back: 1 or 1/16)
+
+#include <cstdint>
+#include <limits>
+
+#include "hf/core/HostDevice.h"
+#include "hf/forest/ExactMath.h"
+
+namespace hf::forest {
+
+enum class FeatureType : std::uint8_t { Depth = 0, Colour = 1 };
+
+/// Number of integral planes in FeatureImagesView.
+inline constexpr int kFeaturePlaneCount = 5;
+inline constexpr int kDepthPlane = 0;
+inline constexpr int kValidPlane = 1;
+inline constexpr int kColourPlane0 = 2;
+/// Fixed-point scale of CIELab channels in the colour planes (value = round(16 · L*)).
+inline constexpr int kLabFixedPointScale = 16;
+
+/// One split feature; 20 bytes, trivially copyable (kernels take it by value).
+struct Feature {
+  FeatureType type = FeatureType::Depth;
+  std::uint8_t channel1 = 0;  ///< colour channel (0..2) of region 1; 0 for depth
+  std::uint8_t channel2 = 0;  ///< colour channel (0..2) of region 2; 0 for depth
+  std::uint8_t reserved = 0;
+  std::int16_t offset1x = 0, offset1y = 0;  ///< pixel·metres
+  std::int16_t region1x = 0, region1y = 0;  ///< half-extents, pixel·metres (>= 0)
+  std::int16_t offset2x = 0, offset2y = 0;
+  std::int16_t region2x = 0, region2y = 0;
+
+  friend bool operator==(const Feature&, const Feature&) = default;
+};
+static_assert(sizeof(Feature) == 20, "Feature must stay 20 bytes (it is in kernels and files)");
+
+/// Plain, pointer-based view of one image's feature planes; the pointers are in the
+/// memory of the backend that reads them (host for the CPU, device for CUDA).
+struct FeatureImagesView {
+  const std::uint32_t* planes = nullptr;  ///< [kFeaturePlaneCount, height+1, width+1] integral images
+  const float* depth = nullptr;           ///< [height, width] metres, 0 = no depth (after filling, if any)
+  int width = 0;
+  int height = 0;
+  float colourScale = 1.0f;  ///< colour plane units → channel units (1 for RGB, 1/16 for CIELab)
+
+  HF_HD_INLINE int planeRowStride() const { return width + 1; }
+  HF_HD_INLINE std::int64_t planeStride() const { return std::int64_t(width + 1) * (height + 1); }
+  HF_HD_INLINE const std::uint32_t* plane(int p) const { return planes + p * planeStride(); }
+  /// Depth (metres) of pixel (x, y); 0 = none. No bounds check.
+  HF_HD_INLINE float depthAt(int x, int y) const { return depth[std::int64_t(y) * width + x]; }
+};
+
+/// The NaN that marks an undefined response.
+HF_HD_INLINE float invalidResponse() { return std::numeric_limits<float>::quiet_NaN(); }
+
+/// Pixel offset of a pixel·metre offset at depth d (metres > 0): truncated towards zero.
+HF_HD_INLINE int scaleByDepth(int pixelMetres, float depth) {
+  return int(exact::div(float(pixelMetres), depth));
+}
+
+/// The rectangle [x0, x1) × [y0, y1) of a region centred at (cx, cy) with pixel
+/// half-extents (hx, hy), clipped to the image; false when nothing is left.
+HF_HD_INLINE bool clippedRegion(int cx, int cy, int hx, int hy, int width, int height, int& x0, int& y0,
+                                int& x1, int& y1) {
+  x0 = cx - hx;
+  y0 = cy - hy;
+  x1 = cx + hx + 1;
+  y1 = cy + hy + 1;
+  x0 = x0 < 0 ? 0 : x0;
+  y0 = y0 < 0 ? 0 : y0;
+  x1 = x1 > width ? width : x1;
+  y1 = y1 > height ? height : y1;
+  return x0 < x1 && y0 < y1;
+}
+
+/// Sum of an integral plane over [x0, x1) × [y0, y1), modulo 2^32 (d − c − b + a).
+HF_HD_INLINE std::uint32_t regionSum(const std::uint32_t* plane,  // [height+1, width+1]
+                                     int rowStride, int x0, int y0, int x1, int y1) {
+  const std::int64_t r0 = std::int64_t(y0) * rowStride, r1 = std::int64_t(y1) * rowStride;
+  return plane[r1 + x1] - plane[r0 + x1] - plane[r1 + x0] + plane[r0 + x0];
+}
+
+/// Mean depth (millimetres) of the valid pixels of a region, NaN when it has none.
+HF_HD_INLINE float regionMeanDepthMm(const FeatureImagesView& images, int x0, int y0, int x1, int y1) {
+  const int stride = images.planeRowStride();
+  const std::uint32_t count = regionSum(images.plane(kValidPlane), stride, x0, y0, x1, y1);
+  if (count == 0) return invalidResponse();
+  const std::uint32_t sum = regionSum(images.plane(kDepthPlane), stride, x0, y0, x1, y1);
+  return exact::div(float(sum), float(count));
+}
+
+/// Mean of colour plane `channel` over a region (plane units).
+HF_HD_INLINE float regionMeanColour(const FeatureImagesView& images, int channel, int x0, int y0, int x1, int y1) {
+  const std::int32_t sum =
+      std::int32_t(regionSum(images.plane(kColourPlane0 + channel), images.planeRowStride(), x0, y0, x1, y1));
+  return exact::div(float(sum), float((x1 - x0) * (y1 - y0)));
+}
+
+/// θ(q) of `feature` at pixel (x, y) whose depth is `depth` metres (> 0): metres for
+/// depth features, channel units for colour features; NaN when undefined (see above).
+HF_HD_INLINE float featureResponse(const FeatureImagesView& images, const Feature& feature, int x, int y,
+                                   float depth) {
+  int ax0, ay0, ax1, ay1, bx0, by0, bx1, by1;
+  const bool a = clippedRegion(x + scaleByDepth(feature.offset1x, depth), y + scaleByDepth(feature.offset1y, depth),
+                               scaleByDepth(feature.region1x, depth), scaleByDepth(feature.region1y, depth),
+                               images.width, images.height, ax0, ay0, ax1, ay1);
+  const bool b = clippedRegion(x + scaleByDepth(feature.offset2x, depth), y + scaleByDepth(feature.offset2y, depth),
+                               scaleByDepth(feature.region2x, depth), scaleByDepth(feature.region2y, depth),
+                               images.width, images.height, bx0, by0, bx1, by1);
+  if (!a || !b) return invalidResponse();
+  if (feature.type == FeatureType::Depth) {
+    const float meanA = regionMeanDepthMm(images, ax0, ay0, ax1, ay1);
+    const float meanB = regionMeanDepthMm(images, bx0, by0, bx1, by1);
+    return exact::mul(exact::sub(meanA, meanB), 0.001f);
+  }
+  const float meanA = regionMeanColour(images, feature.channel1, ax0, ay0, ax1, ay1);
+  const float meanB = regionMeanColour(images, feature.channel2, bx0, by0, bx1, by1);
+  return exact::mul(exact::sub(meanA, meanB), images.colourScale);
+}
+
+/// The split test: true → left child. NaN responses go right.
+HF_HD_INLINE bool goesLeft(float response, float threshold) { return response <= threshold; }
+
+}  // namespace hf::forest

@@ -1,0 +1,96 @@
+#pragma once
+// The per-image feature planes (integral images of depth, valid-depth count and three
+// colour channels; layout in hf/forest/Feature.h) built from one frame, on the CPU or
+// on a CUDA device. Both backends produce bit-identical planes.
+//
+//   forest::FeatureImages host = forest::computeFeatureImages(frame.color.view(), depth.view(), options);
+//   float theta = forest::featureResponse(host.view(), feature, x, y, depth(x, y));
+//
+//   forest::DeviceFeatureImages gpu = forest::computeFeatureImagesOnDevice(Device::cuda(), color, depth, options);
+//   kernel(gpu.view());   // pointers in GPU memory
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "hf/core/Device.h"
+#include "hf/core/DeviceBuffer.h"
+#include "hf/core/Image.h"
+#include "hf/core/PixelTypes.h"
+#include "hf/forest/Feature.h"
+
+namespace hf::forest {
+
+struct FeatureImageOptions {
+  bool useCIELab = false;    ///< colour planes in CIELab (D65) instead of RGB
+  bool fillDepth = false;    ///< fill missing depth from the nearest valid pixels of the row (Stückler-style)
+};
+
+/// Host feature planes of one image (value type).
+class FeatureImages {
+ public:
+  FeatureImages() = default;
+  int width() const { return width_; }
+  int height() const { return height_; }
+  bool useCIELab() const { return cieLab_; }
+  /// [kFeaturePlaneCount, height+1, width+1] integral planes.
+  const std::vector<std::uint32_t>& planes() const { return planes_; }
+  /// [height, width] depth in metres used for queries (filled if fillDepth), 0 = none.
+  const Image<float>& depth() const { return depth_; }
+  /// A view for CPU code (host pointers).
+  FeatureImagesView view() const;
+  /// Bytes held (planes + depth).
+  std::size_t sizeBytes() const { return planes_.size() * 4 + depth_.sizeBytes(); }
+
+ private:
+  friend FeatureImages computeFeatureImages(ImageView<const Rgb8>, ImageView<const float>, const FeatureImageOptions&);
+  int width_ = 0, height_ = 0;
+  bool cieLab_ = false;
+  std::vector<std::uint32_t> planes_;
+  Image<float> depth_;
+};
+
+/// Feature planes in GPU memory (move-only).
+class DeviceFeatureImages {
+ public:
+  DeviceFeatureImages() = default;
+  int width() const { return width_; }
+  int height() const { return height_; }
+  bool useCIELab() const { return cieLab_; }
+  /// A view for CUDA kernels (device pointers).
+  FeatureImagesView view() const;
+  /// Copies the planes back (for tests and inspection).
+  std::vector<std::uint32_t> planesToHost() const { return planes_.toHost(); }
+  std::vector<float> depthToHost() const { return depth_.toHost(); }
+
+ private:
+  friend DeviceFeatureImages computeFeatureImagesCuda(const Rgb8*, const float*, int, int, const FeatureImageOptions&,
+                                                      const Device&);
+  int width_ = 0, height_ = 0;
+  bool cieLab_ = false;
+  DeviceBuffer<std::uint32_t> planes_;
+  DeviceBuffer<float> depth_;
+};
+
+/// Builds the planes on the CPU (all cores). colour and depth (metres, 0 = none) must
+/// have the same size; throws hf::Error otherwise.
+FeatureImages computeFeatureImages(ImageView<const Rgb8> color, ImageView<const float> depth,
+                                   const FeatureImageOptions& options);
+
+/// Uploads a host frame and builds its planes on a CUDA device; throws hf::Error when
+/// the device is not CUDA or this build has no CUDA.
+DeviceFeatureImages computeFeatureImagesOnDevice(const Device& device, ImageView<const Rgb8> color,
+                                                 ImageView<const float> depth, const FeatureImageOptions& options);
+
+/// Builds the planes from a frame already in GPU memory (contiguous [height, width]
+/// colour and depth in metres), on `device`. Only in CUDA builds (throws otherwise).
+DeviceFeatureImages computeFeatureImagesCuda(const Rgb8* deviceColor,  // [height, width]
+                                             const float* deviceDepth,  // [height, width] metres
+                                             int width, int height, const FeatureImageOptions& options,
+                                             const Device& device);
+
+/// Converts depth in millimetres (0 = none) to metres, as the trainer does for
+/// dataset frames.
+Image<float> depthMetresFromMillimetres(const Image<std::uint16_t>& depthMm, double metresPerUnit = 0.001);
+
+}  // namespace hf::forest
