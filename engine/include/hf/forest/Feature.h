@@ -22,8 +22,9 @@
 // otherwise right, so NaN responses always go right.
 //
 // Region sums come from integral images (thesis Figure 4.1): FeatureImagesView points
-// at 5 planes of (H+1) × (W+1) uint32 values, I(x, y) = sum of the channel over
-// [0, x) × [0, y), accumulated modulo 2^32. A region sum is d − c − b + a (also modulo
+// at (H+1) × (W+1) pixels of 5 interleaved uint32 planes (pixel-major, so the planes of
+// one corner share a cache line), I(x, y, p) = sum of channel p over [0, x) × [0, y),
+// accumulated modulo 2^32. A region sum is d − c − b + a (also modulo
 // 2^32), which is exact as long as the true region sum fits in 32 bits, and identical on
 // every backend and for any summation order.
 //
@@ -69,15 +70,18 @@ static_assert(sizeof(Feature) == 20, "Feature must stay 20 bytes (it is in kerne
 /// Plain, pointer-based view of one image's feature planes; the pointers are in the
 /// memory of the backend that reads them (host for the CPU, device for CUDA).
 struct FeatureImagesView {
-  const std::uint32_t* planes = nullptr;  ///< [kFeaturePlaneCount, height+1, width+1] integral images
+  const std::uint32_t* planes = nullptr;  ///< [height+1, width+1, kFeaturePlaneCount] integral images
   const float* depth = nullptr;           ///< [height, width] metres, 0 = no depth (after filling, if any)
   int width = 0;
   int height = 0;
   float colourScale = 1.0f;  ///< colour plane units → channel units (1 for RGB, 1/16 for CIELab)
 
-  HF_HD_INLINE int planeRowStride() const { return width + 1; }
-  HF_HD_INLINE std::int64_t planeStride() const { return std::int64_t(width + 1) * (height + 1); }
-  HF_HD_INLINE const std::uint32_t* plane(int p) const { return planes + p * planeStride(); }
+  /// Elements between successive rows of the integral planes.
+  HF_HD_INLINE std::int64_t rowStride() const { return std::int64_t(width + 1) * kFeaturePlaneCount; }
+  /// I(x, y, plane) for x in [0, width], y in [0, height].
+  HF_HD_INLINE std::uint32_t integral(int plane, int x, int y) const {
+    return planes[std::int64_t(y) * rowStride() + std::int64_t(x) * kFeaturePlaneCount + plane];
+  }
   /// Depth (metres) of pixel (x, y); 0 = none. No bounds check.
   HF_HD_INLINE float depthAt(int x, int y) const { return depth[std::int64_t(y) * width + x]; }
 };
@@ -105,26 +109,23 @@ HF_HD_INLINE bool clippedRegion(int cx, int cy, int hx, int hy, int width, int h
   return x0 < x1 && y0 < y1;
 }
 
-/// Sum of an integral plane over [x0, x1) × [y0, y1), modulo 2^32 (d − c − b + a).
-HF_HD_INLINE std::uint32_t regionSum(const std::uint32_t* plane,  // [height+1, width+1]
-                                     int rowStride, int x0, int y0, int x1, int y1) {
-  const std::int64_t r0 = std::int64_t(y0) * rowStride, r1 = std::int64_t(y1) * rowStride;
-  return plane[r1 + x1] - plane[r0 + x1] - plane[r1 + x0] + plane[r0 + x0];
+/// Sum of plane `plane` over [x0, x1) × [y0, y1), modulo 2^32 (d − c − b + a).
+HF_HD_INLINE std::uint32_t regionSum(const FeatureImagesView& images, int plane, int x0, int y0, int x1, int y1) {
+  return images.integral(plane, x1, y1) - images.integral(plane, x1, y0) - images.integral(plane, x0, y1) +
+         images.integral(plane, x0, y0);
 }
 
 /// Mean depth (millimetres) of the valid pixels of a region, NaN when it has none.
 HF_HD_INLINE float regionMeanDepthMm(const FeatureImagesView& images, int x0, int y0, int x1, int y1) {
-  const int stride = images.planeRowStride();
-  const std::uint32_t count = regionSum(images.plane(kValidPlane), stride, x0, y0, x1, y1);
+  const std::uint32_t count = regionSum(images, kValidPlane, x0, y0, x1, y1);
   if (count == 0) return invalidResponse();
-  const std::uint32_t sum = regionSum(images.plane(kDepthPlane), stride, x0, y0, x1, y1);
+  const std::uint32_t sum = regionSum(images, kDepthPlane, x0, y0, x1, y1);
   return exact::div(float(sum), float(count));
 }
 
 /// Mean of colour plane `channel` over a region (plane units).
 HF_HD_INLINE float regionMeanColour(const FeatureImagesView& images, int channel, int x0, int y0, int x1, int y1) {
-  const std::int32_t sum =
-      std::int32_t(regionSum(images.plane(kColourPlane0 + channel), images.planeRowStride(), x0, y0, x1, y1));
+  const std::int32_t sum = std::int32_t(regionSum(images, kColourPlane0 + channel, x0, y0, x1, y1));
   return exact::div(float(sum), float((x1 - x0) * (y1 - y0)));
 }
 

@@ -33,7 +33,7 @@ class FeatureImages {
   int width() const { return width_; }
   int height() const { return height_; }
   bool useCIELab() const { return cieLab_; }
-  /// [kFeaturePlaneCount, height+1, width+1] integral planes.
+  /// [height+1, width+1, kFeaturePlaneCount] interleaved integral planes.
   const std::vector<std::uint32_t>& planes() const { return planes_; }
   /// [height, width] depth in metres used for queries (filled if fillDepth), 0 = none.
   const Image<float>& depth() const { return depth_; }

@@ -1,0 +1,109 @@
+#include "hf/forest/FeatureImages.h"
+
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "forest/FeatureImagesBackends.h"
+#include "hf/Config.h"
+#include "hf/core/Error.h"
+
+namespace hf::forest {
+
+namespace detail {
+const float* srgbLinearTable() {
+  static const std::array<float, 256> table = [] {
+    std::array<float, 256> t{};
+    for (int i = 0; i < 256; ++i) {
+      const double e = double(i) / 255.0;
+      t[std::size_t(i)] = float(e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4));
+    }
+    return t;
+  }();
+  return table.data();
+}
+}  // namespace detail
+
+namespace {
+void checkSizes(ImageView<const Rgb8> color, ImageView<const float> depth) {
+  HF_REQUIRE(!color.empty() && color.width == depth.width && color.height == depth.height,
+             "feature images: colour is " + std::to_string(color.width) + "x" + std::to_string(color.height) +
+                 " but depth is " + std::to_string(depth.width) + "x" + std::to_string(depth.height));
+  HF_REQUIRE(color.contiguous() && depth.contiguous(), "feature images: colour and depth must be contiguous");
+}
+float colourScaleOf(bool lab) { return lab ? 1.0f / float(kLabFixedPointScale) : 1.0f; }
+}  // namespace
+
+FeatureImagesView FeatureImages::view() const {
+  return FeatureImagesView{planes_.data(), depth_.data(), width_, height_, colourScaleOf(cieLab_)};
+}
+
+FeatureImagesView DeviceFeatureImages::view() const {
+  return FeatureImagesView{planes_.data(), depth_.data(), width_, height_, colourScaleOf(cieLab_)};
+}
+
+FeatureImages computeFeatureImages(ImageView<const Rgb8> color, ImageView<const float> depth,
+                                   const FeatureImageOptions& options) {
+  checkSizes(color, depth);
+  FeatureImages result;
+  result.width_ = color.width;
+  result.height_ = color.height;
+  result.cieLab_ = options.useCIELab;
+  result.planes_.resize(std::size_t(color.width + 1) * std::size_t(color.height + 1) * kFeaturePlaneCount);
+  result.depth_.resize(color.width, color.height);
+  detail::featurePlanesCpu(color.data, depth.data, result.depth_.data(), result.planes_.data(),
+                           detail::srgbLinearTable(), color.width, color.height, options.useCIELab,
+                           options.fillDepth);
+  return result;
+}
+
+DeviceFeatureImages computeFeatureImagesCuda(const Rgb8* deviceColor, const float* deviceDepth, int width,
+                                             int height, const FeatureImageOptions& options, const Device& device) {
+#if HF_HAVE_CUDA
+  HF_REQUIRE(device.isCuda(), "computeFeatureImagesCuda needs a CUDA device, got " + device.toString());
+  HF_REQUIRE(width > 0 && height > 0, "computeFeatureImagesCuda: empty image");
+  DeviceFeatureImages result;
+  result.width_ = width;
+  result.height_ = height;
+  result.cieLab_ = options.useCIELab;
+  result.planes_ = DeviceBuffer<std::uint32_t>(std::size_t(width + 1) * std::size_t(height + 1) * kFeaturePlaneCount,
+                                               device);
+  result.depth_ = DeviceBuffer<float>(std::size_t(width) * std::size_t(height), device);
+  DeviceBuffer<float> table(256, device);
+  table.upload(detail::srgbLinearTable(), 256);
+  detail::featurePlanesCuda(deviceColor, deviceDepth, result.depth_.data(), result.planes_.data(), table.data(),
+                            width, height, options.useCIELab, options.fillDepth);
+  synchronize(device);
+  return result;
+#else
+  (void)deviceColor, (void)deviceDepth, (void)width, (void)height, (void)options;
+  throw Error("feature images on " + device.toString() + ": this build of HoughFusion was built without CUDA");
+#endif
+}
+
+DeviceFeatureImages computeFeatureImagesOnDevice(const Device& device, ImageView<const Rgb8> color,
+                                                 ImageView<const float> depth, const FeatureImageOptions& options) {
+  checkSizes(color, depth);
+#if HF_HAVE_CUDA
+  HF_REQUIRE(device.isCuda(), "computeFeatureImagesOnDevice needs a CUDA device, got " + device.toString());
+  const std::size_t n = std::size_t(color.pixelCount());
+  DeviceBuffer<Rgb8> c(n, device);
+  c.upload(color.data, n);
+  DeviceBuffer<float> d(n, device);
+  d.upload(depth.data, n);
+  return computeFeatureImagesCuda(c.data(), d.data(), color.width, color.height, options, device);
+#else
+  (void)options;
+  throw Error("feature images on " + device.toString() + ": this build of HoughFusion was built without CUDA");
+#endif
+}
+
+Image<float> depthMetresFromMillimetres(const Image<std::uint16_t>& depthMm, double metresPerUnit) {
+  Image<float> out(depthMm.width(), depthMm.height());
+  const float scale = float(metresPerUnit);
+  const std::int64_t n = depthMm.pixelCount();
+  for (std::int64_t i = 0; i < n; ++i) out.data()[i] = depthMm.data()[i] ? float(depthMm.data()[i]) * scale : 0.0f;
+  return out;
+}
+
+}  // namespace hf::forest

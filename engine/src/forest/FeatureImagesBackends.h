@@ -1,0 +1,17 @@
+#pragma once
+// Backend entry points of the feature planes; pointers in the backend's memory.
+
+#include <cstdint>
+
+#include "hf/core/PixelTypes.h"
+
+namespace hf::forest::detail {
+
+void featurePlanesCpu(const Rgb8* color, const float* depthIn, float* depthOut, std::uint32_t* planes,
+                      const float* linear, int w, int h, bool lab, bool fill);
+void featurePlanesCuda(const Rgb8* color, const float* depthIn, float* depthOut, std::uint32_t* planes,
+                       const float* linear, int w, int h, bool lab, bool fill);
+/// The 256-entry sRGB → linear table the CIELab conversion uses (host memory).
+const float* srgbLinearTable();
+
+}  // namespace hf::forest::detail
