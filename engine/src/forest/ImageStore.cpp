@@ -1,0 +1,123 @@
+#include "forest/ImageStore.h"
+
+#include <algorithm>
+#include <exception>
+#include <set>
+
+#include "hf/core/Error.h"
+
+namespace hf::forest::detail {
+
+ImageStore::ImageStore(const io::DatasetReader& reader, const FeatureImageOptions& options, const Device& device,
+                       std::size_t limitBytes, StageTimings* timings)
+    : reader_(reader), options_(options), device_(device), limitBytes_(limitBytes), timings_(timings) {}
+
+std::size_t ImageStore::estimatedBytes(std::int64_t frame) const {
+  const Intrinsics& k = reader_.info(reader_.sequenceOf(frame)).intrinsics;
+  const std::size_t w = std::size_t(k.width), h = std::size_t(k.height);
+  return (w + 1) * (h + 1) * kFeaturePlaneCount * 4 + w * h * (4 + 4 + 2);
+}
+
+std::vector<std::vector<std::int64_t>> ImageStore::batches(const std::vector<std::int64_t>& frames) const {
+  std::vector<std::vector<std::int64_t>> out;
+  std::size_t bytes = 0;
+  for (std::int64_t f : frames) {
+    const std::size_t b = estimatedBytes(f);
+    if (out.empty() || (bytes + b > limitBytes_ && !out.back().empty())) {
+      out.emplace_back();
+      bytes = 0;
+    }
+    out.back().push_back(f);
+    bytes += b;
+  }
+  return out;
+}
+
+std::vector<const CachedImage*> ImageStore::acquire(const std::vector<std::int64_t>& frames) {
+  const std::set<std::int64_t> wanted(frames.begin(), frames.end());
+  std::vector<std::int64_t> missing;
+  std::size_t neededBytes = 0;
+  for (std::int64_t f : frames)
+    if (!cache_.count(f)) {
+      missing.push_back(f);
+      neededBytes += estimatedBytes(f);
+    }
+  // Evict what this batch does not need until the new images fit.
+  for (auto it = cache_.begin(); it != cache_.end() && cachedBytes_ + neededBytes > limitBytes_;) {
+    if (!wanted.count(it->first)) {
+      cachedBytes_ -= it->second->bytes;
+      it = cache_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  if (!missing.empty()) {
+    std::vector<io::DatasetFrame> raw(missing.size());
+    std::vector<std::unique_ptr<CachedImage>> loaded(missing.size());
+    std::vector<std::exception_ptr> errors(missing.size());
+    {
+      ScopedTimer timer(timings_, "image loading");
+      const long n = long(missing.size());
+#pragma omp parallel for schedule(dynamic, 1)
+      for (long i = 0; i < n; ++i) {
+        try {
+          raw[std::size_t(i)] = reader_.read(missing[std::size_t(i)]);
+        } catch (...) {
+          errors[std::size_t(i)] = std::current_exception();
+        }
+      }
+      for (auto& e : errors)
+        if (e) std::rethrow_exception(e);
+    }
+    {
+      ScopedTimer timer(timings_, "integral images");
+      const long n = long(missing.size());
+      const bool cuda = device_.isCuda();
+#pragma omp parallel for schedule(dynamic, 1) if (!cuda)
+      for (long i = 0; i < n; ++i) {
+        try {
+          const std::size_t k = std::size_t(i);
+          auto image = std::make_unique<CachedImage>();
+          const int sequence = reader_.sequenceOf(missing[k]);
+          const io::DatasetInfo& info = reader_.info(sequence);
+          image->frame = missing[k];
+          image->intrinsics = info.intrinsics;
+          const Image<float> depth = depthMetresFromMillimetres(raw[k].depthMm, info.depthUnitMetres);
+          if (cuda) {
+            image->device = computeFeatureImagesOnDevice(device_, raw[k].color.view(), depth.view(), options_);
+            if (options_.fillDepth) {
+              const std::vector<float> filled = image->device.depthToHost();
+              image->depth = Image<float>(depth.width(), depth.height());
+              std::copy(filled.begin(), filled.end(), image->depth.data());
+            } else {
+              image->depth = depth;
+            }
+          } else {
+            image->host = computeFeatureImages(raw[k].color.view(), depth.view(), options_);
+            image->depth = image->host.depth();
+          }
+          image->mask = std::move(raw[k].mask);
+          image->objects = std::move(raw[k].objects);
+          image->bytes = estimatedBytes(missing[k]);
+          loaded[k] = std::move(image);
+        } catch (...) {
+          errors[std::size_t(i)] = std::current_exception();
+        }
+      }
+      for (auto& e : errors)
+        if (e) std::rethrow_exception(e);
+      if (cuda) synchronize(device_);
+    }
+    for (auto& image : loaded) {
+      cachedBytes_ += image->bytes;
+      const std::int64_t f = image->frame;
+      cache_[f] = std::move(image);
+    }
+  }
+  std::vector<const CachedImage*> out;
+  out.reserve(frames.size());
+  for (std::int64_t f : frames) out.push_back(cache_.at(f).get());
+  return out;
+}
+
+}  // namespace hf::forest::detail
