@@ -1,0 +1,142 @@
+// Feature responses from the integral planes equal a direct computation over the
+// region's pixels (no integral images), for depth and colour features, RGB and CIELab.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "forest/FeatureImagesKernels.h"
+#include "forest/FeatureImagesBackends.h"
+#include "hf/forest/FeatureImages.h"
+
+namespace hf::forest {
+namespace {
+
+struct Frame {
+  Image<Rgb8> color;
+  Image<float> depth;
+};
+
+Frame randomFrame(int w, int h, unsigned seed) {
+  std::mt19937 rng(seed);
+  Frame f{Image<Rgb8>(w, h), Image<float>(w, h)};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      f.color(x, y) = Rgb8{std::uint8_t(rng() % 256), std::uint8_t(rng() % 256), std::uint8_t(rng() % 256)};
+      f.depth(x, y) = rng() % 5 == 0 ? 0.0f : 0.5f + float(rng() % 4000) * 0.001f;  // 20% holes
+    }
+  return f;
+}
+
+/// θ computed pixel by pixel from the frame itself.
+float directResponse(const Frame& f, const Feature& feature, int x, int y, float d, bool lab) {
+  auto region = [&](int ox, int oy, int rx, int ry, int channel, bool depthFeature, bool& ok) {
+    const int cx = x + int(float(ox) / d), cy = y + int(float(oy) / d);
+    const int hx = int(float(rx) / d), hy = int(float(ry) / d);
+    double sum = 0;
+    long count = 0;
+    for (int yy = cy - hy; yy <= cy + hy; ++yy)
+      for (int xx = cx - hx; xx <= cx + hx; ++xx) {
+        if (xx < 0 || yy < 0 || xx >= f.color.width() || yy >= f.color.height()) continue;
+        if (depthFeature) {
+          const float z = f.depth(xx, yy);
+          if (z > 0) {
+            sum += std::lround(double(z) * 1000.0);
+            ++count;
+          }
+        } else {
+          const Rgb8 c = f.color(xx, yy);
+          double v;
+          if (lab) {
+            std::int32_t l[3];
+            detail::labFixedPoint(c, detail::srgbLinearTable(), l);
+            v = l[channel];
+          } else {
+            v = channel == 0 ? c.r : channel == 1 ? c.g : c.b;
+          }
+          sum += v;
+          ++count;
+        }
+      }
+    ok = count > 0;
+    return count ? sum / double(count) : 0.0;
+  };
+  bool okA, okB;
+  const bool depthFeature = feature.type == FeatureType::Depth;
+  const double a = region(feature.offset1x, feature.offset1y, feature.region1x, feature.region1y, feature.channel1,
+                          depthFeature, okA);
+  const double b = region(feature.offset2x, feature.offset2y, feature.region2x, feature.region2y, feature.channel2,
+                          depthFeature, okB);
+  if (!okA || !okB) return std::nanf("");
+  const double scale = depthFeature ? 0.001 : (lab ? 1.0 / 16.0 : 1.0);
+  return float((a - b) * scale);
+}
+
+void expectResponsesMatch(bool lab) {
+  const Frame frame = randomFrame(80, 60, lab ? 3u : 4u);
+  const FeatureImages images = computeFeatureImages(frame.color.view(), frame.depth.view(), {lab, false});
+  std::mt19937 rng(11);
+  int checked = 0, invalid = 0;
+  for (int k = 0; k < 4000; ++k) {
+    Feature f;
+    f.type = rng() % 2 ? FeatureType::Depth : FeatureType::Colour;
+    if (f.type == FeatureType::Colour) {
+      f.channel1 = std::uint8_t(rng() % 3);
+      f.channel2 = std::uint8_t(rng() % 3);
+    }
+    auto offset = [&] { return std::int16_t(int(rng() % 121) - 60); };
+    auto extent = [&] { return std::int16_t(1 + rng() % 12); };
+    f.offset1x = offset(), f.offset1y = offset(), f.offset2x = offset(), f.offset2y = offset();
+    f.region1x = extent(), f.region1y = extent(), f.region2x = extent(), f.region2y = extent();
+    const int x = int(rng() % 80), y = int(rng() % 60);
+    const float d = frame.depth(x, y);
+    if (!(d > 0)) continue;
+    const float expected = directResponse(frame, f, x, y, d, lab);
+    const float actual = featureResponse(images.view(), f, x, y, d);
+    if (std::isnan(expected)) {
+      EXPECT_TRUE(std::isnan(actual));
+      ++invalid;
+      continue;
+    }
+    EXPECT_NEAR(actual, expected, 1e-5f * std::max(1.0f, std::abs(expected))) << "feature " << k;
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_GT(invalid, 10);  // regions fully outside the image are exercised
+}
+
+TEST(FeatureResponse, RgbAndDepthEqualDirectComputation) { expectResponsesMatch(false); }
+TEST(FeatureResponse, CieLabEqualsDirectComputation) { expectResponsesMatch(true); }
+
+TEST(FeatureResponse, CieLabOfKnownColours) {
+  std::int32_t white[3], red[3];
+  detail::labFixedPoint(Rgb8{255, 255, 255}, detail::srgbLinearTable(), white);
+  detail::labFixedPoint(Rgb8{255, 0, 0}, detail::srgbLinearTable(), red);
+  EXPECT_NEAR(white[0] / 16.0, 100.0, 0.1);
+  EXPECT_NEAR(white[1] / 16.0, 0.0, 0.1);
+  EXPECT_NEAR(white[2] / 16.0, 0.0, 0.1);
+  EXPECT_NEAR(red[0] / 16.0, 53.24, 0.1);  // sRGB red in CIELab (D65)
+  EXPECT_NEAR(red[1] / 16.0, 80.09, 0.2);
+  EXPECT_NEAR(red[2] / 16.0, 67.20, 0.2);
+}
+
+TEST(FeatureResponse, DepthFillingFillsHolesFromTheRow) {
+  Image<Rgb8> color(8, 1);
+  Image<float> depth(8, 1, 0.0f);
+  depth(1, 0) = 1.0f;
+  depth(5, 0) = 2.0f;
+  const FeatureImages images = computeFeatureImages(color.view(), depth.view(), {false, true});
+  EXPECT_EQ(images.depth()(0, 0), 1.0f);
+  EXPECT_EQ(images.depth()(3, 0), 2.0f);  // tie between 1 m and 2 m: the farther
+  EXPECT_EQ(images.depth()(7, 0), 2.0f);
+}
+
+TEST(FeatureResponse, MismatchedSizesAreRejected) {
+  Image<Rgb8> color(8, 4);
+  Image<float> depth(8, 5);
+  EXPECT_THROW(computeFeatureImages(color.view(), depth.view(), {}), Error);
+}
+
+}  // namespace
+}  // namespace hf::forest
