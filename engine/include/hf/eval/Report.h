@@ -1,0 +1,59 @@
+#pragma once
+// The results of `hf predict` for each tested tree depth and the files they go to
+// (thesis Appendix B, Listing B.2): performance.data, precision_recall.data and
+// confusion_matrix.data in the thesis's formats, report.json with everything, and
+// precision_recall.png for people. Every number written is finite.
+//
+//   performance.data       # Avg_Precision Avg_Accuracy Avg_Orientation_Error(Degrees)
+//                          15 0.5982 0.7543 63.34
+//   precision_recall.data  # Recall Precision
+//                          15 1.000 0.001
+//   confusion_matrix.data  # Depth True_Class Predicted_0 Predicted_1 ... (object counts;
+//                          15 1 0 12 3            predicted class 0 = no votes reached it)
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hf/eval/ConfusionMatrix.h"
+#include "hf/eval/OrientationError.h"
+#include "hf/eval/PrecisionRecall.h"
+
+namespace hf::eval {
+
+struct DepthEvaluation {
+  int depth = 0;
+  /// The curve behind Avg_Precision: class-aware when the test set has several classes.
+  PrecisionRecallCurve curve;
+  bool classAware = false;
+  double averagePrecisionClassAgnostic = 0.0;  ///< any class may take any object
+  double averagePrecisionClassAware = 0.0;     ///< the class must match
+  ConfusionMatrix confusion;                   ///< class votes inside each object's sphere
+  OrientationErrorMean orientation;            ///< over objects with votes
+  long frames = 0;
+  long objects = 0;
+  /// Mean-shift detections at the detector's threshold, matched class-agnostically.
+  long detections = 0;
+  long detectionsCorrect = 0;
+  double secondsPerFrame = 0.0;  ///< detection time per frame
+};
+
+/// Extra facts for report.json.
+struct ReportContext {
+  std::string testFolder;
+  std::vector<std::string> trees;
+  std::string device;
+  int stride = 1;
+};
+
+std::string formatPerformanceData(const std::vector<DepthEvaluation>& results);
+std::string formatPrecisionRecallData(const std::vector<DepthEvaluation>& results);
+std::string formatConfusionMatrixData(const std::vector<DepthEvaluation>& results);
+std::string formatReportJson(const std::vector<DepthEvaluation>& results, const ReportContext& context);
+
+/// Writes the three .data files, report.json and precision_recall.png into `folder`
+/// (created if needed), each atomically.
+void writeEvaluationFiles(const std::filesystem::path& folder, const std::vector<DepthEvaluation>& results,
+                          const ReportContext& context);
+
+}  // namespace hf::eval
