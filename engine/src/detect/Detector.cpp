@@ -1,0 +1,571 @@
+#include "hf/detect/Detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <optional>
+#include <sstream>
+#include <unordered_map>
+
+#include "detect/DetectBackends.h"
+#include "hf/Config.h"
+#include "hf/core/DeviceBuffer.h"
+#include "hf/core/Error.h"
+#include "hf/eval/ConfusionMatrix.h"
+#include "hf/forest/FeatureImages.h"
+#include "hf/io/DatasetReader.h"
+#include "hf/io/ObjectAnnotationJson.h"
+
+namespace hf::detect {
+
+using kernels::u64;
+
+namespace {
+
+constexpr double kFixedToVotes = 1.0 / double(kernels::kFixedScale);
+
+struct TreeTotals {
+  std::vector<float> voteScale;
+  std::vector<std::uint32_t> classTotal, orientationTotal;
+};
+
+TreeTotals totalsOf(const forest::Tree& tree) {
+  TreeTotals totals;
+  const int n = tree.statisticsCount();
+  totals.voteScale.assign(std::size_t(n), 0.0f);
+  totals.classTotal.assign(std::size_t(n), 0);
+  totals.orientationTotal.assign(std::size_t(n), 0);
+  for (int s = 0; s < n; ++s) {
+    std::uint64_t all = 0;
+    for (int c = 0; c < tree.classCount; ++c) all += tree.classCounts[std::size_t(s) * tree.classCount + c];
+    const std::uint64_t background = tree.classCount > 0 ? tree.classCounts[std::size_t(s) * tree.classCount] : 0;
+    std::uint64_t votes = 0;
+    for (std::uint32_t k = tree.voteBegin[s]; k < tree.voteBegin[s + 1]; ++k) votes += tree.voteCount[k];
+    std::uint64_t orientations = 0;
+    for (std::uint32_t k = tree.orientationBegin[s]; k < tree.orientationBegin[s + 1]; ++k)
+      orientations += tree.orientationCount[k];
+    totals.classTotal[s] = std::uint32_t(std::min<std::uint64_t>(all, 0xffffffffu));
+    totals.orientationTotal[s] = std::uint32_t(std::min<std::uint64_t>(orientations, 0xffffffffu));
+    if (all > 0 && votes > 0) {
+      const double objectProbability = double(all - background) / double(all);
+      totals.voteScale[s] = float(objectProbability / double(votes));
+    }
+  }
+  return totals;
+}
+
+std::string treeName(const forest::Tree& tree) { return "tree-" + std::to_string(tree.index); }
+
+// Names the first training parameter in which two trees differ.
+std::string parameterDifference(const forest::TrainingParameters& a, const forest::TrainingParameters& b) {
+  std::ostringstream s;
+#define HF_DIFF(field)                                                          \
+  if (!(a.field == b.field)) {                                                  \
+    s << #field << " " << a.field << " vs " << b.field;                         \
+    return s.str();                                                             \
+  }
+  HF_DIFF(maxDepth)
+  HF_DIFF(useCIELab)
+  HF_DIFF(useDepthFilling)
+  HF_DIFF(trainAllDepths)
+  HF_DIFF(featureCount)
+  HF_DIFF(numThresholds)
+  HF_DIFF(samplesPerImage)
+  HF_DIFF(minSampleCount)
+  HF_DIFF(boxRadius)
+  HF_DIFF(regionSize)
+  HF_DIFF(maxTrainingSamples)
+  HF_DIFF(percentageUsageOfDispersion)
+  HF_DIFF(voteCube.bins)
+  HF_DIFF(voteCube.size)
+  HF_DIFF(orientation.bins)
+#undef HF_DIFF
+  return {};
+}
+
+Eigen::Vector3f metricPoint(const HoughGeometry& g, double fx, double fy, double fz) {
+  float x, y, z;
+  pointAt(g, float(fx), float(fy), float(fz), x, y, z);
+  return {x, y, z};
+}
+
+kernels::RegionKernel regionKernelOf(const HoughRegion& region, const HoughGeometry& g) {
+  kernels::RegionKernel k;
+  if (region.kind == HoughRegion::Kind::Sphere) {
+    HF_REQUIRE(region.radius > 0.0f && std::isfinite(region.radius) && region.centre.allFinite(),
+               "second pass: a sphere region needs a finite centre and a positive radius");
+    k.kind = 1;
+    k.x = k.boundX = region.centre.x();
+    k.y = k.boundY = region.centre.y();
+    k.z = k.boundZ = region.centre.z();
+    k.radius2 = region.radius * region.radius;
+    k.boundRadius = region.radius;
+    return k;
+  }
+  HF_REQUIRE(region.radiusCells >= 0, "second pass: a cube region needs a radius >= 0 cells");
+  k.kind = 0;
+  k.cx = region.cell[0];
+  k.cy = region.cell[1];
+  k.cz = region.cell[2];
+  k.r = region.radiusCells;
+  const Eigen::Vector3f centre = metricPoint(g, k.cx + 0.5, k.cy + 0.5, k.cz + 0.5);
+  k.boundX = centre.x();
+  k.boundY = centre.y();
+  k.boundZ = centre.z();
+  float bound = 0.0f;
+  for (int corner = 0; corner < 8; ++corner) {
+    const double fx = (corner & 1) ? k.cx + k.r + 1 : k.cx - k.r;
+    const double fy = (corner & 2) ? k.cy + k.r + 1 : k.cy - k.r;
+    const double fz = std::max((corner & 4) ? k.cz + k.r + 1 : k.cz - k.r, 0);
+    bound = std::max(bound, (metricPoint(g, fx, fy, fz) - centre).norm());
+  }
+  k.boundRadius = bound * 1.001f + 1e-4f;
+  return k;
+}
+
+}  // namespace
+
+struct Detector::State {
+  std::vector<forest::Tree> trees;
+  std::vector<TreeTotals> totals;
+  int depth = 0;
+  int classCount = 0;
+  int orientationBins = 0;
+  forest::FeatureImageOptions featureOptions;
+  kernels::ForestView hostForest;
+
+  // The last frame.
+  bool hasFrame = false;
+  kernels::VoteParams params;
+  u64 total = 0;
+
+  // CPU buffers.
+  forest::FeatureImages hostImages;
+  std::vector<std::int32_t> reached;
+  std::vector<u64> grid;
+
+  // CUDA buffers (empty on the CPU).
+  kernels::ForestView deviceForest;
+  std::vector<forest::DeviceTree> deviceTrees;
+  std::vector<DeviceBuffer<float>> deviceScale;
+  std::vector<DeviceBuffer<std::uint32_t>> deviceClassTotal, deviceOrientationTotal;
+  DeviceBuffer<Rgb8> deviceColor;
+  DeviceBuffer<float> deviceDepth;
+  forest::DeviceFeatureImages deviceImages;
+  DeviceBuffer<std::int32_t> deviceReached;
+  DeviceBuffer<u64> deviceGrid, deviceTotal;
+  DeviceBuffer<kernels::MeanShiftResult> deviceMeanShift;
+  DeviceBuffer<kernels::RegionKernel> deviceRegions;
+  DeviceBuffer<u64> deviceRegionMass, deviceRegionClass, deviceRegionOrientation, deviceBlockClass;
+
+  forest::FeatureImagesView imagesView(const Device& device) const {
+    return device.isCuda() ? deviceImages.view() : hostImages.view();
+  }
+  const std::int32_t* reachedData(const Device& device) const {
+    return device.isCuda() ? deviceReached.data() : reached.data();
+  }
+  const kernels::ForestView& forestView(const Device& device) const {
+    return device.isCuda() ? deviceForest : hostForest;
+  }
+  std::vector<u64> gridToHost(const Device& device) const {
+    return device.isCuda() ? deviceGrid.toHost() : grid;
+  }
+};
+
+namespace {
+
+template <class T>
+void ensureSize(DeviceBuffer<T>& buffer, std::size_t count, const Device& device) {
+  if (buffer.size() != count) buffer = DeviceBuffer<T>(count, device);
+}
+
+[[noreturn]] void noCuda(const Device& device) {
+  throw Error("detection on " + device.toString() + " needs CUDA, but this build of HoughFusion was built without CUDA");
+}
+
+}  // namespace
+
+Detector::Detector(std::vector<forest::Tree> trees, DetectorOptions options, Device device)
+    : options_(std::move(options)), device_(device), state_(std::make_unique<State>()) {
+  HF_REQUIRE(!trees.empty(), "detector: no trees given");
+  HF_REQUIRE(int(trees.size()) <= kernels::kMaxTrees, "detector: " + std::to_string(trees.size()) +
+                                                          " trees given; at most " +
+                                                          std::to_string(kernels::kMaxTrees) + " are supported");
+  HF_REQUIRE(options_.stride >= 1, "detector: the stride must be >= 1, got " + std::to_string(options_.stride));
+  HF_REQUIRE(options_.depth >= 0, "detector: the depth must be >= 1 (or 0 for the leaves)");
+  const HoughGeometry& g = options_.grid;
+  HF_REQUIRE(g.nx > 0 && g.ny > 0 && g.nz > 0 && g.zNear > 0.0f && g.zStep > 0.0f,
+             "detector: the Hough grid needs positive cell counts, near plane and step");
+  const MeanShiftOptions& ms = options_.meanShift;
+  HF_REQUIRE(ms.windowRadius >= 0 && ms.startSpacing >= 1 && ms.maxIterations >= 0 && ms.mergeDistance >= 0.0f &&
+                 ms.maxDetections >= 0 && std::isfinite(ms.threshold),
+             "detector: bad mean-shift options (radius >= 0, spacing >= 1, iterations >= 0, merge distance >= 0)");
+  HF_REQUIRE(ms.maxDetections <= kernels::kMaxRegions,
+             "detector: at most " + std::to_string(kernels::kMaxRegions) + " detections per frame");
+
+  const forest::Tree& first = trees.front();
+  int deepest = 0;
+  for (const forest::Tree& tree : trees) {
+    tree.validate(treeName(tree));
+    if (!(tree.parameters == first.parameters)) {
+      std::string difference = parameterDifference(first.parameters, tree.parameters);
+      throw Error("detector: " + treeName(tree) + " was trained with other parameters than " + treeName(first) +
+                  (difference.empty() ? std::string() : " (" + difference + ")") +
+                  "; use trees of one forest");
+    }
+    HF_REQUIRE(tree.classCount == first.classCount,
+               "detector: " + treeName(tree) + " has " + std::to_string(tree.classCount) + " classes, " +
+                   treeName(first) + " " + std::to_string(first.classCount));
+    HF_REQUIRE(tree.nodeCount() > 0, "detector: " + treeName(tree) + " has no nodes");
+    deepest = std::max(deepest, tree.depth());
+  }
+  const forest::TrainingParameters& p = first.parameters;
+  if (options_.depth > 0) {
+    HF_REQUIRE(options_.depth <= p.maxDepth, "detector: depth " + std::to_string(options_.depth) +
+                                                 " is beyond the trained depth " + std::to_string(p.maxDepth));
+    if (options_.depth < deepest && !p.trainAllDepths)
+      throw Error("detector: depth " + std::to_string(options_.depth) + " is above the leaves (trees reach depth " +
+                  std::to_string(deepest) + "); only trees trained with --trainAllDepths can stop early");
+  }
+  State& s = *state_;
+  s.depth = options_.depth > 0 ? options_.depth : deepest;
+  s.classCount = first.classCount;
+  s.orientationBins = p.orientation.bins * p.orientation.bins * p.orientation.bins;
+  s.featureOptions.useCIELab = p.useCIELab;
+  s.featureOptions.fillDepth = p.useDepthFilling;
+  s.trees = std::move(trees);
+  s.hostForest.treeCount = int(s.trees.size());
+  for (const forest::Tree& tree : s.trees) s.totals.push_back(totalsOf(tree));
+  for (std::size_t t = 0; t < s.trees.size(); ++t) {
+    s.hostForest.trees[t] = s.trees[t].view();
+    s.hostForest.totals[t] = {s.totals[t].voteScale.data(), s.totals[t].classTotal.data(),
+                              s.totals[t].orientationTotal.data()};
+  }
+  if (device_.isCuda()) {
+#if HF_HAVE_CUDA
+    s.deviceForest.treeCount = s.hostForest.treeCount;
+    for (std::size_t t = 0; t < s.trees.size(); ++t) {
+      s.deviceTrees.push_back(forest::DeviceTree::upload(s.trees[t], device_));
+      s.deviceScale.push_back(DeviceBuffer<float>::fromHost(s.totals[t].voteScale, device_));
+      s.deviceClassTotal.push_back(DeviceBuffer<std::uint32_t>::fromHost(s.totals[t].classTotal, device_));
+      s.deviceOrientationTotal.push_back(DeviceBuffer<std::uint32_t>::fromHost(s.totals[t].orientationTotal, device_));
+      s.deviceForest.trees[t] = s.deviceTrees.back().view();
+      s.deviceForest.totals[t] = {s.deviceScale.back().data(), s.deviceClassTotal.back().data(),
+                                  s.deviceOrientationTotal.back().data()};
+    }
+    s.deviceTotal = DeviceBuffer<u64>(1, device_);
+#else
+    noCuda(device_);
+#endif
+  }
+}
+
+Detector::~Detector() = default;
+Detector::Detector(Detector&&) noexcept = default;
+Detector& Detector::operator=(Detector&&) noexcept = default;
+
+int Detector::classCount() const { return state_->classCount; }
+int Detector::depth() const { return state_->depth; }
+const std::vector<forest::Tree>& Detector::trees() const { return state_->trees; }
+
+FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& depth, const Intrinsics& camera,
+                                 StageTimings* timings) {
+  State& s = *state_;
+  HF_REQUIRE(!depth.empty() && depth.sameSize(color),
+             "detector: colour (" + std::to_string(color.width()) + "x" + std::to_string(color.height()) +
+                 ") and depth (" + std::to_string(depth.width()) + "x" + std::to_string(depth.height()) +
+                 ") must be non-empty and of one size");
+  HF_REQUIRE(depth.sameSize(camera.width, camera.height),
+             "detector: the frame is " + std::to_string(depth.width()) + "x" + std::to_string(depth.height()) +
+                 " but the camera " + std::to_string(camera.width) + "x" + std::to_string(camera.height));
+  kernels::VoteParams& p = s.params;
+  p.grid = options_.grid;
+  p.grid.fx = camera.fx;
+  p.grid.fy = camera.fy;
+  p.grid.cx = camera.cx;
+  p.grid.cy = camera.cy;
+  p.grid.width = camera.width;
+  p.grid.height = camera.height;
+  p.stride = options_.stride;
+  p.stridedWidth = (camera.width + p.stride - 1) / p.stride;
+  p.stridedHeight = (camera.height + p.stride - 1) / p.stride;
+  p.maxDepth = s.depth;
+  const std::size_t elements = std::size_t(p.pixelsPerTree()) * s.trees.size();
+  const std::size_t cells = std::size_t(p.grid.cellCount());
+  const MeanShiftOptions& ms = options_.meanShift;
+  const int starts = kernels::startCount(p.grid, ms.startSpacing);
+  std::vector<kernels::MeanShiftResult> shifted(static_cast<std::size_t>(starts));
+
+  FrameDetections result;
+  for (int y = 0; y < depth.height(); y += p.stride)
+    for (int x = 0; x < depth.width(); x += p.stride)
+      if (depth(x, y) > 0.0f) ++result.validPixels;
+
+  [[maybe_unused]] const bool sync = timings != nullptr;
+  std::optional<ScopedTimer> timer;
+  if (device_.isCpu()) {
+    {
+      ScopedTimer stage(timings, "preprocessing");
+      s.hostImages = forest::computeFeatureImages(color.view(), depth.view(), s.featureOptions);
+    }
+    {
+      ScopedTimer stage(timings, "voting");
+      s.reached.resize(elements);
+      s.grid.assign(cells, 0);
+      detail::voteCpu(s.hostForest, s.hostImages.view(), p, s.reached.data(), s.grid.data());
+    }
+    timer.emplace(timings, "mean shift");
+    s.total = detail::sumCpu(s.grid.data(), std::int64_t(cells));
+    detail::meanShiftCpu(s.grid.data(), p.grid, ms.startSpacing, ms.windowRadius, ms.maxIterations, starts,
+                         shifted.data());
+  } else {
+#if HF_HAVE_CUDA
+    {
+      ScopedTimer stage(timings, "upload");
+      ensureSize(s.deviceColor, std::size_t(color.pixelCount()), device_);
+      ensureSize(s.deviceDepth, std::size_t(depth.pixelCount()), device_);
+      s.deviceColor.upload(color.data(), std::size_t(color.pixelCount()));
+      s.deviceDepth.upload(depth.data(), std::size_t(depth.pixelCount()));
+      if (sync) synchronize(device_);
+    }
+    {
+      ScopedTimer stage(timings, "preprocessing");
+      s.deviceImages = forest::computeFeatureImagesCuda(s.deviceColor.data(), s.deviceDepth.data(), camera.width,
+                                                        camera.height, s.featureOptions, device_);
+      if (sync) synchronize(device_);
+    }
+    {
+      ScopedTimer stage(timings, "voting");
+      ensureSize(s.deviceReached, elements, device_);
+      ensureSize(s.deviceGrid, cells, device_);
+      s.deviceGrid.zero();
+      detail::voteCuda(s.deviceForest, s.deviceImages.view(), p, s.deviceReached.data(), s.deviceGrid.data());
+      if (sync) synchronize(device_);
+    }
+    timer.emplace(timings, "mean shift");
+    ensureSize(s.deviceMeanShift, std::size_t(starts), device_);
+    detail::sumCuda(s.deviceGrid.data(), std::int64_t(cells), s.deviceTotal.data());
+    detail::meanShiftCuda(s.deviceGrid.data(), p.grid, ms.startSpacing, ms.windowRadius, ms.maxIterations, starts,
+                          s.deviceMeanShift.data());
+    s.deviceMeanShift.download(shifted.data(), shifted.size());
+    s.deviceTotal.download(&s.total, 1);
+#else
+    noCuda(device_);
+#endif
+  }
+  s.hasFrame = true;
+  result.totalVotes = double(s.total) * kFixedToVotes;
+
+  // Merge: one candidate per distinct converged cell, strongest first, then drop those
+  // within mergeDistance of a stronger one.
+  struct Candidate {
+    int cell[3];
+    std::int64_t index;
+    double weight;
+    Eigen::Vector3f centre;
+  };
+  std::vector<Candidate> candidates;
+  if (s.total > 0) {
+    std::unordered_map<std::int64_t, bool> seen;
+    for (const kernels::MeanShiftResult& r : shifted) {
+      if (r.sums.m == 0) continue;
+      const std::int64_t index = cellIndex(p.grid, r.cell[0], r.cell[1], r.cell[2]);
+      if (!seen.emplace(index, true).second) continue;
+      const double m = double(r.sums.m);
+      candidates.push_back({{r.cell[0], r.cell[1], r.cell[2]},
+                            index,
+                            double(r.sums.m) / double(s.total),
+                            metricPoint(p.grid, double(r.sums.mx) / m + 0.5, double(r.sums.my) / m + 0.5,
+                                        double(r.sums.mz) / m + 0.5)});
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return a.weight != b.weight ? a.weight > b.weight : a.index < b.index;
+  });
+  std::vector<Candidate> kept;
+  for (const Candidate& c : candidates) {
+    if (c.weight < double(ms.threshold) || int(kept.size()) >= ms.maxDetections) break;
+    bool merged = false;
+    for (const Candidate& k : kept)
+      if ((k.centre - c.centre).norm() <= ms.mergeDistance) {
+        merged = true;
+        break;
+      }
+    if (!merged) kept.push_back(c);
+  }
+  timer.reset();
+
+  ScopedTimer second(timings, "second pass");
+  std::vector<HoughRegion> regions;
+  for (const Candidate& c : kept) {
+    HoughRegion region;
+    region.kind = HoughRegion::Kind::CellCube;
+    std::copy(c.cell, c.cell + 3, region.cell);
+    region.radiusCells = ms.windowRadius;
+    regions.push_back(region);
+  }
+  const std::vector<RegionVotes> votes = retrieve(regions);
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    Detection d;
+    d.classId = votes[i].classId;
+    d.centre = kept[i].centre;
+    d.orientation = votes[i].orientation;
+    d.score = float(kept[i].weight);
+    d.classScores = votes[i].classScores;
+    const auto size = options_.classBoxSizes.find(d.classId);
+    d.size = size != options_.classBoxSizes.end() ? size->second : options_.defaultBoxSize;
+    result.detections.push_back(std::move(d));
+  }
+  return result;
+}
+
+std::vector<RegionVotes> Detector::retrieve(const std::vector<HoughRegion>& regions) {
+  State& s = *state_;
+  HF_REQUIRE(s.hasFrame || regions.empty(), "detector: retrieve() needs a frame; call detect() first");
+  std::vector<RegionVotes> out;
+  const int C = s.classCount, M = s.orientationBins;
+  const forest::OrientationGeometry orientation = s.trees.front().parameters.orientation;
+  for (std::size_t begin = 0; begin < regions.size(); begin += kernels::kMaxRegions) {
+    const int R = int(std::min<std::size_t>(kernels::kMaxRegions, regions.size() - begin));
+    std::vector<kernels::RegionKernel> kernelRegions;
+    for (int r = 0; r < R; ++r) kernelRegions.push_back(regionKernelOf(regions[begin + std::size_t(r)], s.params.grid));
+    std::vector<u64> mass(std::size_t(R), 0), classes(std::size_t(R) * C, 0), orientations(std::size_t(R) * M, 0);
+    if (device_.isCpu()) {
+      detail::retrieveCpu(s.hostForest, s.hostImages.view(), s.params, s.reached.data(), kernelRegions.data(), R, C, M,
+                          mass.data(), classes.data(), orientations.data());
+    } else {
+#if HF_HAVE_CUDA
+      ensureSize(s.deviceRegions, std::size_t(kernels::kMaxRegions), device_);
+      ensureSize(s.deviceRegionMass, std::size_t(kernels::kMaxRegions), device_);
+      ensureSize(s.deviceRegionClass, std::size_t(kernels::kMaxRegions) * C, device_);
+      ensureSize(s.deviceRegionOrientation, std::size_t(kernels::kMaxRegions) * M, device_);
+      kernelRegions.resize(kernels::kMaxRegions);
+      s.deviceRegions.upload(kernelRegions);
+      s.deviceRegionMass.zero();
+      s.deviceRegionClass.zero();
+      s.deviceRegionOrientation.zero();
+      detail::retrieveCuda(s.deviceForest, s.deviceImages.view(), s.params, s.deviceReached.data(),
+                           s.deviceRegions.data(), R, C, M, s.deviceRegionMass.data(), s.deviceRegionClass.data(),
+                           s.deviceRegionOrientation.data());
+      const std::vector<u64> m = s.deviceRegionMass.toHost(), c = s.deviceRegionClass.toHost(),
+                             o = s.deviceRegionOrientation.toHost();
+      std::copy(m.begin(), m.begin() + R, mass.begin());
+      std::copy(c.begin(), c.begin() + std::ptrdiff_t(R) * C, classes.begin());
+      std::copy(o.begin(), o.begin() + std::ptrdiff_t(R) * M, orientations.begin());
+#else
+      noCuda(device_);
+#endif
+    }
+    for (int r = 0; r < R; ++r) {
+      RegionVotes v;
+      v.mass = s.total > 0 ? double(mass[std::size_t(r)]) / double(s.total) : 0.0;
+      v.classScores.resize(std::size_t(C));
+      for (int c = 0; c < C; ++c) v.classScores[std::size_t(c)] = double(classes[std::size_t(r) * C + c]) * kFixedToVotes;
+      v.classId = eval::argmaxObjectClass(v.classScores);
+      v.orientationVotes.resize(std::size_t(M));
+      int best = -1;
+      u64 bestVotes = 0;
+      for (int b = 0; b < M; ++b) {
+        const u64 value = orientations[std::size_t(r) * M + b];
+        v.orientationVotes[std::size_t(b)] = double(value) * kFixedToVotes;
+        if (value > bestVotes) {
+          bestVotes = value;
+          best = b;
+        }
+      }
+      if (best >= 0) {
+        float qx, qy, qz;
+        forest::orientationBinCentre(orientation, best, qx, qy, qz);
+        const float qw = std::sqrt(std::max(0.0f, 1.0f - qx * qx - qy * qy - qz * qz));
+        v.orientation = Eigen::Quaternionf(qw, qx, qy, qz).normalized();
+        v.hasOrientation = true;
+      }
+      out.push_back(std::move(v));
+    }
+  }
+  return out;
+}
+
+HoughSpace Detector::houghSpace() const {
+  const State& s = *state_;
+  HF_REQUIRE(s.hasFrame, "detector: houghSpace() needs a frame; call detect() first");
+  HoughSpace space;
+  space.geometry = s.params.grid;
+  space.totalVotes = double(s.total) * kFixedToVotes;
+  const std::vector<u64> grid = s.gridToHost(device_);
+  space.mass.resize(grid.size());
+  const double scale = s.total > 0 ? 1.0 / double(s.total) : 0.0;
+  for (std::size_t i = 0; i < grid.size(); ++i) space.mass[i] = float(double(grid[i]) * scale);
+  return space;
+}
+
+std::vector<EvaluationBlock> Detector::evaluationBlocks(int blockSize) {
+  State& s = *state_;
+  HF_REQUIRE(s.hasFrame, "detector: evaluationBlocks() needs a frame; call detect() first");
+  HF_REQUIRE(blockSize >= 1, "detector: the evaluation block size must be >= 1");
+  const HoughGeometry& g = s.params.grid;
+  const int bx = (g.nx + blockSize - 1) / blockSize, by = (g.ny + blockSize - 1) / blockSize,
+            bz = (g.nz + blockSize - 1) / blockSize;
+  const std::size_t blocks = std::size_t(bx) * by * bz;
+  const int C = s.classCount;
+  std::vector<u64> blockClass(blocks * C, 0);
+  if (device_.isCpu()) {
+    detail::blockClassesCpu(s.hostForest, s.hostImages.view(), s.params, s.reached.data(), blockSize, bx, by, C,
+                            blockClass.data());
+  } else {
+#if HF_HAVE_CUDA
+    ensureSize(s.deviceBlockClass, blocks * C, device_);
+    s.deviceBlockClass.zero();
+    detail::blockClassesCuda(s.deviceForest, s.deviceImages.view(), s.params, s.deviceReached.data(), blockSize, bx, by,
+                             C, s.deviceBlockClass.data());
+    blockClass = s.deviceBlockClass.toHost();
+#else
+    noCuda(device_);
+#endif
+  }
+  const std::vector<u64> grid = s.gridToHost(device_);
+  std::vector<double> m(blocks, 0.0), mx(blocks, 0.0), my(blocks, 0.0), mz(blocks, 0.0);
+  for (int iz = 0; iz < g.nz; ++iz)
+    for (int iy = 0; iy < g.ny; ++iy) {
+      const u64* line = grid.data() + cellIndex(g, 0, iy, iz);
+      const std::size_t rowBlock = std::size_t(bx) * (std::size_t(iy / blockSize) + std::size_t(by) * (iz / blockSize));
+      for (int ix = 0; ix < g.nx; ++ix) {
+        if (line[ix] == 0) continue;
+        const double w = double(line[ix]);
+        const std::size_t b = rowBlock + std::size_t(ix / blockSize);
+        m[b] += w;
+        mx[b] += w * (ix + 0.5);
+        my[b] += w * (iy + 0.5);
+        mz[b] += w * (iz + 0.5);
+      }
+    }
+  std::vector<EvaluationBlock> out;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    if (m[b] <= 0.0) continue;
+    EvaluationBlock block;
+    block.centre = metricPoint(g, mx[b] / m[b], my[b] / m[b], mz[b] / m[b]);
+    block.mass = float(m[b] / double(s.total));
+    std::vector<double> scores(static_cast<std::size_t>(C));
+    for (int c = 0; c < C; ++c) scores[std::size_t(c)] = double(blockClass[b * C + c]);
+    block.classId = eval::argmaxObjectClass(scores);
+    out.push_back(block);
+  }
+  return out;
+}
+
+std::map<int, Eigen::Vector3f> classBoxSizesFromDataset(const std::filesystem::path& folder) {
+  const io::DatasetReader reader(folder);
+  std::map<int, Eigen::Vector3d> sums;
+  std::map<int, long> counts;
+  for (std::int64_t i = 0; i < reader.frameCount(); ++i)
+    for (const io::ObjectAnnotation& object : io::readObjectAnnotations(reader.paths(i).json)) {
+      sums.try_emplace(object.classId, Eigen::Vector3d::Zero());
+      sums[object.classId] += object.size.cast<double>();
+      ++counts[object.classId];
+    }
+  std::map<int, Eigen::Vector3f> sizes;
+  for (const auto& [c, sum] : sums) sizes[c] = (sum / double(counts[c])).cast<float>();
+  return sizes;
+}
+
+}  // namespace hf::detect
