@@ -179,9 +179,11 @@ void ensureSize(DeviceBuffer<T>& buffer, std::size_t count, const Device& device
   if (buffer.size() != count) buffer = DeviceBuffer<T>(count, device);
 }
 
+#if !HF_HAVE_CUDA
 [[noreturn]] void noCuda(const Device& device) {
   throw Error("detection on " + device.toString() + " needs CUDA, but this build of HoughFusion was built without CUDA");
 }
+#endif
 
 }  // namespace
 

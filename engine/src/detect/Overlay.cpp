@@ -1,0 +1,78 @@
+#include "hf/detect/Overlay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "hf/core/Error.h"
+#include "hf/eval/Raster.h"
+
+namespace hf::detect {
+
+Rgb8 classColour(int classId) {
+  static constexpr Rgb8 kColours[] = {{200, 200, 200}, {255, 60, 60},  {60, 220, 60}, {70, 130, 255},
+                                      {255, 200, 40},  {220, 80, 220}, {40, 220, 220}};
+  return kColours[std::size_t(std::max(classId, 0)) % std::size(kColours)];
+}
+
+std::vector<Eigen::Vector3f> boxCorners(const Detection& detection) {
+  const Eigen::Matrix3f rotation = detection.orientation.normalized().toRotationMatrix();
+  std::vector<Eigen::Vector3f> corners;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3f local((k & 1) ? 0.5f : -0.5f, (k & 2) ? 0.5f : -0.5f, (k & 4) ? 0.5f : -0.5f);
+    corners.push_back(detection.centre + rotation * local.cwiseProduct(detection.size));
+  }
+  return corners;
+}
+
+Image<Rgb8> renderDetectionOverlay(const Image<Rgb8>& colour, const std::vector<Detection>& detections,
+                                   const Intrinsics& camera) {
+  Image<Rgb8> image = colour;
+  constexpr float kNear = 0.05f;
+  for (const Detection& d : detections) {
+    const Rgb8 c = classColour(d.classId);
+    const std::vector<Eigen::Vector3f> corners = boxCorners(d);
+    for (int a = 0; a < 8; ++a)
+      for (int bit = 0; bit < 3; ++bit) {
+        const int b = a | (1 << bit);
+        if (b == a) continue;
+        if (corners[a].z() < kNear || corners[b].z() < kNear) continue;
+        float ua, va, ub, vb;
+        camera.project(corners[a].x(), corners[a].y(), corners[a].z(), ua, va);
+        camera.project(corners[b].x(), corners[b].y(), corners[b].z(), ub, vb);
+        eval::drawLine(image, ua, va, ub, vb, c, 2);
+      }
+    if (d.centre.z() > kNear) {
+      float u, v;
+      camera.project(d.centre.x(), d.centre.y(), d.centre.z(), u, v);
+      eval::fillRect(image, int(u) - 2, int(v) - 2, 5, 5, c);
+      char label[48];
+      std::snprintf(label, sizeof(label), "C%d %.2f", d.classId, double(d.score));
+      eval::drawText(image, int(u) + 5, int(v) - 10, label, c);
+    }
+  }
+  return image;
+}
+
+Image<Rgb8> renderHoughProjection(const HoughSpace& space, int scale) {
+  HF_REQUIRE(scale >= 1, "Hough projection: the scale must be >= 1");
+  const HoughGeometry& g = space.geometry;
+  HF_REQUIRE(std::int64_t(space.mass.size()) == g.cellCount(), "Hough projection: the space has the wrong size");
+  std::vector<double> sum(std::size_t(g.nx) * g.ny, 0.0);
+  for (int iz = 0; iz < g.nz; ++iz)
+    for (int iy = 0; iy < g.ny; ++iy)
+      for (int ix = 0; ix < g.nx; ++ix) sum[std::size_t(iy) * g.nx + ix] += space.mass[std::size_t(cellIndex(g, ix, iy, iz))];
+  const double peak = *std::max_element(sum.begin(), sum.end());
+  Image<Rgb8> image(g.nx * scale, g.ny * scale);
+  for (int iy = 0; iy < g.ny; ++iy)
+    for (int ix = 0; ix < g.nx; ++ix) {
+      const double t = peak > 0.0 ? std::sqrt(sum[std::size_t(iy) * g.nx + ix] / peak) : 0.0;
+      // black → red → yellow → white
+      const Rgb8 c{std::uint8_t(std::clamp(3.0 * t, 0.0, 1.0) * 255), std::uint8_t(std::clamp(3.0 * t - 1.0, 0.0, 1.0) * 255),
+                   std::uint8_t(std::clamp(3.0 * t - 2.0, 0.0, 1.0) * 255)};
+      eval::fillRect(image, ix * scale, iy * scale, scale, scale, c);
+    }
+  return image;
+}
+
+}  // namespace hf::detect
