@@ -12,12 +12,19 @@ void declareConvert(ArgParser& parser);
 int runConvert(const VerbContext& context);
 void declareSynth(ArgParser& parser);
 int runSynth(const VerbContext& context);
+void declarePredict(ArgParser& parser);
+int runPredict(const VerbContext& context);
+void declareDetect(ArgParser& parser);
+int runDetect(const VerbContext& context);
 
 const std::vector<Verb>& verbTable() {
   static const std::vector<Verb> table = {
       {"info", "frames, resolution, intrinsics and depth range of a source", declareInfo, runInfo},
       {"convert", "any source into a dataset folder", declareConvert, runConvert},
       {"synth", "synthetic RGB-D benchmarks with exact ground truth", declareSynth, runSynth},
+      {"predict", "evaluate a forest on a test set: AP, precision-recall, confusion matrix", declarePredict,
+       runPredict},
+      {"detect", "Hough-forest detection per frame (JSON lines, overlays, timings)", declareDetect, runDetect},
   };
   return table;
 }

@@ -1,0 +1,91 @@
+// hf predict START MAX TESTDIR STATSDIR TREE...: the thesis's curfil_predict (Appendix B,
+// Listing B.2): evaluates the forest on an annotated test set at each depth from START
+// to MAX and writes performance.data, precision_recall.data, confusion_matrix.data,
+// report.json and precision_recall.png into STATSDIR.
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "ProgressBar.h"
+#include "Verb.h"
+#include "hf/core/Progress.h"
+#include "hf/detect/Evaluation.h"
+#include "hf/forest/ForestFile.h"
+
+namespace hf::cli {
+
+void declarePredict(ArgParser& parser) {
+  parser.positional("START", "the first tree depth to test (root = 1)")
+      .positional("MAX", "the last tree depth to test")
+      .positional("TESTDIR", "the annotated test set: a dataset folder or a folder of them")
+      .positional("STATSDIR", "where the statistics files go (created if needed)")
+      .positionalList("TREE", "tree files (tree-*.json.gz) or a folder holding them")
+      .option({"--stride"}, "S", "vote with every S-th pixel in x and y", "1")
+      .option({"--frames", "-n"}, "N", "evaluate only the first N frames (default: all)")
+      .option({"--block"}, "B", "evaluation-grid blocks of B x B x B Hough cells", "8")
+      .option({"--threshold"}, "T", "minimum normalised vote mass of a mean-shift detection (report.json)", "0.02")
+      .epilog("Writes, as curfil_predict did:\n"
+              "  performance.data       # Avg_Precision Avg_Accuracy Avg_Orientation_Error(Degrees)\n"
+              "  precision_recall.data  # Recall Precision   (per depth)\n"
+              "  confusion_matrix.data  # Depth True_Class Predicted_0 ...\n"
+              "and report.json and precision_recall.png.\n"
+              "Example: hf predict 15 15 /tmp/test/dataset /tmp/stats /tmp/forest/tree-*.json.gz");
+}
+
+int runPredict(const VerbContext& context) {
+  const ParsedArgs& args = context.args;
+  detect::EvaluationOptions options;
+  const auto depthOf = [&](const char* name) {
+    const std::string text = args.positional(name);
+    try {
+      std::size_t used = 0;
+      const long value = std::stol(text, &used);
+      if (used == text.size() && value >= 1 && value <= 1000) return int(value);
+    } catch (const std::exception&) {
+    }
+    throw UsageError(std::string(name) + ": '" + text + "' is not a tree depth (a whole number >= 1)");
+  };
+  options.startDepth = depthOf("START");
+  options.maxDepth = depthOf("MAX");
+  if (options.maxDepth < options.startDepth)
+    throw UsageError("MAX (" + std::to_string(options.maxDepth) + ") must not be below START (" +
+                     std::to_string(options.startDepth) + ")");
+  options.detector.stride = int(args.integer("--stride", 1, 64));
+  options.detector.meanShift.threshold = float(args.number("--threshold", 0.0, 1.0));
+  options.blockSize = int(args.integer("--block", 1, 64));
+  if (args.given("--frames")) options.maxFrames = args.integer("--frames", 1);
+  const std::vector<std::string> treeArgs = args.positionals("TREE");
+  const std::vector<std::filesystem::path> treePaths(treeArgs.begin(), treeArgs.end());
+  const std::vector<forest::Tree> trees = forest::readForest(treePaths);
+
+  ProgressBar bar(context.err, context.terminal);
+  Progress progress(bar.callback());
+  progress.setStage("predict");
+  const std::vector<eval::DepthEvaluation> results =
+      detect::evaluateForest(trees, args.positional("TESTDIR"), options, context.device, progress);
+  bar.finish();
+
+  eval::ReportContext report;
+  report.testFolder = args.positional("TESTDIR");
+  report.trees = treeArgs;
+  report.device = context.device.describe();
+  report.stride = options.detector.stride;
+  eval::writeEvaluationFiles(args.positional("STATSDIR"), results, report);
+
+  for (const eval::DepthEvaluation& r : results) {
+    char line[256];
+    std::snprintf(line, sizeof(line),
+                  "depth %d: AP %.4f (class-agnostic %.4f, class-aware %.4f), accuracy %.4f, orientation error "
+                  "%.2f deg, %ld objects in %ld frames, %.1f ms/frame\n",
+                  r.depth, r.curve.averagePrecision, r.averagePrecisionClassAgnostic, r.averagePrecisionClassAware,
+                  r.confusion.accuracy(), r.orientation.meanDegrees(), r.objects, r.frames, 1e3 * r.secondsPerFrame);
+    context.out << line;
+  }
+  context.out << "wrote performance.data, precision_recall.data, confusion_matrix.data, report.json and "
+                 "precision_recall.png to "
+              << args.positional("STATSDIR") << "\n";
+  return 0;
+}
+
+}  // namespace hf::cli
