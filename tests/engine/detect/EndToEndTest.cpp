@@ -74,10 +74,14 @@ TEST(EndToEnd, TrainedForestFindsTheObjectsOfItsTrainingFrames) {
       const eval::GroundTruthObject truth = groundTruthOf(object);
       ++objects;
       double nearest = 1e9;
-      for (const Detection& d : detections.detections) nearest = std::min(nearest, double((d.centre - truth.centre).norm()));
-      if (nearest < 0.10) ++found;
-
-      worst = std::max(worst, nearest < 1e8 ? nearest : 0.0);
+      int nearestClass = -1;
+      for (const Detection& d : detections.detections)
+        if ((d.centre - truth.centre).norm() < nearest) {
+          nearest = (d.centre - truth.centre).norm();
+          nearestClass = d.classId;
+        }
+      if (nearest < 0.06) ++found;
+      if (nearestClass == object.classId) ++classified;
     }
   }
   ASSERT_GT(objects, 0);
