@@ -16,6 +16,10 @@ void declareFuse(ArgParser& parser);
 int runFuse(const VerbContext& context);
 void declareAte(ArgParser& parser);
 int runAte(const VerbContext& context);
+void declarePredict(ArgParser& parser);
+int runPredict(const VerbContext& context);
+void declareDetect(ArgParser& parser);
+int runDetect(const VerbContext& context);
 
 const std::vector<Verb>& verbTable() {
   static const std::vector<Verb> table = {
@@ -24,6 +28,9 @@ const std::vector<Verb>& verbTable() {
       {"synth", "synthetic RGB-D benchmarks with exact ground truth", declareSynth, runSynth},
       {"fuse", "KinectFusion: trajectory (TUM format), mesh, timings", declareFuse, runFuse},
       {"ate", "absolute trajectory error of an estimate against ground truth", declareAte, runAte},
+      {"predict", "evaluate a forest on a test set: AP, precision-recall, confusion matrix", declarePredict,
+       runPredict},
+      {"detect", "Hough-forest detection per frame (JSON lines, overlays, timings)", declareDetect, runDetect},
   };
   return table;
 }
