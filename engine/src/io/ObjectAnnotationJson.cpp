@@ -1,5 +1,6 @@
 #include "hf/io/ObjectAnnotationJson.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hf/core/Error.h"
@@ -11,6 +12,8 @@ namespace hf::io {
 void validateObjectAnnotation(const ObjectAnnotation& object, const std::string& context) {
   if (object.id < 0) throw Error(context + ": object id must be >= 0, got " + std::to_string(object.id));
   if (object.classId < 0) throw Error(context + ": object class must be >= 0, got " + std::to_string(object.classId));
+  if (!(object.visibleFraction <= 1.0f))
+    throw Error(context + ": object visible fraction must be <= 1 (negative: unknown)");
   if (!isFinite(object.cameraFromObject)) throw Error(context + ": object pose has a non-finite value (NaN or inf)");
   for (int i = 0; i < 3; ++i)
     if (!std::isfinite(object.size[i]) || !(object.size[i] > 0))
@@ -27,7 +30,7 @@ std::vector<ObjectAnnotation> parseObjectAnnotations(std::string_view text, cons
   for (std::size_t i = 0; i < root.size(); ++i) {
     const JsonValue entry = root.at(i);
     entry.requireObject();
-    entry.requireOnlyKeys({"id", "class", "object_transform"});
+    entry.requireOnlyKeys({"id", "class", "object_transform", "visib_fract"});
     ObjectAnnotation object;
     object.id = entry.field("id").int32(0, 65535);  // ids are mask values: uint16
     object.classId = entry.field("class").int32(0);
@@ -43,6 +46,11 @@ std::vector<ObjectAnnotation> parseObjectAnnotations(std::string_view text, cons
       object.size[k] = float(v[7 + k]);
       if (!(object.size[k] > 0))
         transform.at(std::size_t(7 + k)).fail("(box edge length) must be positive, got " + std::to_string(v[7 + k]));
+    }
+    if (auto fraction = entry.optionalField("visib_fract")) {
+      const double f = fraction->number();
+      if (!(f >= 0.0 && f <= 1.0)) fraction->fail("must be in [0, 1]");
+      object.visibleFraction = float(f);
     }
     objects.push_back(object);
   }
@@ -67,6 +75,7 @@ std::string objectAnnotationsToJson(const std::vector<ObjectAnnotation>& objects
     for (float value : poseToTum(object.cameraFromObject)) writer.value(value);
     for (int k = 0; k < 3; ++k) writer.value(object.size[k]);
     writer.endArray();
+    if (object.visibleFraction >= 0.0f) writer.field("visib_fract", std::min(object.visibleFraction, 1.0f));
     writer.endObject();
   }
   writer.endArray();

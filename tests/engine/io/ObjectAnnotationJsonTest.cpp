@@ -44,6 +44,22 @@ TEST(ObjectAnnotationJson, WriteThenParseGivesTheSameObjects) {
   EXPECT_EQ(objectAnnotationsToJson(parsed), objectAnnotationsToJson(objects));
 }
 
+TEST(ObjectAnnotationJson, VisibleFractionIsOptionalAndRoundTrips) {
+  ObjectAnnotation seen = chair();
+  seen.visibleFraction = 0.625f;
+  const std::string text = objectAnnotationsToJson({chair(), seen});
+  EXPECT_EQ(text.find("visib_fract"), text.rfind("visib_fract"));  // written once: unknown is left out
+  const auto parsed = parseObjectAnnotations(text, "f.json");
+  ASSERT_EQ(parsed.size(), 2u);
+  EXPECT_LT(parsed[0].visibleFraction, 0.0f);
+  EXPECT_EQ(parsed[1].visibleFraction, 0.625f);
+  EXPECT_NE(errorOf([] {
+              parseObjectAnnotations(R"([{"id":1,"class":2,"visib_fract":1.5,"object_transform":[0,0,1,0,0,0,1,1,1,1]}])",
+                                     "f.json");
+            }).find("visib_fract"),
+            std::string::npos);
+}
+
 TEST(ObjectAnnotationJson, QuaternionIsWrittenScalarLast) {
   const std::string text = objectAnnotationsToJson({chair()});
   EXPECT_NE(text.find("\"object_transform\":[0.25,-0.125,2,0,0,0.382683"), std::string::npos) << text;

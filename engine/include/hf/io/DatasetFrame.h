@@ -14,12 +14,16 @@
 namespace hf::io {
 
 /// One annotated object of a frame; in frame-NNNNNN.json as
-/// {"id":1,"class":2,"object_transform":[tx,ty,tz,qx,qy,qz,qw,sx,sy,sz]}.
+/// {"id":1,"class":2,"object_transform":[tx,ty,tz,qx,qy,qz,qw,sx,sy,sz]}, plus
+/// "visib_fract":0.83 when the visible fraction is known (hf annotate writes it).
 struct ObjectAnnotation {
   int id = 0;       ///< instance id, the value of its pixels in the mask; 0 is the background
   int classId = 0;  ///< object class; 0 is the background
   Pose cameraFromObject = Pose::Identity();       ///< T_camera_object, metres
   Eigen::Vector3f size = Eigen::Vector3f::Zero();  ///< full box edge lengths, metres
+  /// Fraction of the object in view and not occluded, in [0, 1] (docs/annotate.md);
+  /// negative when unknown (then not written).
+  float visibleFraction = -1.0f;
 };
 
 struct DatasetFrame {

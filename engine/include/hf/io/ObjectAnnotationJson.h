@@ -2,7 +2,8 @@
 // The per-frame object list, frame-NNNNNN.json: a JSON array of
 // {"id":int,"class":int,"object_transform":[tx,ty,tz,qx,qy,qz,qw,sx,sy,sz]} where the
 // transform is T_camera_object (metres, quaternion scalar last) and s* are the full box
-// edge lengths in metres. The format is closed: unknown keys are errors.
+// edge lengths in metres; an optional "visib_fract" in [0, 1] is the visible fraction
+// (docs/annotate.md). The format is closed: unknown keys are errors.
 
 #include <filesystem>
 #include <string>

@@ -1,0 +1,98 @@
+#pragma once
+// Object masks (thesis §3.5, Listing 3.2): the model surface raycast from a frame's
+// pose, given as a world-frame vertex map, is labelled pixel by pixel with the id of
+// the first box (in list order) whose six faces contain the hit. Optionally the live
+// depth must agree with the model, so that moving clutter in front of an object is not
+// labelled. Also measures each object's visible fraction (docs/annotate.md):
+//
+//   visible fraction = (box silhouette pixels inside the image not hidden by a surface
+//                       in front of the box) / (area of the whole projected box)
+//
+// i.e. how much of the object's box the camera sees, cut by the image border and by
+// occluders (the model, and the live depth when checked). Both backends, one kernel.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "hf/annotate/BoxesFile.h"
+#include "hf/core/Device.h"
+#include "hf/core/Image.h"
+#include "hf/core/Intrinsics.h"
+#include "hf/core/Pose.h"
+#include "hf/fusion/Float3.h"
+
+namespace hf::annotate {
+
+struct MaskOptions {
+  /// Metres; > 0: a pixel whose live depth is known must agree with the model hit
+  /// within this distance to be labelled (pixels without live depth keep the model's
+  /// label). 0: the model alone decides (the thesis).
+  float depthTolerance = 0.0f;
+  /// Metres above a box's base that belong to the supporting surface (floor, table),
+  /// not to the object: the bottom face of the half-space test is raised by this.
+  float floorMargin = 0.015f;
+  /// Metres: a surface at least this far in front of where a pixel's ray enters a box
+  /// hides the box there (for the visible fraction).
+  float occlusionMargin = 0.01f;
+
+  /// Throws hf::Error unless the values are finite and >= 0.
+  void validate() const;
+};
+
+/// What one box looks like in one frame.
+struct ObjectVisibility {
+  int id = 0;
+  std::int64_t maskPixels = 0;        ///< pixels labelled with this id
+  std::int64_t silhouettePixels = 0;  ///< image pixels whose ray passes through the box
+  std::int64_t occludedPixels = 0;    ///< of those, pixels with a surface in front of the box
+  double projectedArea = 0.0;         ///< pixels² of the whole projected box (beyond the image too)
+  float visibleFraction = 0.0f;       ///< in [0, 1], see above
+};
+
+struct MaskResult {
+  Image<std::uint16_t> mask;            ///< [H, W] box id, 0 = background
+  std::vector<ObjectVisibility> objects;  ///< one per box, in the order of the boxes
+};
+
+/// Renders masks on one device, keeping its buffers from frame to frame. Not
+/// thread-safe; one per worker.
+class MaskRenderer {
+ public:
+  explicit MaskRenderer(const Device& device = Device::cpu(), const MaskOptions& options = {});
+  ~MaskRenderer();
+  MaskRenderer(MaskRenderer&&) noexcept;
+  MaskRenderer& operator=(MaskRenderer&&) noexcept;
+
+  /// The mask of `boxes` for a frame seen from T_world_camera with `intrinsics`:
+  /// `worldVertices` is the model raycast from that pose ([H, W], x = NaN where no
+  /// hit), `liveDepth` the frame's depth in metres (empty: none). Throws hf::Error for
+  /// images of another size than the intrinsics or an invalid box.
+  MaskResult render(const Image<fusion::Float3>& worldVertices, const Image<float>& liveDepth,
+                    const Intrinsics& intrinsics, const Pose& worldFromCamera, const std::vector<WorldBox>& boxes);
+
+  const Device& device() const { return device_; }
+  const MaskOptions& options() const { return options_; }
+
+ private:
+  struct Buffers;
+  Device device_;
+  MaskOptions options_;
+  std::unique_ptr<Buffers> buffers_;
+};
+
+/// One mask without keeping buffers (see MaskRenderer::render).
+MaskResult renderMask(const Device& device, const Image<fusion::Float3>& worldVertices, const Image<float>& liveDepth,
+                      const Intrinsics& intrinsics, const Pose& worldFromCamera, const std::vector<WorldBox>& boxes,
+                      const MaskOptions& options = {});
+
+/// Pixels² of the convex hull of the box's eight corners projected into the image
+/// plane (not clipped to the image); negative when a corner is not in front of the camera.
+double projectedBoxArea(const WorldBox& box, const Intrinsics& intrinsics, const Pose& worldFromCamera);
+
+/// A world-frame vertex map from a depth image seen from T_world_camera (x = NaN where
+/// the depth is 0): what a raycast of a perfect model gives, for tests and tools.
+Image<fusion::Float3> backProjectToWorld(const Image<float>& depth, const Intrinsics& intrinsics,
+                                         const Pose& worldFromCamera);
+
+}  // namespace hf::annotate

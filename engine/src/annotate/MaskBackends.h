@@ -1,0 +1,13 @@
+#pragma once
+// Backend entry points of the object mask (MaskImpl.h); pointers are in the backend's memory.
+
+#include "annotate/MaskKernels.h"
+
+namespace hf::annotate::detail {
+
+void maskCpu(const MaskParams& p, const MaskBox* boxes, const fusion::Float3* vertices, const float* liveDepth,
+             std::uint16_t* mask, std::int32_t* chunkCounts, std::int64_t* totals);
+void maskCuda(const MaskParams& p, const MaskBox* boxes, const fusion::Float3* vertices, const float* liveDepth,
+              std::uint16_t* mask, std::int32_t* chunkCounts, std::int64_t* totals);
+
+}  // namespace hf::annotate::detail

@@ -1,0 +1,25 @@
+#pragma once
+// The object mask written once against parallelFor<B>; instantiated by MaskCPU.cpp and
+// MaskCUDA.cu. Pointers are in the backend's memory.
+
+#include "annotate/MaskKernels.h"
+#include "hf/core/ParallelFor.h"
+
+namespace hf::annotate::detail {
+
+template <Backend B>
+void maskImpl(const MaskParams& p,
+              const MaskBox* boxes,            // [boxCount]
+              const fusion::Float3* vertices,  // [H, W]
+              const float* liveDepth,          // [H, W] or null
+              std::uint16_t* mask,             // [H, W] out
+              std::int32_t* chunkCounts,       // [chunks, boxCount, kMaskCounters] scratch
+              std::int64_t* totals) {          // [boxCount, kMaskCounters] out
+  const std::int64_t chunks = maskChunkCount(p.pixelCount);
+  parallelFor<B>(chunks, [=] HF_HD(std::int64_t c) { maskChunk(c, p, boxes, vertices, liveDepth, mask, chunkCounts); });
+  const int boxCount = p.boxCount;
+  parallelFor<B>(std::int64_t(boxCount) * kMaskCounters,
+                 [=] HF_HD(std::int64_t k) { totals[k] = sumMaskCounter(int(k), chunks, boxCount, chunkCounts); });
+}
+
+}  // namespace hf::annotate::detail

@@ -1,0 +1,141 @@
+#pragma once
+// The per-pixel maths of the object mask (thesis §3.5, Listing 3.2), compiled once for
+// the CPU (MaskCPU.cpp) and once for CUDA (MaskCUDA.cu).
+//
+// Every pixel's ray (camera frame (xn, yn, 1), so a ray parameter t is camera z) is
+// clipped against each box (slab test in the object frame) and its model hit (the
+// raycast surface point) tested against the box's six faces (half-space tests). Per
+// box and chunk of pixels three integers are counted: pixels labelled with the box,
+// pixels whose ray passes through the box (its silhouette inside the image), and of
+// those the pixels where a surface lies in front of the box (occluded).
+
+#include <cmath>
+#include <cstdint>
+
+#include "hf/core/HostDevice.h"
+#include "hf/core/Intrinsics.h"
+#include "hf/core/Pose.h"
+#include "hf/fusion/Float3.h"
+
+namespace hf::annotate::detail {
+
+/// One box as the kernel sees it.
+struct MaskBox {
+  Rigid3f objectFromCamera;  ///< T_object_camera of this frame
+  float halfX = 0, halfY = 0;  ///< half edge lengths, metres
+  float height = 0;          ///< edge length along the object's z (the box spans z in [0, height])
+  float floorMargin = 0;     ///< hits below this height (metres) are the supporting surface, not the object
+  std::uint16_t id = 0;
+};
+
+struct MaskParams {
+  Intrinsics intrinsics;
+  Rigid3f cameraFromWorld;  ///< T_camera_world of this frame
+  float depthTolerance = 0;   ///< metres; > 0: a live depth must agree with the model hit
+  float occlusionMargin = 0;  ///< metres: a surface this far in front of a box's entry hides it
+  int boxCount = 0;
+  std::int64_t pixelCount = 0;
+};
+
+inline constexpr int kMaskCounters = 3;
+inline constexpr int kCountMask = 0;        ///< pixels labelled with the box
+inline constexpr int kCountSilhouette = 1;  ///< pixels whose ray passes through the box
+inline constexpr int kCountOccluded = 2;    ///< silhouette pixels hidden by a surface in front of the box
+inline constexpr std::int64_t kMaskChunk = 64;  ///< pixels per counting chunk
+
+HF_HD_INLINE std::int64_t maskChunkCount(std::int64_t pixels) { return (pixels + kMaskChunk - 1) / kMaskChunk; }
+
+/// The interval [tIn, tOut] of camera-frame ray parameters (camera z) inside the box,
+/// for the ray from `o` along `d` (both in the object frame); false when it misses.
+HF_HD_INLINE bool rayBoxInterval(const MaskBox& box, const float o[3], const float d[3], float& tIn, float& tOut) {
+  const float lo[3] = {-box.halfX, -box.halfY, 0.0f};
+  const float hi[3] = {box.halfX, box.halfY, box.height};
+  tIn = -3.0e38f;
+  tOut = 3.0e38f;
+  for (int k = 0; k < 3; ++k) {
+    if (fabsf(d[k]) < 1e-12f) {
+      if (o[k] < lo[k] || o[k] > hi[k]) return false;
+      continue;
+    }
+    const float inv = 1.0f / d[k];
+    float t1 = (lo[k] - o[k]) * inv, t2 = (hi[k] - o[k]) * inv;
+    if (t1 > t2) {
+      const float s = t1;
+      t1 = t2;
+      t2 = s;
+    }
+    tIn = t1 > tIn ? t1 : tIn;
+    tOut = t2 < tOut ? t2 : tOut;
+  }
+  return tOut > (tIn > 0.0f ? tIn : 0.0f);
+}
+
+/// The six half-space tests of Listing 3.2 on an object-frame point, with the bottom
+/// face raised by the floor margin.
+HF_HD_INLINE bool insideBox(const MaskBox& box, float x, float y, float z) {
+  return x >= -box.halfX && x <= box.halfX && y >= -box.halfY && y <= box.halfY && z >= box.floorMargin &&
+         z <= box.height;
+}
+
+/// Labels the pixels of one chunk and counts them per box into `counts`.
+HF_HD_INLINE void maskChunk(std::int64_t chunk, const MaskParams& p,
+                            const MaskBox* boxes,              // [boxCount]
+                            const fusion::Float3* vertices,    // [H, W] world frame, x = NaN: no hit
+                            const float* liveDepth,            // [H, W] metres, 0 = none; may be null
+                            std::uint16_t* mask,               // [H, W] out: box id, 0 = background
+                            std::int32_t* counts) {            // [chunks, boxCount, kMaskCounters] out
+  std::int32_t* chunkCounts = counts + chunk * p.boxCount * kMaskCounters;
+  for (int b = 0; b < p.boxCount * kMaskCounters; ++b) chunkCounts[b] = 0;
+  const std::int64_t begin = chunk * kMaskChunk;
+  const std::int64_t end = begin + kMaskChunk < p.pixelCount ? begin + kMaskChunk : p.pixelCount;
+  const int width = p.intrinsics.width;
+  for (std::int64_t i = begin; i < end; ++i) {
+    const int u = int(i % width), v = int(i / width);
+    const float xn = (float(u) - p.intrinsics.cx) / p.intrinsics.fx;
+    const float yn = (float(v) - p.intrinsics.cy) / p.intrinsics.fy;
+    const fusion::Float3 vertex = vertices[i];
+    const bool hit = vertex.valid();
+    float hx = 0, hy = 0, hz = 0;
+    if (hit) p.cameraFromWorld.apply(vertex.x, vertex.y, vertex.z, hx, hy, hz);
+    const float live = liveDepth ? liveDepth[i] : 0.0f;
+    const bool liveValid = p.depthTolerance > 0.0f && live > 0.0f && live < 1.0e30f;
+    // The nearest surface seen along the ray: the model, and the live depth when it is checked.
+    float nearest = hit ? hz : 3.0e38f;
+    if (liveValid && live < nearest) nearest = live;
+    const bool agrees = !liveValid || (hit && fabsf(live - hz) <= p.depthTolerance);
+    std::uint16_t label = 0;
+    for (int b = 0; b < p.boxCount; ++b) {
+      const MaskBox& box = boxes[b];
+      const float o[3] = {box.objectFromCamera.t[0], box.objectFromCamera.t[1], box.objectFromCamera.t[2]};
+      float d[3];
+      box.objectFromCamera.rotate(xn, yn, 1.0f, d[0], d[1], d[2]);
+      float tIn = 0, tOut = 0;
+      if (!rayBoxInterval(box, o, d, tIn, tOut)) continue;
+      std::int32_t* c = chunkCounts + b * kMaskCounters;
+      ++c[kCountSilhouette];
+      const float entry = tIn > 0.0f ? tIn : 0.0f;
+      if (nearest < entry - p.occlusionMargin) {
+        ++c[kCountOccluded];
+        continue;
+      }
+      if (label != 0 || !hit || !agrees) continue;
+      float lx = 0, ly = 0, lz = 0;
+      box.objectFromCamera.apply(hx, hy, hz, lx, ly, lz);
+      if (insideBox(box, lx, ly, lz)) {
+        label = box.id;
+        ++c[kCountMask];
+      }
+    }
+    mask[i] = label;
+  }
+}
+
+/// Sums counter `k` (box * kMaskCounters + counter) over all chunks, in chunk order.
+HF_HD_INLINE std::int64_t sumMaskCounter(int k, std::int64_t chunks, int boxCount,
+                                         const std::int32_t* counts) {  // [chunks, boxCount, kMaskCounters]
+  std::int64_t total = 0;
+  for (std::int64_t c = 0; c < chunks; ++c) total += counts[c * boxCount * kMaskCounters + k];
+  return total;
+}
+
+}  // namespace hf::annotate::detail

@@ -1,0 +1,212 @@
+// Object masks from a world-frame vertex map and boxes: the half-space test, the floor
+// margin, live-depth agreement, first box wins, the visible fraction, and agreement
+// with the synthetic generator's exact instance masks.
+
+#include "hf/annotate/Mask.h"
+
+#include <gtest/gtest.h>
+
+#include "AnnotateTestScene.h"
+#include "TestSupport.h"
+#include "hf/annotate/ObjectPose.h"
+#include "hf/core/Error.h"
+
+namespace hf::annotate {
+namespace {
+
+// 64x48 camera at the world origin looking along +z (world = camera frame).
+Intrinsics smallCamera() {
+  Intrinsics k;
+  k.width = 64;
+  k.height = 48;
+  k.fx = k.fy = 50.0f;
+  k.cx = 31.5f;
+  k.cy = 23.5f;
+  return k;
+}
+
+Image<float> constantDepth(const Intrinsics& k, float z) { return Image<float>(k.width, k.height, z); }
+
+// A box whose object z axis points towards the camera (-z world), base at world z = zBase.
+WorldBox facingBox(int id, float cx, float cy, float zBase, float sx, float sy, float depth) {
+  Pose pose = Pose::Identity();
+  pose.linear() = Eigen::AngleAxisf(3.14159265f, Eigen::Vector3f::UnitX()).toRotationMatrix();  // object z = -world z
+  pose.translation() = Eigen::Vector3f(cx, cy, zBase);
+  return WorldBox{id, 1, "", pose, {sx, sy, depth}};
+}
+
+TEST(Mask, LabelsExactlyTheHitsInsideTheBox) {
+  const Intrinsics k = smallCamera();
+  const auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());
+  // Box spanning world z in [1.9, 2.1] and x, y in [-0.4, 0.4]: the wall at z = 2 is inside.
+  const WorldBox box = facingBox(5, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
+  const MaskResult r = renderMask(Device::cpu(), vertices, {}, k, Pose::Identity(), {box});
+  std::int64_t labelled = 0;
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 0; u < k.width; ++u) {
+      const float x = (float(u) - k.cx) * 2.0f / k.fx, y = (float(v) - k.cy) * 2.0f / k.fy;
+      const bool inside = std::abs(x) <= 0.4f && std::abs(y) <= 0.4f;
+      EXPECT_EQ(r.mask(u, v), inside ? 5 : 0) << u << "," << v;
+      labelled += inside;
+    }
+  ASSERT_EQ(r.objects.size(), 1u);
+  EXPECT_EQ(r.objects[0].maskPixels, labelled);
+  EXPECT_EQ(r.objects[0].occludedPixels, 0);
+  EXPECT_GT(r.objects[0].visibleFraction, 0.95f);
+}
+
+TEST(Mask, HitsOutsideTheBoxOrWithoutModelAreBackground) {
+  const Intrinsics k = smallCamera();
+  auto vertices = backProjectToWorld(constantDepth(k, 3.0f), k, Pose::Identity());  // wall behind the box
+  vertices(10, 10) = fusion::Float3::invalid();
+  const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
+  const MaskResult r = renderMask(Device::cpu(), vertices, {}, k, Pose::Identity(), {box});
+  for (std::int64_t i = 0; i < r.mask.pixelCount(); ++i) ASSERT_EQ(r.mask.data()[i], 0);
+  EXPECT_EQ(r.objects[0].maskPixels, 0);
+  EXPECT_GT(r.objects[0].silhouettePixels, 0);
+  EXPECT_EQ(r.objects[0].occludedPixels, 0);  // a wall behind the box hides nothing
+}
+
+TEST(Mask, SurfaceInFrontHidesTheBoxAndLowersTheVisibleFraction) {
+  const Intrinsics k = smallCamera();
+  Image<float> depth = constantDepth(k, 2.0f);
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 0; u < k.width / 2; ++u) depth(u, v) = 1.0f;  // left half: a screen at 1 m
+  const auto vertices = backProjectToWorld(depth, k, Pose::Identity());
+  const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
+  const MaskResult r = renderMask(Device::cpu(), vertices, {}, k, Pose::Identity(), {box});
+  EXPECT_EQ(r.mask(20, 24), 0);
+  EXPECT_EQ(r.mask(40, 24), 1);
+  EXPECT_NEAR(r.objects[0].visibleFraction, 0.5f, 0.05f);
+  EXPECT_NEAR(double(r.objects[0].occludedPixels), 0.5 * double(r.objects[0].silhouettePixels), 20.0);
+}
+
+TEST(Mask, BoxCutByTheImageBorderCountsOnlyItsPartInView) {
+  const Intrinsics k = smallCamera();
+  const auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());
+  // The image spans x in [-1.26, 1.26] at 2 m; a box centred on the right border is half in view.
+  const WorldBox box = facingBox(1, 1.28f, 0.0f, 2.1f, 0.6f, 0.6f, 0.2f);
+  const MaskResult r = renderMask(Device::cpu(), vertices, {}, k, Pose::Identity(), {box});
+  EXPECT_NEAR(r.objects[0].visibleFraction, 0.5f, 0.07f);
+  EXPECT_GT(r.objects[0].projectedArea, double(r.objects[0].silhouettePixels));
+}
+
+TEST(Mask, FloorInsideTheBoxBaseIsNotTheObject) {
+  const Intrinsics k = smallCamera();
+  const auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());
+  // The base of this box lies 5 mm behind the wall: the wall is its supporting surface.
+  WorldBox box = facingBox(1, 0.0f, 0.0f, 2.005f, 0.8f, 0.8f, 0.5f);
+  MaskOptions options;
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, {}, k, Pose::Identity(), {box}, options).objects[0].maskPixels, 0);
+  options.floorMargin = 0.0f;
+  EXPECT_GT(renderMask(Device::cpu(), vertices, {}, k, Pose::Identity(), {box}, options).objects[0].maskPixels, 0);
+}
+
+TEST(Mask, LiveDepthMustAgreeWhenAToleranceIsGiven) {
+  const Intrinsics k = smallCamera();
+  const auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());
+  Image<float> live = constantDepth(k, 2.01f);
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 0; u < k.width / 2; ++u) live(u, v) = 1.2f;  // a person walked in front, left half
+  live(40, 24) = 0.0f;                                          // no live depth: the model decides
+  const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
+  MaskOptions options;
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(25, 24), 1);
+  options.depthTolerance = 0.03f;
+  const MaskResult r = renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options);
+  EXPECT_EQ(r.mask(25, 24), 0);
+  EXPECT_EQ(r.mask(40, 24), 1);
+  EXPECT_EQ(r.mask(41, 24), 1);
+  EXPECT_NEAR(r.objects[0].visibleFraction, 0.5f, 0.05f);
+}
+
+TEST(Mask, FirstBoxInTheListWinsWhereBoxesOverlap) {
+  const Intrinsics k = smallCamera();
+  const auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());
+  const WorldBox a = facingBox(3, -0.2f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
+  const WorldBox b = facingBox(9, 0.2f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
+  const MaskResult ab = renderMask(Device::cpu(), vertices, {}, k, Pose::Identity(), {a, b});
+  const MaskResult ba = renderMask(Device::cpu(), vertices, {}, k, Pose::Identity(), {b, a});
+  EXPECT_EQ(ab.mask(32, 24), 3);
+  EXPECT_EQ(ba.mask(32, 24), 9);
+  EXPECT_EQ(ab.objects[0].maskPixels + ab.objects[1].maskPixels, ba.objects[0].maskPixels + ba.objects[1].maskPixels);
+}
+
+TEST(Mask, BadInputIsAnError) {
+  const Intrinsics k = smallCamera();
+  const auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());
+  const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
+  Intrinsics other = k;
+  other.width = 32;
+  EXPECT_THROW(renderMask(Device::cpu(), vertices, {}, other, Pose::Identity(), {box}), Error);
+  EXPECT_THROW(renderMask(Device::cpu(), vertices, Image<float>(3, 3), k, Pose::Identity(), {box}), Error);
+  WorldBox bad = box;
+  bad.size.x() = -1.0f;
+  EXPECT_THROW(renderMask(Device::cpu(), vertices, {}, k, Pose::Identity(), {bad}), Error);
+  MaskOptions options;
+  options.depthTolerance = -1.0f;
+  EXPECT_THROW(MaskRenderer(Device::cpu(), options), Error);
+}
+
+TEST(Mask, NoBoxesGiveAnEmptyMask) {
+  const Intrinsics k = smallCamera();
+  const auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());
+  const MaskResult r = renderMask(Device::cpu(), vertices, {}, k, Pose::Identity(), {});
+  EXPECT_TRUE(r.objects.empty());
+  for (std::int64_t i = 0; i < r.mask.pixelCount(); ++i) ASSERT_EQ(r.mask.data()[i], 0);
+}
+
+TEST(Mask, MatchesTheGeneratorsInstanceMaskOnAPerfectModel) {
+  const test::TinyScene scene;
+  MaskRenderer renderer(Device::cpu());
+  int compared = 0;
+  for (float azimuth : {-20.0f, 40.0f, 130.0f}) {
+    const Pose pose = test::TinyScene::viewFrom(azimuth);
+    const synth::RenderResult truth = scene.render(pose);
+    const auto vertices = backProjectToWorld(truth.depth, scene.camera(), pose);
+    const MaskResult r = renderer.render(vertices, truth.depth, scene.camera(), pose, scene.boxes);
+    for (const WorldBox& box : scene.boxes) {
+      std::int64_t truthPixels = 0;  // NOLINT
+      for (std::int64_t i = 0; i < truth.instanceId.pixelCount(); ++i) truthPixels += truth.instanceId.data()[i] == box.id;
+      if (truthPixels < 50) continue;
+      EXPECT_GT(test::maskIou(r.mask, truth.instanceId, box.id), 0.93) << "azimuth " << azimuth << " box " << box.id;
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 4);
+}
+
+TEST(Mask, WorksOnEveryDevicePresent) {
+  const test::TinyScene scene(80, 60);
+  const Pose pose = test::TinyScene::viewFrom(40.0f);
+  const synth::RenderResult truth = scene.render(pose);
+  const auto vertices = backProjectToWorld(truth.depth, scene.camera(), pose);
+  const MaskResult cpu = renderMask(Device::cpu(), vertices, truth.depth, scene.camera(), pose, scene.boxes);
+  for (const Device& device : hf::test::devicesPresent()) {
+    const MaskResult r = renderMask(device, vertices, truth.depth, scene.camera(), pose, scene.boxes);
+    EXPECT_EQ(r.mask, cpu.mask) << device.toString();
+  }
+  if (!cudaBuilt()) {
+    EXPECT_THROW(MaskRenderer(Device::cuda()), Error);
+  }
+}
+
+TEST(ObjectPose, CameraFromObjectIsTheInverseCameraPoseTimesTheObjectPose) {
+  const Pose worldFromCamera = test::TinyScene::viewFrom(30.0f);
+  const Pose worldFromObject = poseFromTum(0.3f, -0.2f, 0.0f, 0.0f, 0.0f, 0.25881905f, 0.96592583f);
+  const Pose t = cameraFromObject(worldFromCamera, worldFromObject);
+  EXPECT_TRUE((worldFromCamera * t).isApprox(worldFromObject, 1e-5f));
+  const WorldBox box{4, 2, "", worldFromObject, {0.5f, 0.5f, 0.9f}};
+  const io::ObjectAnnotation a = annotateObject(box, worldFromCamera);
+  EXPECT_EQ(a.id, 4);
+  EXPECT_EQ(a.classId, 2);
+  EXPECT_TRUE(a.cameraFromObject.isApprox(t));
+  EXPECT_EQ(a.size, box.size);
+  const auto corners = boxCornersWorld(box);
+  ASSERT_EQ(corners.size(), 8u);
+  EXPECT_TRUE(corners[0].isApprox(worldFromObject * Eigen::Vector3f(-0.25f, -0.25f, 0.0f)));
+  EXPECT_TRUE(corners[7].isApprox(worldFromObject * Eigen::Vector3f(0.25f, 0.25f, 0.9f)));
+}
+
+}  // namespace
+}  // namespace hf::annotate
