@@ -114,6 +114,7 @@ MaskResult MaskRenderer::render(const Image<fusion::Float3>& worldVertices, cons
   p.cameraFromWorld = Rigid3f::fromPose(cameraFromWorld);
   p.depthTolerance = options_.depthTolerance;
   p.occlusionMargin = options_.occlusionMargin;
+  p.fillFromLiveDepth = options_.fillFromLiveDepth;
   p.boxCount = int(boxes.size());
   p.pixelCount = worldVertices.pixelCount();
   Buffers& b = *buffers_;
@@ -133,7 +134,8 @@ MaskResult MaskRenderer::render(const Image<fusion::Float3>& worldVertices, cons
   b.totals.assign(boxes.size() * detail::kMaskCounters, 0);
   MaskResult result;
   result.mask = Image<std::uint16_t>(intrinsics.width, intrinsics.height, 0);
-  const float* depth = liveDepth.empty() || options_.depthTolerance <= 0.0f ? nullptr : liveDepth.data();
+  const bool needsDepth = options_.depthTolerance > 0.0f || options_.fillFromLiveDepth;
+  const float* depth = liveDepth.empty() || !needsDepth ? nullptr : liveDepth.data();
 
   if (device_.isCpu()) {
     b.chunkCounts.resize(std::max<std::size_t>(countSize, 1));

@@ -33,6 +33,7 @@ struct MaskParams {
   Rigid3f cameraFromWorld;  ///< T_camera_world of this frame
   float depthTolerance = 0;   ///< metres; > 0: a live depth must agree with the model hit
   float occlusionMargin = 0;  ///< metres: a surface this far in front of a box's entry hides it
+  bool fillFromLiveDepth = false;  ///< pixels without a model hit use the live depth's point
   int boxCount = 0;
   std::int64_t pixelCount = 0;
 };
@@ -94,11 +95,17 @@ HF_HD_INLINE void maskChunk(std::int64_t chunk, const MaskParams& p,
     const float xn = (float(u) - p.intrinsics.cx) / p.intrinsics.fx;
     const float yn = (float(v) - p.intrinsics.cy) / p.intrinsics.fy;
     const fusion::Float3 vertex = vertices[i];
-    const bool hit = vertex.valid();
-    float hx = 0, hy = 0, hz = 0;
-    if (hit) p.cameraFromWorld.apply(vertex.x, vertex.y, vertex.z, hx, hy, hz);
     const float live = liveDepth ? liveDepth[i] : 0.0f;
-    const bool liveValid = p.depthTolerance > 0.0f && live > 0.0f && live < 1.0e30f;
+    const bool liveSeen = live > 0.0f && live < 1.0e30f;
+    bool hit = vertex.valid();
+    float hx = 0, hy = 0, hz = 0;
+    if (hit) {
+      p.cameraFromWorld.apply(vertex.x, vertex.y, vertex.z, hx, hy, hz);
+    } else if (p.fillFromLiveDepth && liveSeen) {  // no model surface: the live point stands in
+      hit = true;
+      hx = xn * live, hy = yn * live, hz = live;
+    }
+    const bool liveValid = p.depthTolerance > 0.0f && liveSeen;
     // The nearest surface seen along the ray: the model, and the live depth when it is checked.
     float nearest = hit ? hz : 3.0e38f;
     if (liveValid && live < nearest) nearest = live;

@@ -3,7 +3,8 @@
 // pose, given as a world-frame vertex map, is labelled pixel by pixel with the id of
 // the first box (in list order) whose six faces contain the hit. Optionally the live
 // depth must agree with the model, so that moving clutter in front of an object is not
-// labelled. Also measures each object's visible fraction (docs/annotate.md):
+// labelled. Where the model has no surface the live depth's point can stand in (on by
+// default: early frames of a reconstruction have holes). Also measures each object's visible fraction (docs/annotate.md):
 //
 //   visible fraction = (box silhouette pixels inside the image not hidden by a surface
 //                       in front of the box) / (area of the whole projected box)
@@ -35,6 +36,9 @@ struct MaskOptions {
   /// Metres: a surface at least this far in front of where a pixel's ray enters a box
   /// hides the box there (for the visible fraction).
   float occlusionMargin = 0.01f;
+  /// Pixels where the model has no surface (not yet reconstructed, a hole) are tested
+  /// with the live depth's point instead, when the frame has depth there.
+  bool fillFromLiveDepth = true;
 
   /// Throws hf::Error unless the values are finite and >= 0.
   void validate() const;

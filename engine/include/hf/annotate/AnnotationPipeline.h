@@ -1,0 +1,170 @@
+#pragma once
+// The annotation pipeline (thesis chapter 3): frames from a source are tracked and
+// fused (KinectFusion), the model is raycast from each frame's pose, the boxes give
+// each object's pose T_camera_object (§3.4) and pixel mask (§3.5), and the frame goes
+// to a dataset folder. Writing is asynchronous on the writer's threads behind a
+// bounded queue (back-pressure: the pipeline waits, frames are never dropped).
+//
+//   Annotator     one frame at a time, no I/O: what a GUI's engine worker drives
+//   FrameSink     where annotated frames go; DatasetSink writes a dataset folder
+//   annotateSource  the whole loop over a source, with progress, cancel and clicks
+//
+// Frames where tracking is lost are not written (their pose would be wrong); frames
+// before any box exists are not written. Objects whose visible fraction is below the
+// minimum are left out of the frame's JSON and their pixels out of its mask.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "hf/annotate/AnnotationProject.h"
+#include "hf/annotate/Mask.h"
+#include "hf/core/Device.h"
+#include "hf/core/Progress.h"
+#include "hf/core/Timing.h"
+#include "hf/fusion/FusionOptions.h"
+#include "hf/fusion/RaycastImages.h"
+#include "hf/fusion/TrackingResult.h"
+#include "hf/io/DatasetFrame.h"
+#include "hf/io/DatasetWriter.h"
+#include "hf/io/Frame.h"
+#include "hf/io/FrameSource.h"
+#include "hf/io/TumTrajectory.h"
+
+namespace hf::fusion {
+class KinectFusion;
+}
+
+namespace hf::annotate {
+
+struct AnnotatorOptions {
+  fusion::FusionOptions fusion;      ///< volume, tracking (volume size and voxels: thesis -ms, -vs)
+  bool useGroundTruthPoses = false;  ///< integrate at the frame's ground-truth pose instead of tracking
+  MaskOptions mask;
+  float minVisibleFraction = 0.1f;   ///< objects seen less are left out of a frame
+};
+
+/// One annotated frame, as a plain value.
+struct AnnotatedFrame {
+  std::int64_t sourceIndex = 0;
+  fusion::TrackingResult tracking;
+  Pose worldFromCamera = Pose::Identity();  ///< the pose annotated with (tracked or ground truth)
+  fusion::RaycastImages model;              ///< the model seen from that pose
+  MaskResult mask;                          ///< mask (objects left out cleared) and visibility of every box
+  std::vector<io::ObjectAnnotation> objects;  ///< the objects written for this frame
+  /// True when the frame has a trustworthy pose and at least one box.
+  bool annotated = false;
+};
+
+/// Fusion + masks for one sequence, frame by frame (no I/O, no threads of its own).
+class Annotator {
+ public:
+  /// The volume goes where options.fusion says; throws hf::Error for bad options or a
+  /// volume that does not fit on the device.
+  Annotator(const Intrinsics& intrinsics, const AnnotatorOptions& options, const Device& device);
+  ~Annotator();
+  Annotator(const Annotator&) = delete;
+  Annotator& operator=(const Annotator&) = delete;
+
+  /// Tracks (or places at its ground truth) and integrates the frame, raycasts the model
+  /// from its pose and annotates `boxes` (world frame). Throws hf::Error for a frame of
+  /// the wrong size, or without ground truth when ground-truth poses are asked for.
+  AnnotatedFrame process(const io::Frame& frame, const std::vector<WorldBox>& boxes);
+  /// The first half of process(): tracking, integration and the raycast, no boxes.
+  AnnotatedFrame track(const io::Frame& frame);
+  /// The second half: masks and objects of `boxes` for a tracked frame (again after an
+  /// edit of the boxes, without tracking again). `liveDepth` is the frame's depth.
+  void annotate(AnnotatedFrame& frame, const Image<float>& liveDepth, const std::vector<WorldBox>& boxes);
+
+  /// The reconstruction (for renders from other viewpoints, meshes, reset).
+  fusion::KinectFusion& fusion();
+  const AnnotatorOptions& options() const { return options_; }
+  /// Stage times: "fusion", "raycast", "mask".
+  const StageTimings& timings() const { return timings_; }
+
+ private:
+  Intrinsics intrinsics_;
+  AnnotatorOptions options_;
+  std::unique_ptr<fusion::KinectFusion> fusion_;
+  MaskRenderer masks_;
+  StageTimings timings_;
+};
+
+/// Where annotated frames go.
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  /// Queues a frame seen from T_world_camera; blocks while the queue is full. Returns
+  /// the index its files get. Throws hf::Error when writing has failed.
+  virtual std::int64_t write(io::DatasetFrame frame, const Pose& worldFromCamera) = 0;
+  /// Waits until every queued frame is written; throws the first error.
+  virtual void close() = 0;
+  /// Frames completely written so far.
+  virtual std::int64_t framesWritten() const = 0;
+  /// Where frames go, for messages.
+  virtual std::string location() const = 0;
+};
+
+/// A dataset folder (io::DatasetWriter), plus camera-poses.txt (T_world_camera per
+/// frame index, TUM layout) written on close, so BOP export can give camera poses.
+class DatasetSink : public FrameSink {
+ public:
+  /// Refuses a folder holding another dataset unless options.append (io::DatasetWriter).
+  DatasetSink(const std::filesystem::path& folder, const io::DatasetInfo& info, const io::DatasetWriter::Options& options);
+  ~DatasetSink() override;
+  std::int64_t write(io::DatasetFrame frame, const Pose& worldFromCamera) override;
+  void close() override;
+  std::int64_t framesWritten() const override { return writer_.framesWritten(); }
+  std::string location() const override { return writer_.folder().string(); }
+
+ private:
+  void writePoses();
+  io::DatasetWriter writer_;
+  io::TumTrajectory poses_;
+  bool closed_ = false;
+};
+
+/// A box to place with one click when the pipeline reaches `frame` (--click u,v@frame).
+struct ClickRequest {
+  int u = 0, v = 0;             ///< pixel of the model render from the frame's pose
+  std::int64_t frame = 0;       ///< source frame index
+  int id = 0;                   ///< 0: the next free id
+  int classId = 1;
+  Eigen::Vector3f size = Eigen::Vector3f(0.5f, 0.5f, 0.9f);  ///< metres
+};
+
+struct AnnotationRun {
+  std::int64_t maxFrames = 0;  ///< source frames to read at most; 0: all (a live source needs a limit)
+  std::vector<ClickRequest> clicks;
+  /// Called on the pipeline's thread after each processed frame (e.g. a GUI's preview).
+  std::function<void(const AnnotatedFrame&)> onFrame;
+};
+
+struct AnnotationSummary {
+  std::int64_t framesRead = 0;       ///< source frames looked at (after --every)
+  std::int64_t framesWritten = 0;
+  std::int64_t framesLost = 0;       ///< tracking lost: not written
+  std::int64_t objectsWritten = 0;   ///< object entries over all written frames
+  double seconds = 0.0;
+  std::vector<StageTiming> stages;   ///< "read", "fusion", "raycast", "mask", "queue", "close"
+  /// Frames read per second of the run (including waiting for the writer).
+  double framesPerSecond() const { return seconds > 0.0 ? double(framesRead) / seconds : 0.0; }
+};
+
+/// The fusion and mask settings of a project (volume centred on its boxes unless the
+/// project gives a volume pose; the world of a source with ground truth is its ground
+/// truth's, so the first pose is the first ground-truth pose).
+AnnotatorOptions annotatorOptionsFor(const AnnotationProject& project, const std::optional<Pose>& firstGroundTruthPose);
+
+/// Annotates the source with the project's boxes into `sink`. Clicks add box edits to
+/// `project` at their frame. Reports progress per frame and stops with hf::Cancelled
+/// when asked (frames written so far stay complete). When writing fails (e.g. a full
+/// disk) it stops with hf::Error saying how many frames were written completely.
+AnnotationSummary annotateSource(io::FrameSource& source, AnnotationProject& project, FrameSink& sink,
+                                 const Device& device, const AnnotationRun& run, const Progress& progress = Progress());
+
+}  // namespace hf::annotate

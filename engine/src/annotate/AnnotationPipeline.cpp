@@ -1,0 +1,267 @@
+#include "hf/annotate/AnnotationPipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+
+#include "hf/annotate/ObjectPose.h"
+#include "hf/annotate/Placement.h"
+#include "hf/annotate/BopExport.h"
+#include "hf/core/Error.h"
+#include "hf/fusion/KinectFusion.h"
+#include "hf/io/DepthConversion.h"
+
+namespace hf::annotate {
+
+// --- Annotator ---------------------------------------------------------------------
+
+Annotator::Annotator(const Intrinsics& intrinsics, const AnnotatorOptions& options, const Device& device)
+    : intrinsics_(intrinsics),
+      options_(options),
+      fusion_(std::make_unique<fusion::KinectFusion>(intrinsics, options.fusion, device)),
+      masks_(device, options.mask) {
+  HF_REQUIRE(options.minVisibleFraction >= 0.0f && options.minVisibleFraction <= 1.0f,
+             "annotation: the minimum visible fraction must be in [0, 1]");
+}
+Annotator::~Annotator() = default;
+
+fusion::KinectFusion& Annotator::fusion() { return *fusion_; }
+
+AnnotatedFrame Annotator::track(const io::Frame& frame) {
+  AnnotatedFrame out;
+  out.sourceIndex = frame.index;
+  {
+    ScopedTimer timer(&timings_, "fusion");
+    if (options_.useGroundTruthPoses) {
+      if (!frame.groundTruthPose)
+        throw Error("annotation: frame " + std::to_string(frame.index) +
+                    " has no ground-truth pose; ground-truth poses were asked for");
+      out.tracking = fusion_->integrateAtPose(frame, *frame.groundTruthPose);
+      out.worldFromCamera = *frame.groundTruthPose;
+    } else {
+      out.tracking = fusion_->processFrame(frame);
+      out.worldFromCamera = out.tracking.pose;
+    }
+  }
+  if (out.tracking.good()) {
+    ScopedTimer timer(&timings_, "raycast");
+    out.model = fusion_->raycast(out.worldFromCamera, intrinsics_);
+  }
+  return out;
+}
+
+void Annotator::annotate(AnnotatedFrame& frame, const Image<float>& liveDepth, const std::vector<WorldBox>& boxes) {
+  frame.objects.clear();
+  frame.annotated = false;
+  if (!frame.tracking.good() || frame.model.vertices.empty()) return;
+  ScopedTimer timer(&timings_, "mask");
+  frame.mask = masks_.render(frame.model.vertices, liveDepth, intrinsics_, frame.worldFromCamera, boxes);
+  std::vector<char> dropped;
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const ObjectVisibility& seen = frame.mask.objects[i];
+    if (seen.maskPixels > 0 && seen.visibleFraction >= options_.minVisibleFraction) {
+      io::ObjectAnnotation object = annotateObject(boxes[i], frame.worldFromCamera);
+      object.visibleFraction = seen.visibleFraction;
+      frame.objects.push_back(object);
+    } else if (seen.maskPixels > 0) {
+      if (dropped.size() <= std::size_t(seen.id)) dropped.resize(std::size_t(seen.id) + 1, 0);
+      dropped[std::size_t(seen.id)] = 1;
+    }
+  }
+  if (!dropped.empty()) {
+    std::uint16_t* m = frame.mask.mask.data();
+    for (std::int64_t i = 0, n = frame.mask.mask.pixelCount(); i < n; ++i)
+      if (m[i] < dropped.size() && dropped[m[i]]) m[i] = 0;
+  }
+  frame.annotated = !boxes.empty();
+}
+
+AnnotatedFrame Annotator::process(const io::Frame& frame, const std::vector<WorldBox>& boxes) {
+  AnnotatedFrame out = track(frame);
+  annotate(out, frame.depth, boxes);
+  return out;
+}
+
+// --- DatasetSink -------------------------------------------------------------------
+
+DatasetSink::DatasetSink(const std::filesystem::path& folder, const io::DatasetInfo& info,
+                         const io::DatasetWriter::Options& options)
+    : writer_(folder, info, options) {
+  std::error_code ec;
+  const std::filesystem::path existing = folder / kCameraPosesFileName;
+  if (options.append && std::filesystem::exists(existing, ec)) poses_ = io::readTumTrajectory(existing);
+}
+
+DatasetSink::~DatasetSink() {
+  if (closed_) return;
+  try {
+    close();
+  } catch (const std::exception& e) {
+    std::cerr << "dataset " << writer_.folder().string() << ": " << e.what() << "\n";
+  }
+}
+
+std::int64_t DatasetSink::write(io::DatasetFrame frame, const Pose& worldFromCamera) {
+  const std::int64_t index = writer_.write(std::move(frame));
+  poses_.push_back(io::TimedPose{double(index), worldFromCamera});
+  return index;
+}
+
+void DatasetSink::writePoses() {
+  io::TumTrajectory sorted = poses_;
+  std::sort(sorted.begin(), sorted.end(), [](const io::TimedPose& a, const io::TimedPose& b) { return a.timestamp < b.timestamp; });
+  io::writeTumTrajectory(writer_.folder() / kCameraPosesFileName, sorted);
+}
+
+void DatasetSink::close() {
+  if (closed_) return;
+  closed_ = true;
+  try {
+    writer_.close();
+  } catch (...) {
+    try {
+      writePoses();  // the frames written so far keep their poses
+    } catch (...) {
+    }
+    throw;
+  }
+  writePoses();
+}
+
+// --- the loop ----------------------------------------------------------------------
+
+AnnotatorOptions annotatorOptionsFor(const AnnotationProject& project, const std::optional<Pose>& firstGroundTruthPose) {
+  AnnotatorOptions options;
+  options.fusion.volumeSize = project.volume.size;
+  options.fusion.voxelsPerSide = project.volume.voxels;
+  options.useGroundTruthPoses = project.useGroundTruthPoses;
+  options.mask.depthTolerance = project.mask.depthTolerance;
+  options.mask.floorMargin = project.mask.floorMargin;
+  options.minVisibleFraction = project.mask.minVisibleFraction;
+  if (firstGroundTruthPose) options.fusion.initialPose = *firstGroundTruthPose;
+  if (project.volume.pose) {
+    options.fusion.volumePose = *project.volume.pose;
+  } else {
+    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+    int boxes = 0;
+    for (const BoxEdit& edit : project.edits)
+      if (edit.kind == BoxEdit::Kind::Set) {
+        sum += boxCentreWorld(edit.box);
+        ++boxes;
+      }
+    if (boxes > 0) {  // the boxes' centre in the middle of an axis-aligned (world) volume
+      Pose pose = Pose::Identity();
+      pose.translation() = sum / float(boxes) - Eigen::Vector3f::Constant(0.5f * project.volume.size);
+      options.fusion.volumePose = pose;
+    }
+  }
+  return options;
+}
+
+namespace {
+
+int nextFreeId(const AnnotationProject& project) {
+  int id = 0;
+  for (const BoxEdit& edit : project.edits) id = std::max(id, edit.kind == BoxEdit::Kind::Set ? edit.box.id : edit.removeId);
+  return id + 1;
+}
+
+}  // namespace
+
+AnnotationSummary annotateSource(io::FrameSource& source, AnnotationProject& project, FrameSink& sink,
+                                 const Device& device, const AnnotationRun& run, const Progress& progress) {
+  project.validate("annotation project");
+  const auto start = std::chrono::steady_clock::now();
+  AnnotationSummary summary;
+  StageTimings timings;
+  const Intrinsics intrinsics = source.intrinsics();
+  const std::optional<std::int64_t> count = source.frameCount();
+  if (!count && run.maxFrames <= 0) throw Error("annotation: a live source has no end; give a number of frames");
+  std::int64_t total = count.value_or(run.maxFrames);
+  if (run.maxFrames > 0) total = std::min(total, run.maxFrames);
+  if (project.useGroundTruthPoses && !source.hasGroundTruth())
+    throw Error("annotation: " + source.location() + " has no ground-truth poses; track instead (no --use-gt-poses)");
+
+  std::vector<ClickRequest> clicks = run.clicks;
+  std::sort(clicks.begin(), clicks.end(), [](const ClickRequest& a, const ClickRequest& b) { return a.frame < b.frame; });
+  std::size_t nextClick = 0;
+  std::unique_ptr<Annotator> annotator;
+  std::int64_t read = 0;
+  progress.setStage("annotate");
+
+  const auto stopWriting = [&](const std::string& why, std::int64_t frame) {
+    try {
+      sink.close();
+    } catch (...) {
+    }
+    throw Error("annotation stopped at frame " + std::to_string(frame) + " of " + source.location() + ": " + why +
+                "; the " + std::to_string(sink.framesWritten()) + " frames written to " + sink.location() +
+                " are complete");
+  };
+
+  try {
+    while (total <= 0 || read < total) {
+      progress.throwIfCancelled();
+      std::optional<io::Frame> frame;
+      {
+        ScopedTimer timer(&timings, "read");
+        frame = source.next();
+      }
+      if (!frame) break;
+      const std::int64_t ordinal = read++;
+      if (ordinal % project.every != 0) continue;
+      ++summary.framesRead;
+      if (!annotator) {
+        const std::optional<Pose> first = source.hasGroundTruth() ? frame->groundTruthPose : std::nullopt;
+        annotator = std::make_unique<Annotator>(intrinsics, annotatorOptionsFor(project, first), device);
+      }
+      AnnotatedFrame result = annotator->track(*frame);
+      if (!result.tracking.good()) ++summary.framesLost;
+      while (result.tracking.good() && nextClick < clicks.size() && clicks[nextClick].frame <= frame->index) {
+        const ClickRequest& click = clicks[nextClick++];
+        const PlacementResult p = placeBoxAtClick(result.model.vertices, result.worldFromCamera, click.u, click.v,
+                                                  click.id > 0 ? click.id : nextFreeId(project), click.classId, click.size);
+        project.setBox(frame->index, p.box);
+      }
+      annotator->annotate(result, frame->depth, project.boxesAt(frame->index));
+      if (result.annotated) {
+        io::DatasetFrame out;
+        out.index = frame->index;
+        out.color = std::move(frame->color);
+        out.depthMm = io::depthImageToMillimetres(frame->depth);
+        out.mask = result.mask.mask;
+        out.objects = result.objects;
+        summary.objectsWritten += std::int64_t(out.objects.size());
+        try {
+          ScopedTimer timer(&timings, "queue");
+          sink.write(std::move(out), result.worldFromCamera);
+        } catch (const Error& e) {
+          stopWriting(e.what(), frame->index);
+        }
+      }
+      if (run.onFrame) run.onFrame(result);
+      progress.update(total > 0 ? double(read) / double(total) : 0.0);
+    }
+    ScopedTimer timer(&timings, "close");
+    try {
+      sink.close();
+    } catch (const Error& e) {
+      stopWriting(e.what(), read);
+    }
+  } catch (const Cancelled&) {
+    try {
+      sink.close();
+    } catch (...) {
+    }
+    throw;
+  }
+  summary.stages = timings.stages();
+  if (annotator)
+    for (const StageTiming& stage : annotator->timings().stages()) summary.stages.push_back(stage);
+  summary.framesWritten = sink.framesWritten();
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.finish();
+  return summary;
+}
+
+}  // namespace hf::annotate

@@ -1,0 +1,221 @@
+// The annotation pipeline on a small synthetic TUM sequence with Kinect noise: masks
+// against the generator's exact masks, poses, appending and refusing, a failing writer
+// mid-run, cancelling, and one-click placement.
+
+#include "hf/annotate/AnnotationPipeline.h"
+#include "hf/annotate/BopExport.h"
+
+#include <gtest/gtest.h>
+
+#include "AnnotateTestScene.h"
+#include "TestSupport.h"
+#include "hf/core/Error.h"
+#include "hf/io/DatasetReader.h"
+#include "hf/io/FrameSource.h"
+#include "hf/io/TumTrajectory.h"
+#include "hf/synth/SyntheticSequenceWriter.h"
+
+namespace hf::annotate {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The tiny preset at 160x120, 30 frames per sequence (2 degrees a frame: slow enough to
+// track), generated once per test binary; the tests annotate the first six.
+const fs::path& syntheticFolder() {
+  static const fs::path folder = [] {
+    const fs::path out = fs::path(HF_TEST_TMP) / "annotate-pipeline-synth";
+    fs::remove_all(out);
+    synth::PresetOptions options;
+    options.width = 160;
+    options.height = 120;
+    options.frames = 30;
+    synth::SynthOutputOptions output;
+    output.writerThreads = 1;
+    synth::writeSyntheticDataset(synth::makePreset("tiny", options), out, output, Progress());
+    return out;
+  }();
+  return folder;
+}
+
+AnnotationProject projectFor(const std::string& sequence, bool groundTruthPoses) {
+  AnnotationProject project;
+  project.source = (syntheticFolder() / "tum" / sequence).string();
+  project.volume.size = 3.0f;
+  project.volume.voxels = 128;
+  project.useGroundTruthPoses = groundTruthPoses;
+  for (const WorldBox& box : readBoxesFile(syntheticFolder() / "tum" / sequence / "boxes.json")) project.setBox(0, box);
+  return project;
+}
+
+struct RunResult {
+  AnnotationSummary summary;
+  fs::path out;
+};
+
+constexpr int kFrames = 6;
+
+io::DatasetWriter::Options writerOptions() {
+  io::DatasetWriter::Options options;
+  options.threads = 1;
+  options.queueCapacity = 2;
+  return options;
+}
+
+RunResult annotateInto(const fs::path& out, AnnotationProject project, bool append = false, AnnotationRun run = {}) {
+  run.maxFrames = kFrames;
+  const auto source = io::openFrameSource(project.source);
+  io::DatasetWriter::Options options = writerOptions();
+  options.append = append;
+  DatasetSink sink(out, io::DatasetInfo{source->intrinsics(), 0.001}, options);
+  return RunResult{annotateSource(*source, project, sink, Device::cpu(), run), out};
+}
+
+double meanIou(const fs::path& annotated, const fs::path& truth) {
+  const io::DatasetReader ours(annotated), theirs(truth);
+  EXPECT_EQ(ours.frameCount(), kFrames);
+  double sum = 0;
+  int n = 0;
+  for (std::int64_t i = 0; i < ours.frameCount(); ++i) {
+    const io::DatasetFrame a = ours.read(i), b = theirs.read(i);
+    for (const io::ObjectAnnotation& object : b.objects) {
+      std::int64_t pixels = 0;
+      for (std::int64_t p = 0; p < b.mask.pixelCount(); ++p) pixels += b.mask.data()[p] == object.id;
+      if (pixels < 30) continue;
+      sum += test::maskIou(a.mask, b.mask, object.id);
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 0);
+  return n ? sum / n : 0.0;
+}
+
+TEST(AnnotationPipeline, GroundTruthPosesGiveMasksCloseToTheGenerators) {
+  const RunResult run = annotateInto(hf::test::freshTempDir("gt") / "out", projectFor("tiny-orbit", true));
+  EXPECT_EQ(run.summary.framesRead, 6);
+  EXPECT_EQ(run.summary.framesWritten, 6);
+  EXPECT_EQ(run.summary.framesLost, 0);
+  EXPECT_GT(run.summary.objectsWritten, 6);
+  // At 160x120 with 2.3 cm voxels thin chair parts are lost and noise speckles the
+  // edges; the accuracy figures of docs/annotate.md come from hf_bench_annotate at 640x480.
+  EXPECT_GT(meanIou(run.out, syntheticFolder() / "dataset" / "tiny-orbit"), 0.55);
+  // Objects carry their pose and visible fraction; camera poses are written beside.
+  const io::DatasetReader reader(run.out);
+  const io::DatasetFrame first = reader.read(0);
+  ASSERT_FALSE(first.objects.empty());
+  EXPECT_GT(first.objects[0].visibleFraction, 0.0f);
+  const io::TumTrajectory poses = io::readTumTrajectory(run.out / kCameraPosesFileName);
+  const io::TumTrajectory truth = io::readTumTrajectory(syntheticFolder() / "tum" / "tiny-orbit" / "groundtruth.txt");
+  ASSERT_EQ(poses.size(), 6u);
+  EXPECT_TRUE(poses[3].pose.isApprox(truth[3].pose, 1e-4f));
+}
+
+TEST(AnnotationPipeline, TrackedPosesFollowTheGroundTruth) {
+  const RunResult run = annotateInto(hf::test::freshTempDir("tracked") / "out", projectFor("tiny-orbit", false));
+  EXPECT_EQ(run.summary.framesWritten + run.summary.framesLost, 6);
+  EXPECT_GE(run.summary.framesWritten, 5);
+  const io::TumTrajectory poses = io::readTumTrajectory(run.out / kCameraPosesFileName);
+  const io::TumTrajectory truth = io::readTumTrajectory(syntheticFolder() / "tum" / "tiny-orbit" / "groundtruth.txt");
+  for (const io::TimedPose& p : poses)
+    EXPECT_LT((p.pose.translation() - truth[std::size_t(p.timestamp)].pose.translation()).norm(), 0.05f);
+}
+
+TEST(AnnotationPipeline, RefusesAnotherDatasetUnlessAppending) {
+  const fs::path out = hf::test::freshTempDir("append") / "out";
+  annotateInto(out, projectFor("tiny-orbit", true));
+  EXPECT_THROW(annotateInto(out, projectFor("tiny-walk", true)), Error);
+  const RunResult again = annotateInto(out, projectFor("tiny-walk", true), true);
+  EXPECT_EQ(again.summary.framesWritten, 6);
+  EXPECT_EQ(io::DatasetReader(out).frameCount(), 12);
+  EXPECT_EQ(io::readTumTrajectory(out / kCameraPosesFileName).size(), 12u);
+}
+
+// Passes frames to a dataset until `failAfter` frames, then fails like a full disk.
+class FailingSink : public FrameSink {
+ public:
+  FailingSink(const fs::path& folder, const Intrinsics& k, int failAfter)
+      : inner_(folder, io::DatasetInfo{k, 0.001}, writerOptions()), failAfter_(failAfter) {}
+  std::int64_t write(io::DatasetFrame frame, const Pose& pose) override {
+    if (writes_++ >= failAfter_) throw Error("cannot write frame-000009.color.png: No space left on device");
+    return inner_.write(std::move(frame), pose);
+  }
+  void close() override { inner_.close(); }
+  std::int64_t framesWritten() const override { return inner_.framesWritten(); }
+  std::string location() const override { return inner_.location(); }
+
+ private:
+  DatasetSink inner_;
+  int failAfter_;
+  int writes_ = 0;
+};
+
+TEST(AnnotationPipeline, AFailingWriterStopsWithAClearErrorAndKeepsTheFramesWritten) {
+  const fs::path out = hf::test::freshTempDir("full") / "out";
+  AnnotationProject project = projectFor("tiny-orbit", true);
+  const auto source = io::openFrameSource(project.source);
+  FailingSink sink(out, source->intrinsics(), 3);
+  try {
+    AnnotationRun run;
+    run.maxFrames = kFrames;
+    annotateSource(*source, project, sink, Device::cpu(), run);
+    FAIL() << "the writer failure must stop the run";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("No space left on device"), std::string::npos) << message;
+    EXPECT_NE(message.find("3 frames written"), std::string::npos) << message;
+  }
+  const io::DatasetReader reader(out);
+  ASSERT_EQ(reader.frameCount(), 3);
+  for (std::int64_t i = 0; i < 3; ++i) EXPECT_NO_THROW(reader.read(i));
+}
+
+TEST(AnnotationPipeline, CancellingKeepsTheFramesWritten) {
+  const fs::path out = hf::test::freshTempDir("cancel") / "out";
+  Progress progress;
+  AnnotationRun run;
+  run.maxFrames = kFrames;
+  int seen = 0;
+  run.onFrame = [&](const AnnotatedFrame&) {
+    if (++seen == 2) progress.cancel();
+  };
+  AnnotationProject project = projectFor("tiny-orbit", true);
+  const auto source = io::openFrameSource(project.source);
+  DatasetSink sink(out, io::DatasetInfo{source->intrinsics(), 0.001}, writerOptions());
+  EXPECT_THROW(annotateSource(*source, project, sink, Device::cpu(), run, progress), Cancelled);
+  EXPECT_EQ(io::DatasetReader(out).frameCount(), 2);
+}
+
+TEST(AnnotationPipeline, AClickPlacesABoxFromItsFrameOn) {
+  AnnotationProject project = projectFor("tiny-orbit", true);
+  project.edits.clear();
+  // Where chair 1's centre is seen in frame 2.
+  const io::TumTrajectory truth = io::readTumTrajectory(syntheticFolder() / "tum" / "tiny-orbit" / "groundtruth.txt");
+  const std::vector<WorldBox> boxes = readBoxesFile(syntheticFolder() / "tum" / "tiny-orbit" / "boxes.json");
+  const Eigen::Vector3f c = truth[2].pose.inverse() * boxCentreWorld(boxes[0]);
+  const Intrinsics k = io::openFrameSource(project.source)->intrinsics();
+  float u = 0, v = 0;
+  k.project(c.x(), c.y(), c.z(), u, v);
+  AnnotationRun run;
+  run.maxFrames = kFrames;
+  ClickRequest click;
+  click.u = int(u + 0.5f);
+  click.v = int(v + 0.5f);
+  click.frame = 2;
+  click.classId = 4;
+  click.size = boxes[0].size;
+  run.clicks.push_back(click);
+  const fs::path out = hf::test::freshTempDir("click") / "out";
+  const auto source = io::openFrameSource(project.source);
+  DatasetSink sink(out, io::DatasetInfo{k, 0.001}, writerOptions());
+  const AnnotationSummary summary = annotateSource(*source, project, sink, Device::cpu(), run);
+  EXPECT_EQ(summary.framesWritten, 4) << "frames 0 and 1 have no box yet";
+  ASSERT_EQ(project.boxesAt(2).size(), 1u);
+  EXPECT_EQ(project.boxesAt(2)[0].classId, 4);
+  EXPECT_TRUE(project.boxesAt(1).empty());
+  const io::DatasetFrame first = io::DatasetReader(out).read(0);
+  ASSERT_EQ(first.objects.size(), 1u);
+  EXPECT_EQ(first.objects[0].classId, 4);
+}
+
+}  // namespace
+}  // namespace hf::annotate
