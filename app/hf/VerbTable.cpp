@@ -12,12 +12,19 @@ void declareConvert(ArgParser& parser);
 int runConvert(const VerbContext& context);
 void declareSynth(ArgParser& parser);
 int runSynth(const VerbContext& context);
+void declareAnnotate(ArgParser& parser);
+int runAnnotate(const VerbContext& context);
+void declareExportBop(ArgParser& parser);
+int runExportBop(const VerbContext& context);
 
 const std::vector<Verb>& verbTable() {
   static const std::vector<Verb> table = {
       {"info", "frames, resolution, intrinsics and depth range of a source", declareInfo, runInfo},
       {"convert", "any source into a dataset folder", declareConvert, runConvert},
       {"synth", "synthetic RGB-D benchmarks with exact ground truth", declareSynth, runSynth},
+      {"annotate", "boxes placed once -> per-frame object poses and masks (a dataset folder)", declareAnnotate,
+       runAnnotate},
+      {"export-bop", "a dataset folder in the BOP format", declareExportBop, runExportBop},
   };
   return table;
 }

@@ -78,3 +78,32 @@ set_tests_properties(hf.synth.tiny PROPERTIES FIXTURES_SETUP hf_synth_tiny)
 hf_cli_test(info.folder_of_sources --expect "^sources +[1-9]" --expect "^  dataset +[0-9]+ frames"
             --expect "^  tum +[0-9]+ frames .*\\(ground truth\\)" -- ${_hf} info ${_tmp}/synth-tiny)
 set_tests_properties(hf.info.folder_of_sources PROPERTIES FIXTURES_REQUIRED hf_synth_tiny)
+
+# hf annotate / hf export-bop on the tiny synthetic preset (boxes.json from hf synth).
+set(_tinyOrbit ${_tmp}/synth-tiny/tum/tiny-orbit)
+hf_cli_test(annotate.help --expect "-wtd, --write-training-data DIR" --expect "-ms, --model-size M .*default: 2\\)"
+            --expect "-vs, --volumetric-size N .*default: 256\\)" --expect "--click U,V\\[@F\\]" -- ${_hf} annotate -h)
+hf_cli_test(annotate.no_boxes --exit 2 --one-line-stderr --expect "no boxes" -- ${_hf} annotate -if ${_tinyOrbit}
+            -wtd ${_tmp}/never-annotated)
+hf_cli_test(annotate.bad_click --exit 2 --one-line-stderr --expect "--click: 'middle' is not a pixel"
+            -- ${_hf} annotate -if ${_tinyOrbit} -wtd ${_tmp}/never-annotated --click middle)
+hf_cli_test(annotate.missing_boxes --exit 1 --one-line-stderr --expect "/nonexistent/boxes.json"
+            -- ${_hf} annotate -if ${_tinyOrbit} -wtd ${_tmp}/never-annotated --boxes /nonexistent/boxes.json)
+hf_cli_test(annotate.tiny --fresh ${_tmp}/annotated-tiny --expect "^annotated 3 frames \\([0-9]+ objects, 0 lost\\)"
+            -- ${_hf} annotate -if ${_tinyOrbit} -wtd ${_tmp}/annotated-tiny --boxes ${_tinyOrbit}/boxes.json
+            -ms 3 -vs 64 --use-gt-poses --threads 1)
+hf_cli_test(annotate.refuses_existing --exit 1 --one-line-stderr --expect "already holds a dataset"
+            -- ${_hf} annotate -if ${_tinyOrbit} -wtd ${_tmp}/annotated-tiny --boxes ${_tinyOrbit}/boxes.json -vs 64)
+hf_cli_test(annotate.append --expect "^annotated 3 frames" -- ${_hf} annotate -if ${_tinyOrbit}
+            -wtd ${_tmp}/annotated-tiny --boxes ${_tinyOrbit}/boxes.json -ms 3 -vs 64 --use-gt-poses --append)
+hf_cli_test(export_bop.tiny --fresh ${_tmp}/annotated-tiny-bop --expect "^exported 6 images \\([0-9]+ objects\\) in 1 scene"
+            -- ${_hf} export-bop ${_tmp}/annotated-tiny ${_tmp}/annotated-tiny-bop)
+hf_cli_test(export_bop.not_a_dataset --fresh ${_tmp}/never-exported --exit 1 --one-line-stderr
+            --expect "not a dataset folder" -- ${_hf} export-bop ${CMAKE_CURRENT_SOURCE_DIR} ${_tmp}/never-exported)
+set_tests_properties(hf.annotate.no_boxes hf.annotate.bad_click hf.annotate.missing_boxes hf.annotate.tiny
+                     PROPERTIES FIXTURES_REQUIRED hf_synth_tiny)
+set_tests_properties(hf.annotate.tiny PROPERTIES FIXTURES_SETUP hf_annotated_tiny)
+set_tests_properties(hf.annotate.refuses_existing PROPERTIES FIXTURES_REQUIRED "hf_synth_tiny;hf_annotated_tiny")
+set_tests_properties(hf.annotate.append PROPERTIES FIXTURES_REQUIRED "hf_synth_tiny;hf_annotated_tiny"
+                     FIXTURES_SETUP hf_annotated_tiny_appended)
+set_tests_properties(hf.export_bop.tiny PROPERTIES FIXTURES_REQUIRED "hf_annotated_tiny;hf_annotated_tiny_appended")

@@ -109,6 +109,7 @@ BopExportSummary exportBop(const fs::path& dataset, const fs::path& out, const P
   fs::create_directories(out, ec);
   if (ec) throw Error("BOP export: cannot create " + out.string() + ": " + ec.message());
 
+  progress.setStage("export-bop");
   {
     io::JsonWriter camera;
     writeBopCamera(camera, reader.info(0));
