@@ -12,6 +12,10 @@ void declareConvert(ArgParser& parser);
 int runConvert(const VerbContext& context);
 void declareSynth(ArgParser& parser);
 int runSynth(const VerbContext& context);
+void declareFuse(ArgParser& parser);
+int runFuse(const VerbContext& context);
+void declareAte(ArgParser& parser);
+int runAte(const VerbContext& context);
 void declareAnnotate(ArgParser& parser);
 int runAnnotate(const VerbContext& context);
 void declareExportBop(ArgParser& parser);
@@ -22,6 +26,8 @@ const std::vector<Verb>& verbTable() {
       {"info", "frames, resolution, intrinsics and depth range of a source", declareInfo, runInfo},
       {"convert", "any source into a dataset folder", declareConvert, runConvert},
       {"synth", "synthetic RGB-D benchmarks with exact ground truth", declareSynth, runSynth},
+      {"fuse", "KinectFusion: trajectory (TUM format), mesh, timings", declareFuse, runFuse},
+      {"ate", "absolute trajectory error of an estimate against ground truth", declareAte, runAte},
       {"annotate", "boxes placed once -> per-frame object poses and masks (a dataset folder)", declareAnnotate,
        runAnnotate},
       {"export-bop", "a dataset folder in the BOP format", declareExportBop, runExportBop},
