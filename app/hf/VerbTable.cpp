@@ -20,6 +20,10 @@ void declarePredict(ArgParser& parser);
 int runPredict(const VerbContext& context);
 void declareDetect(ArgParser& parser);
 int runDetect(const VerbContext& context);
+void declareAnnotate(ArgParser& parser);
+int runAnnotate(const VerbContext& context);
+void declareExportBop(ArgParser& parser);
+int runExportBop(const VerbContext& context);
 
 const std::vector<Verb>& verbTable() {
   static const std::vector<Verb> table = {
@@ -31,6 +35,9 @@ const std::vector<Verb>& verbTable() {
       {"predict", "evaluate a forest on a test set: AP, precision-recall, confusion matrix", declarePredict,
        runPredict},
       {"detect", "Hough-forest detection per frame (JSON lines, overlays, timings)", declareDetect, runDetect},
+      {"annotate", "boxes placed once -> per-frame object poses and masks (a dataset folder)", declareAnnotate,
+       runAnnotate},
+      {"export-bop", "a dataset folder in the BOP format", declareExportBop, runExportBop},
   };
   return table;
 }
