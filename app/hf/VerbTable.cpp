@@ -12,12 +12,15 @@ void declareConvert(ArgParser& parser);
 int runConvert(const VerbContext& context);
 void declareSynth(ArgParser& parser);
 int runSynth(const VerbContext& context);
+void declareTrain(ArgParser& parser);
+int runTrain(const VerbContext& context);
 
 const std::vector<Verb>& verbTable() {
   static const std::vector<Verb> table = {
       {"info", "frames, resolution, intrinsics and depth range of a source", declareInfo, runInfo},
       {"convert", "any source into a dataset folder", declareConvert, runConvert},
       {"synth", "synthetic RGB-D benchmarks with exact ground truth", declareSynth, runSynth},
+      {"train", "grow a Hough forest from a dataset folder (thesis curfil_train)", declareTrain, runTrain},
   };
   return table;
 }

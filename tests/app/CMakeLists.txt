@@ -78,3 +78,27 @@ set_tests_properties(hf.synth.tiny PROPERTIES FIXTURES_SETUP hf_synth_tiny)
 hf_cli_test(info.folder_of_sources --expect "^sources +[1-9]" --expect "^  dataset +[0-9]+ frames"
             --expect "^  tum +[0-9]+ frames .*\\(ground truth\\)" -- ${_hf} info ${_tmp}/synth-tiny)
 set_tests_properties(hf.info.folder_of_sources PROPERTIES FIXTURES_REQUIRED hf_synth_tiny)
+
+# hf train: the thesis's Listing B.1 verbatim (hf train for curfil_train) on the tiny
+# synthetic set, presets, profiling, and one-line reasons for bad input.
+set(_listingB1 --trees 3 --maxTrainingSamples 300 --featureCount 250 --numThresholds 20 --samplesPerImage 2000
+    --maxDepth 15 --minSampleCount 200 --boxRadius 60 --regionSize 3 --useCIELab false --cacheSizeLimit true
+    --maxAdditionalSamples 0 --percentageUsageOfDispersion 50 --trainAllDepths true --randomBucketEachTree true)
+hf_cli_test(train.listing_b1 --fresh ${_tmp}/trees-b1 --expect "^trained 3 trees \\([0-9]+ nodes"
+            --expect "trees-b1/tree-2.json.gz" -- ${_hf} train --folderTraining ${_tmp}/synth-tiny/dataset
+            --outputFolder ${_tmp}/trees-b1 ${_listingB1})
+set_tests_properties(hf.train.listing_b1 PROPERTIES FIXTURES_REQUIRED hf_synth_tiny)
+hf_cli_test(train.preset_profile --fresh ${_tmp}/trees-fast --expect "^trained 1 trees"
+            --expect "feature responses" --expect "histograms" --expect "offset uncertainty" --expect "writing"
+            -- ${_hf} train --preset fast --trees 1 --minSampleCount 50 --folderTraining ${_tmp}/synth-tiny/dataset
+            --outputFolder ${_tmp}/trees-fast --profile true --randomSeed 5 --device cpu)
+set_tests_properties(hf.train.preset_profile PROPERTIES FIXTURES_REQUIRED hf_synth_tiny)
+hf_cli_test(train.help --expect "--folderTraining DIR" --expect "--percentageUsageOfDispersion" -- ${_hf} train --help)
+hf_cli_test(train.bad_folder --exit 1 --one-line-stderr --expect "/nonexistent/train does not exist"
+            -- ${_hf} train --folderTraining /nonexistent/train --outputFolder ${_tmp}/never)
+hf_cli_test(train.bad_boolean --exit 2 --one-line-stderr --expect "--useCIELab"
+            -- ${_hf} train --folderTraining x --outputFolder y --useCIELab maybe)
+hf_cli_test(train.bad_preset --exit 2 --one-line-stderr --expect "fast or standard"
+            -- ${_hf} train --folderTraining x --outputFolder y --preset quick)
+hf_cli_test(train.bad_parameter --exit 2 --one-line-stderr --expect "--numThresholds"
+            -- ${_hf} train --folderTraining x --outputFolder y --numThresholds 0)

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <exception>
 #include <map>
+#include <tuple>
 #include <unistd.h>
 
 #include "forest/ImageStore.h"
@@ -323,6 +324,10 @@ class TreeTrainer {
 
       std::vector<Feature> features(static_cast<std::size_t>(F));
       for (int f = 0; f < F; ++f) features[std::size_t(f)] = randomFeature(p_, treeIndex_, level, f);
+      // Grouped by type and channels (as CURFIL does): coherent branches and cache use.
+      std::stable_sort(features.begin(), features.end(), [](const Feature& a, const Feature& b) {
+        return std::tuple(int(a.type), a.channel1, a.channel2) < std::tuple(int(b.type), b.channel1, b.channel2);
+      });
       backend_.setFeatures(features);
       backend_.setSamples(samples_);
       settings.thresholdStream = streamOf(kThresholds, treeIndex_, level);

@@ -32,8 +32,9 @@ Frame randomFrame(int w, int h, unsigned seed) {
 /// θ computed pixel by pixel from the frame itself.
 float directResponse(const Frame& f, const Feature& feature, int x, int y, float d, bool lab) {
   auto region = [&](int ox, int oy, int rx, int ry, int channel, bool depthFeature, bool& ok) {
-    const int cx = x + int(float(ox) / d), cy = y + int(float(oy) / d);
-    const int hx = int(float(rx) / d), hy = int(float(ry) / d);
+    const float inv = 1.0f / d;
+    const int cx = x + int(float(ox) * inv), cy = y + int(float(oy) * inv);
+    const int hx = int(float(rx) * inv), hy = int(float(ry) * inv);
     double sum = 0;
     long count = 0;
     for (int yy = cy - hy; yy <= cy + hy; ++yy)

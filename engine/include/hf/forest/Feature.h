@@ -9,8 +9,9 @@
 // where φk is the mean of channel ck over a rectangle centred at q + ok/d(q) with
 // half-extents rk/d(q). Offsets ok and half-extents rk are integers in pixel·metres
 // (a pixel offset at 1 m depth), so the feature covers the same metric patch at any
-// distance. Pixel offsets are truncated towards zero: dx = int(o.x / d); half-extents
-// likewise, so a region is (2·int(r.x/d)+1) × (2·int(r.y/d)+1) pixels.
+// distance. Pixel offsets are truncated towards zero: dx = int(o.x · (1/d)) with 1/d
+// rounded to float once; half-extents likewise, so a region is
+// (2·int(r.x/d)+1) × (2·int(r.y/d)+1) pixels.
 //
 //   * Depth features compare mean depth with mean depth; only valid pixels (depth > 0)
 //     count; θ is in metres.
@@ -89,9 +90,9 @@ struct FeatureImagesView {
 /// The NaN that marks an undefined response.
 HF_HD_INLINE float invalidResponse() { return std::numeric_limits<float>::quiet_NaN(); }
 
-/// Pixel offset of a pixel·metre offset at depth d (metres > 0): truncated towards zero.
-HF_HD_INLINE int scaleByDepth(int pixelMetres, float depth) {
-  return int(exact::div(float(pixelMetres), depth));
+/// Pixel offset of a pixel·metre offset for 1/depth `inverseDepth` (1/metres): truncated towards zero.
+HF_HD_INLINE int scaleByDepth(int pixelMetres, float inverseDepth) {
+  return int(exact::mul(float(pixelMetres), inverseDepth));
 }
 
 /// The rectangle [x0, x1) × [y0, y1) of a region centred at (cx, cy) with pixel
@@ -134,11 +135,12 @@ HF_HD_INLINE float regionMeanColour(const FeatureImagesView& images, int channel
 HF_HD_INLINE float featureResponse(const FeatureImagesView& images, const Feature& feature, int x, int y,
                                    float depth) {
   int ax0, ay0, ax1, ay1, bx0, by0, bx1, by1;
-  const bool a = clippedRegion(x + scaleByDepth(feature.offset1x, depth), y + scaleByDepth(feature.offset1y, depth),
-                               scaleByDepth(feature.region1x, depth), scaleByDepth(feature.region1y, depth),
+  const float inv = exact::div(1.0f, depth);
+  const bool a = clippedRegion(x + scaleByDepth(feature.offset1x, inv), y + scaleByDepth(feature.offset1y, inv),
+                               scaleByDepth(feature.region1x, inv), scaleByDepth(feature.region1y, inv),
                                images.width, images.height, ax0, ay0, ax1, ay1);
-  const bool b = clippedRegion(x + scaleByDepth(feature.offset2x, depth), y + scaleByDepth(feature.offset2y, depth),
-                               scaleByDepth(feature.region2x, depth), scaleByDepth(feature.region2y, depth),
+  const bool b = clippedRegion(x + scaleByDepth(feature.offset2x, inv), y + scaleByDepth(feature.offset2y, inv),
+                               scaleByDepth(feature.region2x, inv), scaleByDepth(feature.region2y, inv),
                                images.width, images.height, bx0, by0, bx1, by1);
   if (!a || !b) return invalidResponse();
   if (feature.type == FeatureType::Depth) {
