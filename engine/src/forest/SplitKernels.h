@@ -214,13 +214,16 @@ HF_HD_INLINE int bestThreshold(const std::int64_t* hist,      // [thresholds + 1
 /// of thresholds below θ; NaN responses go to the last bin (right of every threshold).
 HF_HD_INLINE int responseBin(float theta, const float* sorted, int T) {
   if (theta != theta) return T;
-  int lo = 0, hi = T;  // first index with !(sorted[i] < theta)
-  while (lo < hi) {
-    const int mid = (lo + hi) >> 1;
-    if (sorted[mid] < theta) lo = mid + 1;
-    else hi = mid;
+  // Branch-free lower bound (conditional moves, no mispredictions): the first index
+  // whose threshold is not below theta; NaN thresholds (sorted last) count as not below.
+  const float* base = sorted;
+  int n = T;
+  while (n > 1) {
+    const int half = n >> 1;
+    base = base[half] < theta ? base + half : base;
+    n -= half;
   }
-  return lo;
+  return int(base - sorted) + (T > 0 && base[0] < theta ? 1 : 0);
 }
 
 /// Sorts a few floats ascending with NaNs last (insertion sort; deterministic).

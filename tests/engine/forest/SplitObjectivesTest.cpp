@@ -219,3 +219,24 @@ TEST(SplitObjectives, ResponseBinsSendNaNRight) {
 
 }  // namespace
 }  // namespace hf::forest::detail
+
+namespace hf::forest::detail {
+namespace {
+TEST(SplitObjectives, ResponseBinCountsThresholdsBelow) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<float> u(-2.0f, 2.0f);
+  for (int T = 1; T <= 33; ++T)
+    for (int trial = 0; trial < 50; ++trial) {
+      std::vector<float> t(static_cast<std::size_t>(T));
+      for (float& v : t) v = rng() % 7 == 0 ? std::nanf("") : float(int(u(rng) * 4.0f)) * 0.25f;  // ties and NaNs
+      sortThresholds(t.data(), T);
+      for (int k = 0; k < 10; ++k) {
+        const float theta = k == 0 ? t[0] : float(int(u(rng) * 4.0f)) * 0.25f;
+        int below = 0;
+        for (float v : t) below += v < theta;
+        ASSERT_EQ(responseBin(theta, t.data(), T), std::isnan(theta) ? T : below) << "T=" << T;
+      }
+    }
+}
+}  // namespace
+}  // namespace hf::forest::detail
