@@ -24,6 +24,8 @@ void declareAnnotate(ArgParser& parser);
 int runAnnotate(const VerbContext& context);
 void declareExportBop(ArgParser& parser);
 int runExportBop(const VerbContext& context);
+void declareTrain(ArgParser& parser);
+int runTrain(const VerbContext& context);
 
 const std::vector<Verb>& verbTable() {
   static const std::vector<Verb> table = {
@@ -38,6 +40,7 @@ const std::vector<Verb>& verbTable() {
       {"annotate", "boxes placed once -> per-frame object poses and masks (a dataset folder)", declareAnnotate,
        runAnnotate},
       {"export-bop", "a dataset folder in the BOP format", declareExportBop, runExportBop},
+      {"train", "grow a Hough forest from a dataset folder (thesis curfil_train)", declareTrain, runTrain},
   };
   return table;
 }
