@@ -78,3 +78,14 @@ set_tests_properties(hf.synth.tiny PROPERTIES FIXTURES_SETUP hf_synth_tiny)
 hf_cli_test(info.folder_of_sources --expect "^sources +[1-9]" --expect "^  dataset +[0-9]+ frames"
             --expect "^  tum +[0-9]+ frames .*\\(ground truth\\)" -- ${_hf} info ${_tmp}/synth-tiny)
 set_tests_properties(hf.info.folder_of_sources PROPERTIES FIXTURES_REQUIRED hf_synth_tiny)
+
+# hf predict / hf detect: help and bad input that need no forest (the in-process suite
+# DetectPredictVerbTest trains one and runs both verbs end to end).
+hf_cli_test(predict.help --expect "^Usage: hf predict START MAX TESTDIR STATSDIR TREE" --expect "performance.data"
+            -- ${_hf} predict --help)
+hf_cli_test(detect.help --expect "^Usage: hf detect" --expect "-ifo" --expect "--stride S" -- ${_hf} detect --help)
+hf_cli_test(predict.bad_order --exit 2 --one-line-stderr --expect "must not be below START"
+            -- ${_hf} predict 15 14 /nonexistent/test /nonexistent/stats /nonexistent/tree-0.json.gz)
+hf_cli_test(predict.missing_tree --exit 1 --one-line-stderr --expect "/nonexistent/tree-0.json.gz"
+            -- ${_hf} predict 15 15 /nonexistent/test ${_tmp}/never-stats /nonexistent/tree-0.json.gz)
+hf_cli_test(detect.no_forest --exit 2 --one-line-stderr --expect "-ifo" -- ${_hf} detect -if /nonexistent/source)

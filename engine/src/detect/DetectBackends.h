@@ -18,9 +18,10 @@ void retrieveCpu(const kernels::ForestView& forest, const forest::FeatureImagesV
 void blockClassesCpu(const kernels::ForestView& forest, const forest::FeatureImagesView& images,
                      const kernels::VoteParams& p, const std::int32_t* reached, int blockSize, int bx, int by,
                      int classCount, u64* blockClass);
-void meanShiftCpu(const u64* grid, const HoughGeometry& g, int spacing, int radius, int maxIterations, int starts,
-                  kernels::MeanShiftResult* out);
-u64 sumCpu(const u64* values, std::int64_t n);
+void meanShiftCpu(const u64* grid, const std::uint8_t* occupied, const HoughGeometry& g, int spacing, int radius,
+                  int maxIterations, int starts, kernels::MeanShiftResult* out);
+/// Sum of the grid; marks the occupancy blocks (spacing^3 cells, zeroed) holding votes.
+u64 sumCpu(const u64* grid, const HoughGeometry& g, int spacing, std::uint8_t* occupied);
 
 void voteCuda(const kernels::ForestView& forest, const forest::FeatureImagesView& images, const kernels::VoteParams& p,
               std::int32_t* reached, u64* grid);
@@ -32,9 +33,9 @@ void blockClassesCuda(const kernels::ForestView& forest, const forest::FeatureIm
                       const kernels::VoteParams& p, const std::int32_t* reached, int blockSize, int bx, int by,
                       int classCount, u64* blockClass);
 /// All starts at once, one thread block each; `out` in device memory.
-void meanShiftCuda(const u64* grid, const HoughGeometry& g, int spacing, int radius, int maxIterations, int starts,
-                   kernels::MeanShiftResult* out);
-/// Sum into *result (device memory, zeroed here).
-void sumCuda(const u64* values, std::int64_t n, u64* result);
+void meanShiftCuda(const u64* grid, const std::uint8_t* occupied, const HoughGeometry& g, int spacing, int radius,
+                   int maxIterations, int starts, kernels::MeanShiftResult* out);
+/// Sum into *result (device memory, zeroed here); marks the occupancy blocks (zeroed).
+void sumCuda(const u64* grid, const HoughGeometry& g, int spacing, u64* result, std::uint8_t* occupied);
 
 }  // namespace hf::detect::detail

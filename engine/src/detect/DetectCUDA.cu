@@ -14,7 +14,8 @@ __device__ __forceinline__ u64 warpSum(u64 v) {
 }
 
 // One block per start; the block's threads share the window, thread 0 moves it.
-__global__ void meanShiftKernel(const u64* grid,  // [nz, ny, nx]
+__global__ void meanShiftKernel(const u64* grid,              // [nz, ny, nx]
+                                const std::uint8_t* occupied,  // [bz, by, bx]
                                 HoughGeometry g, int spacing, int radius, int maxIterations, int starts,
                                 kernels::MeanShiftResult* out) {  // [starts]
   const int k = blockIdx.x;
@@ -29,8 +30,17 @@ __global__ void meanShiftKernel(const u64* grid,  // [nz, ny, nx]
     kernels::startCell(g, spacing, k, centre[0], centre[1], centre[2]);
     iterations = 0;
     done = 0;
+    if (!kernels::windowMayHoldVotes(occupied, g, spacing, centre[0], centre[1], centre[2], radius)) {
+      kernels::MeanShiftResult result;
+      result.cell[0] = centre[0];
+      result.cell[1] = centre[1];
+      result.cell[2] = centre[2];
+      out[k] = result;
+      done = 1;
+    }
   }
   __syncthreads();
+  if (done) return;
   while (true) {
     kernels::WindowSums local;
     kernels::addWindowCells(grid, g, centre[0], centre[1], centre[2], radius, threadIdx.x, blockDim.x, local);
@@ -76,11 +86,19 @@ __global__ void meanShiftKernel(const u64* grid,  // [nz, ny, nx]
   }
 }
 
-__global__ void sumKernel(const u64* values,  // [n]
-                          std::int64_t n, u64* result) {
+__global__ void sumKernel(const u64* grid,  // [nz, ny, nx]
+                          HoughGeometry g, int spacing, u64* result,
+                          std::uint8_t* occupied) {  // [bz, by, bx]
   u64 local = 0;
+  const std::int64_t n = g.cellCount();
   const std::int64_t stride = std::int64_t(blockDim.x) * gridDim.x;
-  for (std::int64_t i = std::int64_t(blockIdx.x) * blockDim.x + threadIdx.x; i < n; i += stride) local += values[i];
+  for (std::int64_t i = std::int64_t(blockIdx.x) * blockDim.x + threadIdx.x; i < n; i += stride) {
+    const u64 v = grid[i];
+    if (v) {
+      local += v;
+      occupied[kernels::occupancyBlockOfCell(g, spacing, i)] = 1;
+    }
+  }
   local = warpSum(local);
   if (threadIdx.x % 32 == 0 && local) atomicAdd(result, local);
 }
@@ -106,18 +124,22 @@ void blockClassesCuda(const kernels::ForestView& forest, const forest::FeatureIm
   blockClassesImpl<Backend::Cuda>(forest, images, p, reached, blockSize, bx, by, classCount, blockClass);
 }
 
-void meanShiftCuda(const u64* grid, const HoughGeometry& g, int spacing, int radius, int maxIterations, int starts,
-                   kernels::MeanShiftResult* out) {
+void meanShiftCuda(const u64* grid, const std::uint8_t* occupied, const HoughGeometry& g, int spacing, int radius,
+                   int maxIterations, int starts, kernels::MeanShiftResult* out) {
   if (starts <= 0) return;
-  meanShiftKernel<<<starts, kMeanShiftThreads>>>(grid, g, spacing, radius, maxIterations, starts, out);
+  meanShiftKernel<<<starts, kMeanShiftThreads>>>(grid, occupied, g, spacing, radius, maxIterations, starts, out);
   HF_CUDA_CHECK_LAUNCH();
 }
 
-void sumCuda(const u64* values, std::int64_t n, u64* result) {
+void sumCuda(const u64* grid, const HoughGeometry& g, int spacing, u64* result, std::uint8_t* occupied) {
   HF_CUDA_CHECK(cudaMemsetAsync(result, 0, sizeof(u64)));
+  const std::int64_t n = g.cellCount();
+  const std::int64_t occupancy = std::int64_t(kernels::blocksAlong(g.nx, spacing)) * kernels::blocksAlong(g.ny, spacing) *
+                                 kernels::blocksAlong(g.nz, spacing);
+  HF_CUDA_CHECK(cudaMemsetAsync(occupied, 0, std::size_t(occupancy)));
   if (n <= 0) return;
   const std::int64_t blocks = std::min<std::int64_t>((n + 255) / 256, 132 * 8);
-  sumKernel<<<unsigned(blocks), 256>>>(values, n, result);
+  sumKernel<<<unsigned(blocks), 256>>>(grid, g, spacing, result, occupied);
   HF_CUDA_CHECK_LAUNCH();
 }
 

@@ -181,14 +181,36 @@ HF_HD_INLINE bool centroidCell(const WindowSums& s, int& cx, int& cy, int& cz) {
   return true;
 }
 
-/// Whole mean shift of one start on one thread (the CPU path).
-HF_HD_INLINE void meanShiftStart(const u64* grid, const HoughGeometry& g, int spacing, int r, int maxIterations, int k,
-                                 MeanShiftResult& out) {
+/// Occupancy blocks: spacing^3 cells, [by, bx] per z-slab, x fastest.
+HF_HD_INLINE int blocksAlong(int cells, int spacing) { return (cells + spacing - 1) / spacing; }
+HF_HD_INLINE std::int64_t occupancyBlockOfCell(const HoughGeometry& g, int spacing, std::int64_t cell) {
+  const int ix = int(cell % g.nx), iy = int((cell / g.nx) % g.ny), iz = int(cell / (std::int64_t(g.nx) * g.ny));
+  return ix / spacing + std::int64_t(blocksAlong(g.nx, spacing)) * (iy / spacing + std::int64_t(blocksAlong(g.ny, spacing)) * (iz / spacing));
+}
+
+/// True when a block overlapping the window of half-size r around (cx, cy, cz) holds votes.
+HF_HD_INLINE bool windowMayHoldVotes(const std::uint8_t* occupied,  // [bz, by, bx]
+                                     const HoughGeometry& g, int spacing, int cx, int cy, int cz, int r) {
+  const int bx = blocksAlong(g.nx, spacing), by = blocksAlong(g.ny, spacing);
+  const auto lo = [&](int c) { return (c - r < 0 ? 0 : c - r) / spacing; };
+  const auto hi = [&](int c, int n) { return (c + r >= n ? n - 1 : c + r) / spacing; };
+  for (int z = lo(cz); z <= hi(cz, g.nz); ++z)
+    for (int y = lo(cy); y <= hi(cy, g.ny); ++y)
+      for (int x = lo(cx); x <= hi(cx, g.nx); ++x)
+        if (occupied[x + std::int64_t(bx) * (y + std::int64_t(by) * z)]) return true;
+  return false;
+}
+
+/// Whole mean shift of one start on one thread (the CPU path). Starts whose window
+/// touches no occupied block stop at once with an empty window (exactly what summing
+/// it would give).
+HF_HD_INLINE void meanShiftStart(const u64* grid, const std::uint8_t* occupied, const HoughGeometry& g, int spacing,
+                                 int r, int maxIterations, int k, MeanShiftResult& out) {
   int cx, cy, cz;
   startCell(g, spacing, k, cx, cy, cz);
   WindowSums sums;
   int iterations = 0;
-  while (true) {
+  while (iterations > 0 || windowMayHoldVotes(occupied, g, spacing, cx, cy, cz, r)) {
     sums = WindowSums{};
     addWindowCells(grid, g, cx, cy, cz, r, 0, 1, sums);
     int nx = cx, ny = cy, nz = cz;

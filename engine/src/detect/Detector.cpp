@@ -143,6 +143,7 @@ struct Detector::State {
   forest::FeatureImages hostImages;
   std::vector<std::int32_t> reached;
   std::vector<u64> grid;
+  std::vector<std::uint8_t> occupied;
 
   // CUDA buffers (empty on the CPU).
   kernels::ForestView deviceForest;
@@ -154,6 +155,7 @@ struct Detector::State {
   forest::DeviceFeatureImages deviceImages;
   DeviceBuffer<std::int32_t> deviceReached;
   DeviceBuffer<u64> deviceGrid, deviceTotal;
+  DeviceBuffer<std::uint8_t> deviceOccupied;
   DeviceBuffer<kernels::MeanShiftResult> deviceMeanShift;
   DeviceBuffer<kernels::RegionKernel> deviceRegions;
   DeviceBuffer<u64> deviceRegionMass, deviceRegionClass, deviceRegionOrientation, deviceBlockClass;
@@ -296,6 +298,9 @@ FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& d
   const std::size_t cells = std::size_t(p.grid.cellCount());
   const MeanShiftOptions& ms = options_.meanShift;
   const int starts = kernels::startCount(p.grid, ms.startSpacing);
+  const std::size_t occupancyBlocks = std::size_t(kernels::blocksAlong(p.grid.nx, ms.startSpacing)) *
+                                      kernels::blocksAlong(p.grid.ny, ms.startSpacing) *
+                                      kernels::blocksAlong(p.grid.nz, ms.startSpacing);
   std::vector<kernels::MeanShiftResult> shifted(static_cast<std::size_t>(starts));
 
   FrameDetections result;
@@ -317,9 +322,10 @@ FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& d
       detail::voteCpu(s.hostForest, s.hostImages.view(), p, s.reached.data(), s.grid.data());
     }
     timer.emplace(timings, "mean shift");
-    s.total = detail::sumCpu(s.grid.data(), std::int64_t(cells));
-    detail::meanShiftCpu(s.grid.data(), p.grid, ms.startSpacing, ms.windowRadius, ms.maxIterations, starts,
-                         shifted.data());
+    s.occupied.assign(occupancyBlocks, 0);
+    s.total = detail::sumCpu(s.grid.data(), p.grid, ms.startSpacing, s.occupied.data());
+    detail::meanShiftCpu(s.grid.data(), s.occupied.data(), p.grid, ms.startSpacing, ms.windowRadius,
+                         ms.maxIterations, starts, shifted.data());
   } else {
 #if HF_HAVE_CUDA
     {
@@ -346,9 +352,10 @@ FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& d
     }
     timer.emplace(timings, "mean shift");
     ensureSize(s.deviceMeanShift, std::size_t(starts), device_);
-    detail::sumCuda(s.deviceGrid.data(), std::int64_t(cells), s.deviceTotal.data());
-    detail::meanShiftCuda(s.deviceGrid.data(), p.grid, ms.startSpacing, ms.windowRadius, ms.maxIterations, starts,
-                          s.deviceMeanShift.data());
+    ensureSize(s.deviceOccupied, occupancyBlocks, device_);
+    detail::sumCuda(s.deviceGrid.data(), p.grid, ms.startSpacing, s.deviceTotal.data(), s.deviceOccupied.data());
+    detail::meanShiftCuda(s.deviceGrid.data(), s.deviceOccupied.data(), p.grid, ms.startSpacing, ms.windowRadius,
+                          ms.maxIterations, starts, s.deviceMeanShift.data());
     s.deviceMeanShift.download(shifted.data(), shifted.size());
     s.deviceTotal.download(&s.total, 1);
 #else

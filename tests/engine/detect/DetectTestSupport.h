@@ -9,6 +9,7 @@
 #include "hf/core/Image.h"
 #include "hf/core/Intrinsics.h"
 #include "hf/core/PixelTypes.h"
+#include "hf/core/Random.h"
 #include "hf/forest/TreeModel.h"
 
 namespace hf::detect::test {
@@ -109,6 +110,64 @@ inline Eigen::Vector3f binCentreOf(const forest::VoteCubeGeometry& cube, const E
   float x, y, z;
   forest::voteBinCentre(cube, forest::voteBinOf(cube, offset.x(), offset.y(), offset.z()), x, y, z);
   return {x, y, z};
+}
+
+/// A full tree of `depth` levels with random features and thresholds whose nodes all
+/// carry statistics (up to `bins` voting bins, 24 orientation bins): costs what a trained
+/// tree costs to traverse and vote with.
+inline forest::Tree randomTree(int index, int depth, int bins = 48) {
+  forest::Tree tree;
+  tree.index = index;
+  tree.classCount = 4;
+  tree.parameters = forest::TrainingParameters::fast();
+  tree.parameters.maxDepth = depth;
+  tree.parameters.trainAllDepths = true;
+  CounterRng rng(1234, std::uint32_t(index), 0);
+  const int nodes = (1 << depth) - 1;
+  for (int i = 0; i < nodes; ++i) {
+    forest::TreeNode n;
+    int d = 1;
+    while ((1 << d) - 1 <= i) ++d;
+    n.depth = d;
+    if (d < depth) {
+      n.left = 2 * i + 1;
+      const bool colour = rng.below(2) == 1;
+      n.feature.type = colour ? forest::FeatureType::Colour : forest::FeatureType::Depth;
+      n.feature.channel1 = colour ? std::uint8_t(rng.below(3)) : 0;
+      n.feature.channel2 = colour ? std::uint8_t(rng.below(3)) : 0;
+      n.feature.offset1x = std::int16_t(rng.between(-60, 60));
+      n.feature.offset1y = std::int16_t(rng.between(-60, 60));
+      n.feature.offset2x = std::int16_t(rng.between(-60, 60));
+      n.feature.offset2y = std::int16_t(rng.between(-60, 60));
+      n.feature.region1x = std::int16_t(rng.between(0, 3));
+      n.feature.region1y = std::int16_t(rng.between(0, 3));
+      n.feature.region2x = std::int16_t(rng.between(0, 3));
+      n.feature.region2y = std::int16_t(rng.between(0, 3));
+      n.threshold = colour ? rng.uniform() * 60.0f - 30.0f : rng.uniform() * 0.4f - 0.2f;
+    }
+    n.statistics = i;
+    tree.nodes.push_back(n);
+    // Class counts, 48 voting bins around the centre and 24 orientation bins.
+    for (int c = 0; c < 4; ++c) tree.classCounts.push_back(1 + rng.below(100));
+    std::uint32_t bin = rng.below(8);
+    for (int k = 0; k < bins; ++k) {
+      bin += 1 + rng.below(9);
+      if (bin >= 512) break;
+      tree.voteBin.push_back(bin);
+      tree.voteCount.push_back(1 + rng.below(50));
+    }
+    tree.voteBegin.push_back(std::uint32_t(tree.voteBin.size()));
+    std::uint32_t o = rng.below(20);
+    for (int k = 0; k < 24; ++k) {
+      o += 1 + rng.below(50);
+      if (o >= 1331) break;
+      tree.orientationBin.push_back(o);
+      tree.orientationCount.push_back(1 + rng.below(20));
+    }
+    tree.orientationBegin.push_back(std::uint32_t(tree.orientationBin.size()));
+  }
+  tree.validate("random tree");
+  return tree;
 }
 
 }  // namespace hf::detect::test
