@@ -61,7 +61,6 @@ int runPredict(const VerbContext& context) {
 
   ProgressBar bar(context.err, context.terminal);
   Progress progress(bar.callback());
-  progress.setStage("predict");
   const std::vector<eval::DepthEvaluation> results =
       detect::evaluateForest(trees, args.positional("TESTDIR"), options, context.device, progress);
   bar.finish();
