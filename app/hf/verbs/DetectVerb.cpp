@@ -68,7 +68,7 @@ std::string frameName(const char* prefix, std::int64_t index) {
 void declareDetect(ArgParser& parser) {
   parser.requiredOption({"--input-file", "-if"}, "SOURCE", "the frames: a TUM, 7-Scenes or dataset folder, an .oni file, or \"openni\"")
       .list({"--input-forest", "-ifo"}, "TREE", "tree files (tree-*.json.gz) or a folder holding them")
-      .option({"--out", "-o"}, "DIR", "write overlay-NNNNNN.png (boxes on the image) and hough-NNNNNN.png (votes seen along z) here")
+      .option({"--out", "-o"}, "DIR", "write overlay-NNNNNN.png (boxes on the image), hough-NNNNNN.png (votes seen along z) and hough-top-NNNNNN.png (seen along y) here")
       .flag({"--profile"}, "print the frame rate and the time of each stage")
       .option({"--depth"}, "D", "descend the trees to depth D (root = 1; default: the leaves)", "0")
       .option({"--stride"}, "S", "vote with every S-th pixel in x and y", "1")
@@ -131,7 +131,10 @@ int runDetect(const VerbContext& context) {
       ScopedTimer timer(profile ? &timings : nullptr, "writing images");
       io::writePng(*outFolder / frameName("overlay", frame->index),
                    detect::renderDetectionOverlay(frame->color, found.detections, camera));
-      io::writePng(*outFolder / frameName("hough", frame->index), detect::renderHoughProjection(detector.houghSpace()));
+      const detect::HoughSpace space = detector.houghSpace();
+      io::writePng(*outFolder / frameName("hough", frame->index), detect::renderHoughProjection(space));
+      io::writePng(*outFolder / frameName("hough-top", frame->index),
+                   detect::renderHoughProjection(space, 4, detect::HoughView::AlongY));
     }
     ++frames;
     if (total && *total > 0) progress.update(double(frames) / double(*total));

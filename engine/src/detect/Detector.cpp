@@ -448,19 +448,18 @@ std::vector<RegionVotes> Detector::retrieve(const std::vector<HoughRegion>& regi
       ensureSize(s.deviceRegionMass, std::size_t(kernels::kMaxRegions), device_);
       ensureSize(s.deviceRegionClass, std::size_t(kernels::kMaxRegions) * C, device_);
       ensureSize(s.deviceRegionOrientation, std::size_t(kernels::kMaxRegions) * M, device_);
-      kernelRegions.resize(kernels::kMaxRegions);
-      s.deviceRegions.upload(kernelRegions);
-      s.deviceRegionMass.zero();
-      s.deviceRegionClass.zero();
-      s.deviceRegionOrientation.zero();
+      // Only the R regions in use travel: zeroed, uploaded and read back.
+      detail::cudaCopyToDevice(s.deviceRegions.data(), kernelRegions.data(),
+                               kernelRegions.size() * sizeof(kernels::RegionKernel));
+      detail::cudaZero(s.deviceRegionMass.data(), mass.size() * sizeof(u64));
+      detail::cudaZero(s.deviceRegionClass.data(), classes.size() * sizeof(u64));
+      detail::cudaZero(s.deviceRegionOrientation.data(), orientations.size() * sizeof(u64));
       detail::retrieveCuda(s.deviceForest, s.deviceImages.view(), s.params, s.deviceReached.data(),
                            s.deviceRegions.data(), R, C, M, s.deviceRegionMass.data(), s.deviceRegionClass.data(),
                            s.deviceRegionOrientation.data());
-      const std::vector<u64> m = s.deviceRegionMass.toHost(), c = s.deviceRegionClass.toHost(),
-                             o = s.deviceRegionOrientation.toHost();
-      std::copy(m.begin(), m.begin() + R, mass.begin());
-      std::copy(c.begin(), c.begin() + std::ptrdiff_t(R) * C, classes.begin());
-      std::copy(o.begin(), o.begin() + std::ptrdiff_t(R) * M, orientations.begin());
+      detail::cudaCopyToHost(mass.data(), s.deviceRegionMass.data(), mass.size() * sizeof(u64));
+      detail::cudaCopyToHost(classes.data(), s.deviceRegionClass.data(), classes.size() * sizeof(u64));
+      detail::cudaCopyToHost(orientations.data(), s.deviceRegionOrientation.data(), orientations.size() * sizeof(u64));
 #else
       noCuda(device_);
 #endif

@@ -54,23 +54,25 @@ Image<Rgb8> renderDetectionOverlay(const Image<Rgb8>& colour, const std::vector<
   return image;
 }
 
-Image<Rgb8> renderHoughProjection(const HoughSpace& space, int scale) {
+Image<Rgb8> renderHoughProjection(const HoughSpace& space, int scale, HoughView view) {
   HF_REQUIRE(scale >= 1, "Hough projection: the scale must be >= 1");
   const HoughGeometry& g = space.geometry;
   HF_REQUIRE(std::int64_t(space.mass.size()) == g.cellCount(), "Hough projection: the space has the wrong size");
-  std::vector<double> sum(std::size_t(g.nx) * g.ny, 0.0);
+  const bool alongZ = view == HoughView::AlongZ;
+  const int w = g.nx, h = alongZ ? g.ny : g.nz;
+  std::vector<double> sum(std::size_t(w) * h, 0.0);
   for (int iz = 0; iz < g.nz; ++iz)
     for (int iy = 0; iy < g.ny; ++iy)
-      for (int ix = 0; ix < g.nx; ++ix) sum[std::size_t(iy) * g.nx + ix] += space.mass[std::size_t(cellIndex(g, ix, iy, iz))];
+      for (int ix = 0; ix < g.nx; ++ix)
+        sum[std::size_t(alongZ ? iy : iz) * w + ix] += space.mass[std::size_t(cellIndex(g, ix, iy, iz))];
   const double peak = *std::max_element(sum.begin(), sum.end());
-  Image<Rgb8> image(g.nx * scale, g.ny * scale);
-  for (int iy = 0; iy < g.ny; ++iy)
-    for (int ix = 0; ix < g.nx; ++ix) {
-      const double t = peak > 0.0 ? std::sqrt(sum[std::size_t(iy) * g.nx + ix] / peak) : 0.0;
+  Image<Rgb8> image(w * scale, h * scale);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double t = peak > 0.0 ? std::sqrt(sum[std::size_t(y) * w + x] / peak) : 0.0;
       // black → red → yellow → white
-      const Rgb8 c{std::uint8_t(std::clamp(3.0 * t, 0.0, 1.0) * 255), std::uint8_t(std::clamp(3.0 * t - 1.0, 0.0, 1.0) * 255),
-                   std::uint8_t(std::clamp(3.0 * t - 2.0, 0.0, 1.0) * 255)};
-      eval::fillRect(image, ix * scale, iy * scale, scale, scale, c);
+      const auto ramp = [t](double from) { return std::uint8_t(std::clamp(3.0 * t - from, 0.0, 1.0) * 255.0); };
+      eval::fillRect(image, x * scale, y * scale, scale, scale, Rgb8{ramp(0.0), ramp(1.0), ramp(2.0)});
     }
   return image;
 }

@@ -6,6 +6,7 @@
 #include "DetectTestSupport.h"
 #include "hf/core/Error.h"
 #include "hf/detect/Detector.h"
+#include "hf/detect/Overlay.h"
 
 namespace hf::detect {
 namespace {
@@ -256,6 +257,29 @@ TEST(Detector, EvaluationBlocksHoldAllTheMass) {
     EXPECT_TRUE(block.centre.allFinite());
   }
   EXPECT_NEAR(total, 1.0, 1e-5);
+}
+
+TEST(Detector, HoughProjectionsShowTheVotes) {
+  const Patch patch{300, 200, 324, 224, 2.0f};
+  Image<Rgb8> color;
+  Image<float> depth;
+  test::patchFrame({patch}, color, depth);
+  const forest::Tree tree = test::leafTree(objectLeaf(1), 2);
+  Detector detector({tree}, {}, Device::cpu());
+  detector.detect(color, depth, Intrinsics::kinectV1());
+  const HoughSpace space = detector.houghSpace();
+  const Image<Rgb8> front = renderHoughProjection(space, 2);
+  const Image<Rgb8> top = renderHoughProjection(space, 1, HoughView::AlongY);
+  EXPECT_EQ(front.width(), 320);
+  EXPECT_EQ(front.height(), 280);
+  EXPECT_EQ(top.height(), 180);
+  // Bright at the cell of the vote centre, black in a corner far from it.
+  const Eigen::Vector3f centre = test::patchMean(patch) + test::binCentreOf(tree.parameters.voteCube, objectLeaf().offset);
+  int ix, iy, iz;
+  ASSERT_TRUE(cellOf(space.geometry, centre.x(), centre.y(), centre.z(), ix, iy, iz));
+  EXPECT_GT(int(front(2 * ix, 2 * iy).r), 100);
+  EXPECT_GT(int(top(ix, iz).r), 100);
+  EXPECT_EQ(front(2, 2), (Rgb8{0, 0, 0}));
 }
 
 TEST(Detector, RejectsTreesOfMixedParameters) {

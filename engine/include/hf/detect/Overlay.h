@@ -23,8 +23,12 @@ std::vector<Eigen::Vector3f> boxCorners(const Detection& detection);
 Image<Rgb8> renderDetectionOverlay(const Image<Rgb8>& colour, const std::vector<Detection>& detections,
                                    const Intrinsics& camera);
 
-/// The Hough space's mass summed along z, one pixel per x-y cell scaled by `scale`,
-/// as a heat map normalised to its maximum (black: no votes).
-Image<Rgb8> renderHoughProjection(const HoughSpace& space, int scale = 4);
+/// Which way a Hough-space picture looks: along z (x right, y down, as the image) or
+/// along y (x right, z down: near the camera at the top).
+enum class HoughView { AlongZ, AlongY };
+
+/// The Hough space's mass summed along one axis, `scale` pixels per cell, as a heat map
+/// normalised to its maximum (black: no votes).
+Image<Rgb8> renderHoughProjection(const HoughSpace& space, int scale = 4, HoughView view = HoughView::AlongZ);
 
 }  // namespace hf::detect
