@@ -143,6 +143,7 @@ struct Detector::State {
   forest::FeatureImages hostImages;
   std::vector<std::int32_t> reached;
   std::vector<u64> grid;
+  std::vector<std::uint8_t> occupied;
 
   // CUDA buffers (empty on the CPU).
   kernels::ForestView deviceForest;
@@ -154,6 +155,7 @@ struct Detector::State {
   forest::DeviceFeatureImages deviceImages;
   DeviceBuffer<std::int32_t> deviceReached;
   DeviceBuffer<u64> deviceGrid, deviceTotal;
+  DeviceBuffer<std::uint8_t> deviceOccupied;
   DeviceBuffer<kernels::MeanShiftResult> deviceMeanShift;
   DeviceBuffer<kernels::RegionKernel> deviceRegions;
   DeviceBuffer<u64> deviceRegionMass, deviceRegionClass, deviceRegionOrientation, deviceBlockClass;
@@ -296,6 +298,9 @@ FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& d
   const std::size_t cells = std::size_t(p.grid.cellCount());
   const MeanShiftOptions& ms = options_.meanShift;
   const int starts = kernels::startCount(p.grid, ms.startSpacing);
+  const std::size_t occupancyBlocks = std::size_t(kernels::blocksAlong(p.grid.nx, ms.startSpacing)) *
+                                      kernels::blocksAlong(p.grid.ny, ms.startSpacing) *
+                                      kernels::blocksAlong(p.grid.nz, ms.startSpacing);
   std::vector<kernels::MeanShiftResult> shifted(static_cast<std::size_t>(starts));
 
   FrameDetections result;
@@ -317,9 +322,10 @@ FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& d
       detail::voteCpu(s.hostForest, s.hostImages.view(), p, s.reached.data(), s.grid.data());
     }
     timer.emplace(timings, "mean shift");
-    s.total = detail::sumCpu(s.grid.data(), std::int64_t(cells));
-    detail::meanShiftCpu(s.grid.data(), p.grid, ms.startSpacing, ms.windowRadius, ms.maxIterations, starts,
-                         shifted.data());
+    s.occupied.assign(occupancyBlocks, 0);
+    s.total = detail::sumCpu(s.grid.data(), p.grid, ms.startSpacing, s.occupied.data());
+    detail::meanShiftCpu(s.grid.data(), s.occupied.data(), p.grid, ms.startSpacing, ms.windowRadius,
+                         ms.maxIterations, starts, shifted.data());
   } else {
 #if HF_HAVE_CUDA
     {
@@ -346,9 +352,10 @@ FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& d
     }
     timer.emplace(timings, "mean shift");
     ensureSize(s.deviceMeanShift, std::size_t(starts), device_);
-    detail::sumCuda(s.deviceGrid.data(), std::int64_t(cells), s.deviceTotal.data());
-    detail::meanShiftCuda(s.deviceGrid.data(), p.grid, ms.startSpacing, ms.windowRadius, ms.maxIterations, starts,
-                          s.deviceMeanShift.data());
+    ensureSize(s.deviceOccupied, occupancyBlocks, device_);
+    detail::sumCuda(s.deviceGrid.data(), p.grid, ms.startSpacing, s.deviceTotal.data(), s.deviceOccupied.data());
+    detail::meanShiftCuda(s.deviceGrid.data(), s.deviceOccupied.data(), p.grid, ms.startSpacing, ms.windowRadius,
+                          ms.maxIterations, starts, s.deviceMeanShift.data());
     s.deviceMeanShift.download(shifted.data(), shifted.size());
     s.deviceTotal.download(&s.total, 1);
 #else
@@ -441,19 +448,18 @@ std::vector<RegionVotes> Detector::retrieve(const std::vector<HoughRegion>& regi
       ensureSize(s.deviceRegionMass, std::size_t(kernels::kMaxRegions), device_);
       ensureSize(s.deviceRegionClass, std::size_t(kernels::kMaxRegions) * C, device_);
       ensureSize(s.deviceRegionOrientation, std::size_t(kernels::kMaxRegions) * M, device_);
-      kernelRegions.resize(kernels::kMaxRegions);
-      s.deviceRegions.upload(kernelRegions);
-      s.deviceRegionMass.zero();
-      s.deviceRegionClass.zero();
-      s.deviceRegionOrientation.zero();
+      // Only the R regions in use travel: zeroed, uploaded and read back.
+      detail::cudaCopyToDevice(s.deviceRegions.data(), kernelRegions.data(),
+                               kernelRegions.size() * sizeof(kernels::RegionKernel));
+      detail::cudaZero(s.deviceRegionMass.data(), mass.size() * sizeof(u64));
+      detail::cudaZero(s.deviceRegionClass.data(), classes.size() * sizeof(u64));
+      detail::cudaZero(s.deviceRegionOrientation.data(), orientations.size() * sizeof(u64));
       detail::retrieveCuda(s.deviceForest, s.deviceImages.view(), s.params, s.deviceReached.data(),
                            s.deviceRegions.data(), R, C, M, s.deviceRegionMass.data(), s.deviceRegionClass.data(),
                            s.deviceRegionOrientation.data());
-      const std::vector<u64> m = s.deviceRegionMass.toHost(), c = s.deviceRegionClass.toHost(),
-                             o = s.deviceRegionOrientation.toHost();
-      std::copy(m.begin(), m.begin() + R, mass.begin());
-      std::copy(c.begin(), c.begin() + std::ptrdiff_t(R) * C, classes.begin());
-      std::copy(o.begin(), o.begin() + std::ptrdiff_t(R) * M, orientations.begin());
+      detail::cudaCopyToHost(mass.data(), s.deviceRegionMass.data(), mass.size() * sizeof(u64));
+      detail::cudaCopyToHost(classes.data(), s.deviceRegionClass.data(), classes.size() * sizeof(u64));
+      detail::cudaCopyToHost(orientations.data(), s.deviceRegionOrientation.data(), orientations.size() * sizeof(u64));
 #else
       noCuda(device_);
 #endif
