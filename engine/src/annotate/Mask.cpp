@@ -127,6 +127,26 @@ MaskResult MaskRenderer::render(const Image<fusion::Float3>& worldVertices, cons
     m.height = box.size.z();
     m.floorMargin = std::min(options_.floorMargin, 0.5f * box.size.z());
     m.id = std::uint16_t(box.id);
+    // The rectangle of the projected corners, one pixel wider; the whole image when a
+    // corner is not in front of the camera.
+    m.u0 = 0, m.v0 = 0, m.u1 = intrinsics.width - 1, m.v1 = intrinsics.height - 1;
+    float umin = 1e30f, vmin = 1e30f, umax = -1e30f, vmax = -1e30f;
+    bool inFront = true;
+    for (const Eigen::Vector3f& corner : boxCornersWorld(box)) {
+      const Eigen::Vector3f c = cameraFromWorld * corner;
+      if (!(c.z() > 1e-3f)) {
+        inFront = false;
+        break;
+      }
+      float pu = 0, pv = 0;
+      intrinsics.project(c.x(), c.y(), c.z(), pu, pv);
+      umin = std::min(umin, pu), vmin = std::min(vmin, pv), umax = std::max(umax, pu), vmax = std::max(vmax, pv);
+    }
+    if (inFront) {
+      const auto clampTo = [](float x, int hi) { return int(std::clamp(x, -1.0f, float(hi) + 1.0f)); };
+      m.u0 = clampTo(std::floor(umin) - 1.0f, intrinsics.width), m.v0 = clampTo(std::floor(vmin) - 1.0f, intrinsics.height);
+      m.u1 = clampTo(std::ceil(umax) + 1.0f, intrinsics.width), m.v1 = clampTo(std::ceil(vmax) + 1.0f, intrinsics.height);
+    }
     b.boxes.push_back(m);
   }
   const std::int64_t chunks = detail::maskChunkCount(p.pixelCount);

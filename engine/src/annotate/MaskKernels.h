@@ -25,6 +25,7 @@ struct MaskBox {
   float halfX = 0, halfY = 0;  ///< half edge lengths, metres
   float height = 0;          ///< edge length along the object's z (the box spans z in [0, height])
   float floorMargin = 0;     ///< hits below this height (metres) are the supporting surface, not the object
+  int u0 = 0, v0 = 0, u1 = -1, v1 = -1;  ///< pixel rectangle (inclusive) holding the box's projection
   std::uint16_t id = 0;
 };
 
@@ -113,6 +114,7 @@ HF_HD_INLINE void maskChunk(std::int64_t chunk, const MaskParams& p,
     std::uint16_t label = 0;
     for (int b = 0; b < p.boxCount; ++b) {
       const MaskBox& box = boxes[b];
+      if (u < box.u0 || u > box.u1 || v < box.v0 || v > box.v1) continue;
       const float o[3] = {box.objectFromCamera.t[0], box.objectFromCamera.t[1], box.objectFromCamera.t[2]};
       float d[3];
       box.objectFromCamera.rotate(xn, yn, 1.0f, d[0], d[1], d[2]);

@@ -1,0 +1,164 @@
+// Annotation accuracy and speed on synthetic chair sequences with Kinect noise (the
+// chairs-train preset: boxes from boxes.json, tracked or ground-truth poses, 640x480,
+// a 2 m / 256^3 volume as the thesis's tool), against the generator's exact masks and
+// poses. Counters (machine-readable, docs/annotate.md):
+//   iou_mean            mean mask IoU over (frame, object) pairs with >= 100 true pixels
+//   centre_err_cm_med   median object-centre error, cm
+//   orient_err_deg_med  median orientation error, degrees
+//   lost                frames where tracking was lost (not written)
+//   frames_per_s        annotation frames/s (track + integrate + raycast + mask + write)
+// HF_BENCH_ANNOTATE_FRAMES (default 40) and HF_BENCH_ANNOTATE_SEQUENCES (default 2) set
+// the size; the sequences are generated once into $TMPDIR/hf-bench-annotate-<frames>.
+// BM_MaskKernel times the mask alone (three boxes, 640x480) on each device present.
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hf/annotate/AnnotationPipeline.h"
+#include "hf/annotate/Mask.h"
+#include "hf/annotate/ObjectPose.h"
+#include "hf/io/DatasetReader.h"
+#include "hf/io/FrameSource.h"
+#include "hf/synth/Presets.h"
+#include "hf/synth/Renderer.h"
+#include "hf/synth/SceneBuilder.h"
+#include "hf/synth/SyntheticSequenceWriter.h"
+#include "hf/synth/Trajectory.h"
+
+namespace hf::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+int envInt(const char* name, int fallback) {
+  const char* text = std::getenv(name);
+  return text ? std::max(1, std::atoi(text)) : fallback;
+}
+
+// chairs-train sequences: lounge class 1 q0-near, office class 2 q1-far, ... (one per
+// scene, alternating near and far), generated once.
+std::vector<fs::path> syntheticSequences(int frames, int sequences) {
+  const char* tmp = std::getenv("TMPDIR");
+  const fs::path root = fs::path(tmp ? tmp : "/tmp") / ("hf-bench-annotate-" + std::to_string(frames) + "-" +
+                                                       std::to_string(sequences));
+  synth::PresetOptions options;
+  options.frames = frames;
+  const fs::path models = fs::path(HF_SHARED_DATA) / "models";
+  if (fs::is_directory(models)) options.modelsFolder = models;
+  synth::SceneSet set = synth::makePreset("chairs-train", options);
+  std::vector<synth::Scene> chosen;
+  const int sceneStep = std::max(1, int(set.scenes.size()) / sequences);
+  for (int s = 0; s < sequences; ++s) {
+    synth::Scene scene = set.scenes[std::size_t(s * sceneStep) % set.scenes.size()];
+    const synth::SequenceSpec sequence = scene.sequences[std::size_t((2 * s + s % 2) % scene.sequences.size())];
+    scene.sequences = {sequence};
+    chosen.push_back(scene);
+  }
+  set.scenes = chosen;
+  std::vector<fs::path> folders;
+  for (const synth::Scene& scene : set.scenes) folders.push_back(root / "tum" / synth::sequenceFolderName(scene, scene.sequences[0]));
+  if (!fs::exists(root / "scene.json")) {
+    fs::remove_all(root);
+    synth::writeSyntheticDataset(set, root, synth::SynthOutputOptions{}, Progress());
+  }
+  return folders;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+void BM_AnnotateSynthetic(benchmark::State& state) {
+  const bool groundTruth = state.range(0) == 1;
+  const int frames = envInt("HF_BENCH_ANNOTATE_FRAMES", 40);
+  const std::vector<fs::path> sequences = syntheticSequences(frames, envInt("HF_BENCH_ANNOTATE_SEQUENCES", 2));
+  std::vector<double> ious, centreErrors, orientationErrors;
+  std::int64_t lost = 0, processed = 0;
+  double seconds = 0.0;
+  for (auto _ : state) {
+    for (const fs::path& tum : sequences) {
+      const fs::path truthFolder = tum.parent_path().parent_path() / "dataset" / tum.filename();
+      const io::DatasetReader truth(truthFolder);
+      annotate::AnnotationProject project;
+      project.source = tum.string();
+      project.useGroundTruthPoses = groundTruth;
+      for (const annotate::WorldBox& box : annotate::readBoxesFile(tum / "boxes.json")) project.setBox(0, box);
+      const auto source = io::openFrameSource(project.source);
+      annotate::AnnotationRun run;
+      run.onFrame = [&](const annotate::AnnotatedFrame& frame) {
+        ++processed;
+        if (!frame.annotated) return;
+        const io::DatasetFrame gt = truth.read(frame.sourceIndex);
+        for (const io::ObjectAnnotation& object : gt.objects) {
+          std::int64_t both = 0, either = 0, truePixels = 0;
+          for (std::int64_t i = 0; i < gt.mask.pixelCount(); ++i) {
+            const bool a = frame.mask.mask.data()[i] == object.id, b = gt.mask.data()[i] == object.id;
+            both += a && b;
+            either += a || b;
+            truePixels += b;
+          }
+          if (truePixels >= 100) ious.push_back(double(both) / double(either));
+          for (const io::ObjectAnnotation& ours : frame.objects) {
+            if (ours.id != object.id) continue;
+            const Eigen::Vector3f c(0.0f, 0.0f, 0.5f * object.size.z());
+            centreErrors.push_back(double((ours.cameraFromObject * c - object.cameraFromObject * c).norm()));
+            orientationErrors.push_back(double(rotationAngle(Eigen::Quaternionf(ours.cameraFromObject.linear()),
+                                                             Eigen::Quaternionf(object.cameraFromObject.linear()))));
+          }
+        }
+      };
+      const fs::path out = tum.parent_path().parent_path() / "annotated" / (tum.filename().string() + (groundTruth ? "-gt" : "-tracked"));
+      fs::remove_all(out);
+      io::DatasetWriter::Options writerOptions;
+      annotate::DatasetSink sink(out, io::DatasetInfo{source->intrinsics(), 0.001}, writerOptions);
+      const annotate::AnnotationSummary summary =
+          annotate::annotateSource(*source, project, sink, Device::cpu(), run);
+      lost += summary.framesLost;
+      seconds += summary.seconds;
+    }
+  }
+  double iouSum = 0;
+  for (double v : ious) iouSum += v;
+  state.counters["iou_mean"] = ious.empty() ? 0.0 : iouSum / double(ious.size());
+  state.counters["pairs"] = double(ious.size());
+  state.counters["centre_err_cm_med"] = 100.0 * median(centreErrors);
+  state.counters["orient_err_deg_med"] = median(orientationErrors) * 180.0 / 3.14159265;
+  state.counters["lost"] = double(lost);
+  state.counters["frames_per_s"] = seconds > 0 ? double(processed) / seconds : 0.0;
+  state.SetLabel(groundTruth ? "ground-truth poses" : "tracked poses");
+}
+BENCHMARK(BM_AnnotateSynthetic)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
+
+void BM_MaskKernel(benchmark::State& state) {
+  const Device device = state.range(0) == 0 ? Device::cpu() : Device::cuda(0);
+  synth::PresetOptions options;
+  synth::SceneSet set = synth::makePreset("chairs-test", options);
+  synth::ModelLibrary models(set);
+  const synth::BuiltScene built = synth::buildScene(set, set.scenes[2], models);
+  std::vector<annotate::WorldBox> boxes;
+  for (const synth::PlacedObject& o : built.objects) boxes.push_back({o.id, o.classId, o.model, o.worldFromObject, o.size});
+  const Pose pose = synth::lookAt(Eigen::Vector3f(2.0f, 0.5f, 1.3f), Eigen::Vector3f(0.0f, 0.0f, 0.4f));
+  const synth::RenderResult truth = synth::render(built.geometry, set.camera, pose);
+  const auto vertices = annotate::backProjectToWorld(truth.depth, set.camera, pose);
+  annotate::MaskRenderer renderer(device);
+  for (auto _ : state) benchmark::DoNotOptimize(renderer.render(vertices, truth.depth, set.camera, pose, boxes));
+  state.counters["boxes"] = double(boxes.size());
+  state.counters["frames_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(device.toString());
+}
+BENCHMARK(BM_MaskKernel)->Arg(0)->Unit(benchmark::kMillisecond);
+// The CUDA case registers itself only where a GPU is present.
+const bool kCudaMaskRegistered = [] {
+  if (cudaDeviceCount() > 0) benchmark::RegisterBenchmark("BM_MaskKernel/cuda", BM_MaskKernel)->Arg(1)->Unit(benchmark::kMillisecond);
+  return true;
+}();
+
+}  // namespace
+}  // namespace hf::bench
