@@ -51,6 +51,7 @@ void declareFuse(ArgParser& parser) {
       .option({"--render-offset"}, "X,Y,Z", "move the render viewpoint by this much in the first camera's frame (metres)",
               "0,0,0")
       .flag({"--profile"}, "print a per-stage timing table (synchronises the GPU after each stage)")
+      .flag({"--verbose"}, "print one line per frame: state, inliers, residual, motion")
       .group("Volume")
       .option({"--volume-size", "-ms"}, "M", "edge of the cubic volume in metres", "2")
       .option({"--voxels", "-vs"}, "N", "voxels per edge (256; 512 for room-sized scenes)", "256")
@@ -129,6 +130,14 @@ int runFuse(const VerbContext& context) {
   while (frame && (maxFrames == 0 || processed < maxFrames)) {
     const fusion::TrackingResult result = fusion.processFrame(*frame);
     ++processed;
+    if (args.flag("--verbose")) {
+      char text[256];
+      std::snprintf(text, sizeof text, "frame %lld %s: %d valid, %d inliers, rms %.2f mm, moved %.1f mm %.2f deg\n",
+                    (long long)result.frameIndex, fusion::toString(result.state).c_str(), result.validPixels,
+                    result.inliers, 1e3 * result.residualRms, 1e3 * result.motionTranslation,
+                    result.motionRotation * 180.0 / M_PI);
+      context.err << text;
+    }
     if (result.state == fusion::TrackingState::Lost) {
       ++lost;
       context.err << (context.terminal ? "\r" : "") << result.message << "\n";

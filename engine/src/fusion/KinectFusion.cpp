@@ -31,6 +31,8 @@ using namespace detail;
 namespace {
 
 constexpr int kLevels = 3;
+// An ICP level stops early once an update moves less than this.
+constexpr double kConvergedMetres = 5e-5, kConvergedRadians = 5e-5;
 
 std::string frameName(std::int64_t index) { return "frame " + std::to_string(index); }
 
@@ -81,6 +83,7 @@ struct KinectFusion::State {
   bool empty = true;
   std::int64_t frames = 0;
   int lostRun = 0;
+  std::int64_t lastGoodIndex = 0;  ///< source index of the last integrated frame
   StageTimings timings;
 
   /// Runs `work` timed as `stage` (synchronising a GPU first when profiling).
@@ -221,7 +224,7 @@ struct KinectFusion::State {
         const Eigen::Matrix<double, 6, 1> xi = A.ldlt().solve(b);
         if (!xi.allFinite()) break;
         estimate = orthonormalised(twistToPose(xi) * estimate);
-        if (xi.head<3>().norm() < 1e-6 && xi.tail<3>().norm() < 1e-6) break;
+        if (xi.head<3>().norm() < kConvergedRadians && xi.tail<3>().norm() < kConvergedMetres) break;
       }
     }
     timer.stop();
@@ -234,6 +237,7 @@ struct KinectFusion::State {
     result.motionRotation = Eigen::AngleAxisf(motion.linear()).angle();
 
     const double needed = std::max<double>(options.minInliers, options.minInlierFraction * result.validPixels);
+    const std::int64_t framesSinceGood = std::max<std::int64_t>(1, result.frameIndex - lastGoodIndex);
     char text[200];
     if (!evaluatedFinest || inliers < needed) {
       std::snprintf(text, sizeof text, "too few inliers (%d < %.0f)", result.inliers, needed);
@@ -242,9 +246,10 @@ struct KinectFusion::State {
       std::snprintf(text, sizeof text, "large residual (%.1f mm RMS > %.1f mm)", 1e3 * result.residualRms,
                     1e3 * options.maxResidual);
       result.reason = LostReason::LargeResidual;
-    } else if (result.motionTranslation > options.maxTranslation || result.motionRotation > options.maxRotation) {
-      std::snprintf(text, sizeof text, "implausible motion (%.3f m, %.1f deg in one frame)", result.motionTranslation,
-                    result.motionRotation * 180.0 / M_PI);
+    } else if (result.motionTranslation > options.maxTranslation * float(framesSinceGood) ||
+               result.motionRotation > options.maxRotation * float(framesSinceGood)) {
+      std::snprintf(text, sizeof text, "implausible motion (%.3f m, %.1f deg in %lld frames)", result.motionTranslation,
+                    result.motionRotation * 180.0 / M_PI, (long long)framesSinceGood);
       result.reason = LostReason::ImplausibleMotion;
     } else {
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(lastA, Eigen::EigenvaluesOnly);
@@ -372,6 +377,7 @@ TrackingResult KinectFusion::processFrame(const io::Frame& frame) {
     }
   }
   s.lostRun = 0;
+  s.lastGoodIndex = frame.index;
   result.pose = s.pose;
   s.integrateAt(s.pose, withColor);
   s.raycastModel(s.pose);
@@ -398,6 +404,7 @@ TrackingResult KinectFusion::integrateAtPose(const io::Frame& frame, const Pose&
   s.raycastModel(T_world_camera);
   s.empty = false;
   s.lostRun = 0;
+  s.lastGoodIndex = frame.index;
   result.integrated = true;
   return result;
 }

@@ -68,9 +68,10 @@ SurfaceMesh marchingCubes(const VolumeParams& vol, const TsdfVoxel* tsdf, const 
           for (int k : tet) (c[k].f < 0.0f ? neg[nn++] : pos[np++]) = k;
           if (nn == 0 || np == 0) continue;
           // Direction from inside to outside, to orient the triangles.
-          Float3 outward{0, 0, 0};
-          for (int i = 0; i < np; ++i) outward = outward + c[pos[i]].g;
-          for (int i = 0; i < nn; ++i) outward = outward - c[neg[i]].g;
+          Float3 meanPos{0, 0, 0}, meanNeg{0, 0, 0};
+          for (int i = 0; i < np; ++i) meanPos = meanPos + c[pos[i]].g;
+          for (int i = 0; i < nn; ++i) meanNeg = meanNeg + c[neg[i]].g;
+          const Float3 outward = (1.0f / float(np)) * meanPos - (1.0f / float(nn)) * meanNeg;
           auto emit = [&](int a0, int b0, int a1, int b1, int a2, int b2) {
             const Float3 p0 = edgePoint(c[a0], c[b0]), p1 = edgePoint(c[a1], c[b1]), p2 = edgePoint(c[a2], c[b2]);
             std::uint64_t k0 = edgeKey(vol, x, y, z, a0, b0), k1 = edgeKey(vol, x, y, z, a1, b1),

@@ -18,8 +18,20 @@ HF_HD_INLINE float cleanDepth(float d, float minDepth, float maxDepth) {
   return (d >= minDepth && d <= maxDepth) ? d : 0.0f;  // NaN fails both comparisons
 }
 
-/// Bilateral filter of one pixel over a 5x5 window of cleaned depth; 0 stays 0.
-/// invSpace2 = 1 / (2 sigma_space^2) (pixels), invDepth2 = 1 / (2 sigma_depth^2) (metres).
+/// exp(-x) for x >= 0 as (1 + x / 8)^-8: within 0.035 of it everywhere, smooth, and
+/// three multiplications and one division on either backend.
+HF_HD_INLINE float gaussianFalloff(float x) {
+  float a = 1.0f + 0.125f * x;
+  a *= a;
+  a *= a;
+  a *= a;
+  return 1.0f / a;
+}
+
+/// Bilateral filter of one pixel over a 5x5 window of cleaned depth; 0 stays 0. The
+/// weight of a neighbour at offset (dx, dy) with depth difference dd is
+/// gaussianFalloff((dx^2 + dy^2) invSpace2 + dd^2 invDepth2), with
+/// invSpace2 = 1 / (2 sigma_space^2) (pixels) and invDepth2 = 1 / (2 sigma_depth^2) (metres).
 HF_HD_INLINE float bilateralPixel(const float* depth,  // [h, w], cleaned
                                   int w, int h, int x, int y, float invSpace2, float invDepth2) {
   const float centre = depth[y * w + x];
@@ -34,7 +46,7 @@ HF_HD_INLINE float bilateralPixel(const float* depth,  // [h, w], cleaned
       const float d = depth[yy * w + xx];
       if (d <= 0.0f) continue;
       const float diff = d - centre;
-      const float wgt = expf(-float(dx * dx + dy * dy) * invSpace2 - diff * diff * invDepth2);
+      const float wgt = gaussianFalloff(float(dx * dx + dy * dy) * invSpace2 + diff * diff * invDepth2);
       sum += wgt * d;
       weightSum += wgt;
     }
@@ -67,18 +79,25 @@ HF_HD_INLINE Float3 vertexPixel(float d, int x, int y, float fx, float fy, float
   return Float3{(float(x) - cx) * d / fx, (float(y) - cy) * d / fy, d};
 }
 
-/// The unit normal at pixel (x, y) from central differences of the vertex map, facing
-/// the camera; invalid at the border, next to missing depth, or across a depth jump
-/// larger than depthJump * z^2 (metres; Kinect noise grows with z^2).
+/// The unit normal at pixel (x, y) from differences of the vertex map (central where
+/// both neighbours have depth, else one-sided), facing the camera; invalid at the
+/// border, without depth on either side along x or y, or across a depth jump larger
+/// than depthJump * z^2 per pixel (metres; Kinect noise grows with z^2).
 HF_HD_INLINE Float3 normalPixel(const Float3* vertices,  // [h, w]
                                 int w, int h, int x, int y, float depthJump) {
   if (x < 1 || y < 1 || x >= w - 1 || y >= h - 1) return Float3::invalid();
   const Float3 c = vertices[y * w + x];
-  const Float3 l = vertices[y * w + x - 1], r = vertices[y * w + x + 1];
-  const Float3 u = vertices[(y - 1) * w + x], d = vertices[(y + 1) * w + x];
-  if (!c.valid() || !l.valid() || !r.valid() || !u.valid() || !d.valid()) return Float3::invalid();
+  if (!c.valid()) return Float3::invalid();
+  Float3 l = vertices[y * w + x - 1], r = vertices[y * w + x + 1];
+  Float3 u = vertices[(y - 1) * w + x], d = vertices[(y + 1) * w + x];
+  float spanX = 2.0f, spanY = 2.0f;
+  if (!l.valid()) l = c, spanX -= 1.0f;
+  if (!r.valid()) r = c, spanX -= 1.0f;
+  if (!u.valid()) u = c, spanY -= 1.0f;
+  if (!d.valid()) d = c, spanY -= 1.0f;
+  if (spanX < 1.0f || spanY < 1.0f) return Float3::invalid();
   const float jump = depthJump * c.z * c.z;
-  if (fabsf(r.z - l.z) > 2.0f * jump || fabsf(d.z - u.z) > 2.0f * jump) return Float3::invalid();
+  if (fabsf(r.z - l.z) > spanX * jump || fabsf(d.z - u.z) > spanY * jump) return Float3::invalid();
   Float3 n = cross(r - l, d - u);
   const float len = norm(n);
   if (!(len > 0.0f)) return Float3::invalid();

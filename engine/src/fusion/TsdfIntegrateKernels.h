@@ -92,7 +92,7 @@ HF_HD_INLINE void integrateColumn(int x, int y, const IntegrateParams& p,
   std::int64_t index = vol.index(x, y, lo);
   for (int k = lo; k <= hi; ++k, index += slice) {
     const float pz = bz + float(k) * sz;
-    if (pz <= 0.0f) continue;
+    if (pz < zNear || pz > zFar) continue;
     const float px = bx + float(k) * sx, py = by + float(k) * sy;
     const float invZ = 1.0f / pz;
     const int u = int(floorf(p.fx * px * invZ + p.cx + 0.5f));

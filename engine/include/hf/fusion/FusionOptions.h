@@ -47,8 +47,10 @@ struct FusionOptions {
   float minInlierFraction = 0.10f;   ///< inliers / valid live pixels at level 0, below: Lost
   int minInliers = 100;              ///< absolute minimum of inliers at level 0
   float maxResidual = 0.02f;         ///< RMS point-to-plane residual (metres) above which: Lost
-  float maxTranslation = 0.20f;      ///< metres per frame: more is implausible motion
-  float maxRotation = 0.35f;         ///< radians per frame (20 deg): more is implausible motion
+  /// Metres per frame (counted by source index since the last good frame, so dropped
+  /// frames allow more): more is implausible motion.
+  float maxTranslation = 0.20f;
+  float maxRotation = 0.35f;         ///< radians per frame (20 deg), counted the same way
   /// Consecutive lost frames after which the volume is cleared and fusion restarts at
   /// the last good pose (state Reset); 0 never resets automatically.
   int resetAfterLostFrames = 0;
