@@ -84,7 +84,17 @@ std::vector<const CachedImage*> ImageStore::acquire(const std::vector<std::int64
           image->intrinsics = info.intrinsics;
           const Image<float> depth = depthMetresFromMillimetres(raw[k].depthMm, info.depthUnitMetres);
           if (cuda) {
-            image->device = computeFeatureImagesOnDevice(device_, raw[k].color.view(), depth.view(), options_);
+            const std::size_t n = std::size_t(depth.pixelCount());
+            HF_REQUIRE(raw[k].color.sameSize(depth), reader_.paths(missing[k]).color.string() +
+                                                         ": colour and depth sizes differ");
+            if (stagingColor_.size() != n) {
+              stagingColor_ = DeviceBuffer<Rgb8>(n, device_);
+              stagingDepth_ = DeviceBuffer<float>(n, device_);
+            }
+            stagingColor_.upload(raw[k].color.data(), n);
+            stagingDepth_.upload(depth.data(), n);
+            image->device = computeFeatureImagesCuda(stagingColor_.data(), stagingDepth_.data(), depth.width(),
+                                                     depth.height(), options_, device_);
             if (options_.fillDepth) {
               const std::vector<float> filled = image->device.depthToHost();
               image->depth = Image<float>(depth.width(), depth.height());

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hf/core/Device.h"
+#include "hf/core/DeviceBuffer.h"
 #include "hf/core/Timing.h"
 #include "hf/forest/FeatureImages.h"
 #include "hf/io/DatasetReader.h"
@@ -51,6 +52,8 @@ class ImageStore {
   StageTimings* timings_;
   std::map<std::int64_t, std::unique_ptr<CachedImage>> cache_;
   std::size_t cachedBytes_ = 0;
+  DeviceBuffer<Rgb8> stagingColor_;  ///< CUDA: upload buffers reused for every frame
+  DeviceBuffer<float> stagingDepth_;
 };
 
 }  // namespace hf::forest::detail

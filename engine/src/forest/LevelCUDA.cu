@@ -30,8 +30,10 @@ __global__ void histogramKernel(const FeatureImagesView* views,   // [images in 
   extern __shared__ unsigned long long shared[];  // [(T+1) * stride] counters, then T thresholds
   const int entries = (T + 1) * stride;
   float* thr = reinterpret_cast<float*>(shared + entries);
-  const HistogramPiece piece = pieces[blockIdx.x];
-  const int f = int(blockIdx.y);
+  // Features vary fastest over the grid, so the blocks resident at one time work on the
+  // same few pieces (the same images and pixels) and share the L2 cache.
+  const HistogramPiece piece = pieces[blockIdx.y];
+  const int f = int(blockIdx.x);
   const std::int64_t pair = std::int64_t(piece.chunkNode) * F + f;
   for (int i = int(threadIdx.x); i < entries; i += blockDim.x) shared[i] = 0ull;
   for (int t = int(threadIdx.x); t < T; t += blockDim.x) thr[t] = thresholds[pair * T + t];
@@ -144,9 +146,10 @@ class CudaLevelBackend final : public LevelBackend {
     const HistogramPiece* d = pieces_.upload(pieces);
     const int T = settings_.thresholds, stride = settings_.stride;
     const std::size_t sharedBytes = std::size_t(T + 1) * std::size_t(stride) * 8 + std::size_t(T) * 4;
-    for (std::size_t p0 = 0; p0 < pieces.size(); p0 += 0x7fffffff) {
-      const unsigned count = unsigned(std::min<std::size_t>(pieces.size() - p0, 0x7fffffff));
-      const dim3 grid(count, unsigned(settings_.featureCount));
+    constexpr std::size_t kMaxGridY = 65535;
+    for (std::size_t p0 = 0; p0 < pieces.size(); p0 += kMaxGridY) {
+      const unsigned count = unsigned(std::min<std::size_t>(pieces.size() - p0, kMaxGridY));
+      const dim3 grid(unsigned(settings_.featureCount), count);
       histogramKernel<<<grid, kHistogramBlock, sharedBytes>>>(
           views_.data(), firstImage_, samples_.data(), features_.data(), thresholds_.data(), d + p0, hist_.data(),
           settings_.featureCount, T, settings_.classCount, stride, settings_.relaxed);
