@@ -13,6 +13,7 @@
 #include "hf/forest/ForestFile.h"
 #include "hf/forest/Trainer.h"
 #include "hf/io/DatasetReader.h"
+#include "hf/io/DatasetWriter.h"
 #include "hf/synth/Presets.h"
 #include "hf/synth/SyntheticSequenceWriter.h"
 
@@ -139,6 +140,34 @@ TEST(EndToEnd, DepthBeyondTheTrainedDepthAndEmptyTestFoldersAreErrors) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("is not a dataset folder"), std::string::npos) << e.what();
   }
+}
+
+TEST(EndToEnd, GroundTruthWithoutObjectsGivesZerosNotNaN) {
+  const TinyWorld& world = tinyWorld();
+  const io::DatasetReader reader(world.dataset);
+  const auto folder = test::freshTempDir("no-objects");
+  {
+    io::DatasetWriter writer(folder, reader.info(0));
+    for (std::int64_t i = 0; i < 2; ++i) {
+      io::DatasetFrame frame = reader.read(i);
+      frame.objects.clear();
+      frame.mask.fill(0);
+      writer.write(std::move(frame));
+    }
+    writer.close();
+  }
+  EvaluationOptions options;
+  options.startDepth = options.maxDepth = 10;
+  const std::vector<eval::DepthEvaluation> results = evaluateForest(world.trees, folder, options, Device::cpu());
+  ASSERT_EQ(results.size(), 1u);
+  EXPECT_EQ(results[0].objects, 0);
+  EXPECT_EQ(results[0].frames, 2);
+  EXPECT_EQ(results[0].curve.averagePrecision, 0.0);
+  EXPECT_EQ(results[0].confusion.accuracy(), 0.0);
+  EXPECT_EQ(results[0].orientation.meanDegrees(), 0.0);
+  EXPECT_GT(results[0].detections, 0);  // the chairs are still there, now as mistakes
+  EXPECT_EQ(eval::formatPerformanceData(results), "# Avg_Precision Avg_Accuracy Avg_Orientation_Error(Degrees)\n"
+                                                  "10 0.0000 0.0000 0.00\n");
 }
 
 TEST(EndToEnd, ClassBoxSizesComeFromTheAnnotations) {
