@@ -17,7 +17,9 @@
 #include "hf/annotate/AnnotationPipeline.h"
 #include "hf/annotate/AnnotationProject.h"
 #include "hf/annotate/BoxesFile.h"
+#include "hf/annotate/MaskSheet.h"
 #include "hf/annotate/Placement.h"
+#include "hf/io/Png.h"
 #include "hf/core/Error.h"
 #include "hf/core/Progress.h"
 #include "hf/io/FrameSource.h"
@@ -76,6 +78,8 @@ void declareAnnotate(ArgParser& parser) {
       .option({"--threads"}, "T", "writer threads (0: one per core)", "0")
       .option({"--png-level"}, "L", "zlib level of the depth and mask PNGs, 0 to 9", "1")
       .flag({"--profile"}, "print a per-stage timing table")
+      .option({"--contact-sheet"}, "PNG", "afterwards, write a contact sheet of the masks over colour")
+      .option({"--sheet-layout"}, "CxR", "columns x rows of the contact sheet", "4x3")
       .epilog(
           "Examples:\n"
           "  hf synth --preset chairs-train --frames 60 --out /tmp/synth\n"
@@ -123,6 +127,12 @@ int runAnnotate(const VerbContext& context) {
     throw UsageError("no boxes: give --boxes B.json, --click U,V[@F] or a --project with boxes");
   if (args.given("--frames")) run.maxFrames = args.integer("--frames", 1);
 
+  annotate::MaskSheetOptions sheet;
+  char end = 0;
+  if (std::sscanf(args.value("--sheet-layout").c_str(), "%dx%d%c", &sheet.columns, &sheet.rows, &end) != 2 ||
+      sheet.columns < 1 || sheet.rows < 1 || sheet.columns > 32 || sheet.rows > 32)
+    throw UsageError("--sheet-layout: '" + args.value("--sheet-layout") + "' is not CxR (e.g. 4x3)");
+
   const auto source = io::openFrameSource(project.source);
   if (!project.intrinsics) project.intrinsics = source->intrinsics();
   io::DatasetWriter::Options writerOptions;
@@ -144,6 +154,10 @@ int runAnnotate(const VerbContext& context) {
               << std::setprecision(1) << summary.seconds << " s = " << std::setprecision(2)
               << summary.framesPerSecond() << " frames/s on " << context.device.toString() << "\n";
   if (projectPath) context.out << "project: " << projectPath->string() << "\n";
+  if (auto sheetPath = args.optionalValue("--contact-sheet")) {
+    io::writePng(*sheetPath, annotate::makeMaskSheet(sink.location(), sheet));
+    context.out << "contact sheet: " << *sheetPath << "\n";
+  }
   if (args.flag("--profile")) {
     context.out << "stage           calls   total ms    mean ms\n";
     for (const StageTiming& stage : summary.stages) {

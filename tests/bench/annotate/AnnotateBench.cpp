@@ -7,6 +7,7 @@
 //   orient_err_deg_med  median orientation error, degrees
 //   lost                frames where tracking was lost (not written)
 //   frames_per_s        annotation frames/s (track + integrate + raycast + mask + write)
+// Arguments gt (0: tracked poses, 1: ground truth) and tol_mm (live-depth agreement).
 // HF_BENCH_ANNOTATE_FRAMES (default 40) and HF_BENCH_ANNOTATE_SEQUENCES (default 2) set
 // the size; the sequences are generated once into $TMPDIR/hf-bench-annotate-<frames>.
 // BM_MaskKernel times the mask alone (three boxes, 640x480) on each device present.
@@ -77,6 +78,7 @@ double median(std::vector<double> v) {
 
 void BM_AnnotateSynthetic(benchmark::State& state) {
   const bool groundTruth = state.range(0) == 1;
+  const float tolerance = float(state.range(1)) / 1000.0f;
   const int frames = envInt("HF_BENCH_ANNOTATE_FRAMES", 40);
   const std::vector<fs::path> sequences = syntheticSequences(frames, envInt("HF_BENCH_ANNOTATE_SEQUENCES", 2));
   std::vector<double> ious, centreErrors, orientationErrors;
@@ -89,6 +91,7 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
       annotate::AnnotationProject project;
       project.source = tum.string();
       project.useGroundTruthPoses = groundTruth;
+      project.mask.depthTolerance = tolerance;
       for (const annotate::WorldBox& box : annotate::readBoxesFile(tum / "boxes.json")) project.setBox(0, box);
       const auto source = io::openFrameSource(project.source);
       annotate::AnnotationRun run;
@@ -132,9 +135,18 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
   state.counters["orient_err_deg_med"] = median(orientationErrors) * 180.0 / 3.14159265;
   state.counters["lost"] = double(lost);
   state.counters["frames_per_s"] = seconds > 0 ? double(processed) / seconds : 0.0;
-  state.SetLabel(groundTruth ? "ground-truth poses" : "tracked poses");
+  state.SetLabel(std::string(groundTruth ? "ground-truth poses" : "tracked poses") + ", depth tolerance " +
+                 std::to_string(state.range(1)) + " mm");
 }
-BENCHMARK(BM_AnnotateSynthetic)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
+// Arguments: poses (0 tracked, 1 ground truth), live-depth tolerance in mm (0: off).
+BENCHMARK(BM_AnnotateSynthetic)
+    ->ArgNames({"gt", "tol_mm"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 30})
+    ->Args({1, 30})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 void BM_MaskKernel(benchmark::State& state) {
   const Device device = state.range(0) == 0 ? Device::cpu() : Device::cuda(0);

@@ -1,0 +1,56 @@
+// CPU vs CUDA object masks: the same kernel on both backends gives bit-identical masks
+// and identical integer counts (so identical visible fractions), on the tiny synthetic
+// scene from several viewpoints, with and without live-depth agreement. Skipped without
+// a GPU.
+
+#include <gtest/gtest.h>
+
+#include "AnnotateTestScene.h"
+#include "TestSupport.h"
+
+namespace hf::annotate {
+namespace {
+
+TEST(MaskAgreementCuda, CudaMasksEqualCpuMasks) {
+  HF_REQUIRE_CUDA();
+  const test::TinyScene scene(320, 240);
+  for (float tolerance : {0.0f, 0.02f}) {
+    MaskOptions options;
+    options.depthTolerance = tolerance;
+    MaskRenderer cpu(Device::cpu(), options), gpu(Device::cuda(0), options);
+    for (float azimuth : {-20.0f, 40.0f, 100.0f, 200.0f}) {
+      const Pose pose = test::TinyScene::viewFrom(azimuth, 1.6f);
+      const synth::RenderResult truth = scene.render(pose);
+      const auto vertices = backProjectToWorld(truth.depth, scene.camera(), pose);
+      Image<float> live = truth.depth;
+      for (int v = 0; v < live.height(); v += 3)
+        for (int u = 0; u < live.width(); u += 5) live(u, v) *= 0.9f;  // disagreeing live depth here and there
+      const MaskResult a = cpu.render(vertices, live, scene.camera(), pose, scene.boxes);
+      const MaskResult b = gpu.render(vertices, live, scene.camera(), pose, scene.boxes);
+      EXPECT_EQ(a.mask, b.mask) << "azimuth " << azimuth << " tolerance " << tolerance;
+      ASSERT_EQ(a.objects.size(), b.objects.size());
+      for (std::size_t i = 0; i < a.objects.size(); ++i) {
+        EXPECT_EQ(a.objects[i].maskPixels, b.objects[i].maskPixels);
+        EXPECT_EQ(a.objects[i].silhouettePixels, b.objects[i].silhouettePixels);
+        EXPECT_EQ(a.objects[i].occludedPixels, b.objects[i].occludedPixels);
+        EXPECT_EQ(a.objects[i].visibleFraction, b.objects[i].visibleFraction);
+      }
+    }
+  }
+}
+
+TEST(MaskAgreementCuda, RendererKeepsWorkingWhenTheFrameSizeChanges) {
+  HF_REQUIRE_CUDA();
+  MaskRenderer gpu(Device::cuda(0));
+  for (int width : {80, 160, 80}) {
+    const test::TinyScene scene(width, width * 3 / 4);
+    const Pose pose = test::TinyScene::viewFrom(30.0f);
+    const synth::RenderResult truth = scene.render(pose);
+    const auto vertices = backProjectToWorld(truth.depth, scene.camera(), pose);
+    EXPECT_EQ(gpu.render(vertices, truth.depth, scene.camera(), pose, scene.boxes).mask,
+              renderMask(Device::cpu(), vertices, truth.depth, scene.camera(), pose, scene.boxes).mask);
+  }
+}
+
+}  // namespace
+}  // namespace hf::annotate
