@@ -80,6 +80,7 @@ void declareAnnotate(ArgParser& parser) {
       .flag({"--profile"}, "print a per-stage timing table")
       .option({"--contact-sheet"}, "PNG", "afterwards, write a contact sheet of the masks over colour")
       .option({"--sheet-layout"}, "CxR", "columns x rows of the contact sheet", "4x3")
+      .option({"--sheet-width"}, "W", "pixels per contact-sheet tile", "200")
       .epilog(
           "Examples:\n"
           "  hf synth --preset chairs-train --frames 60 --out /tmp/synth\n"
@@ -132,6 +133,7 @@ int runAnnotate(const VerbContext& context) {
   if (std::sscanf(args.value("--sheet-layout").c_str(), "%dx%d%c", &sheet.columns, &sheet.rows, &end) != 2 ||
       sheet.columns < 1 || sheet.rows < 1 || sheet.columns > 32 || sheet.rows > 32)
     throw UsageError("--sheet-layout: '" + args.value("--sheet-layout") + "' is not CxR (e.g. 4x3)");
+  sheet.thumbnailWidth = int(args.integer("--sheet-width", 16, 4096));
 
   const auto source = io::openFrameSource(project.source);
   if (!project.intrinsics) project.intrinsics = source->intrinsics();
@@ -155,7 +157,7 @@ int runAnnotate(const VerbContext& context) {
               << summary.framesPerSecond() << " frames/s on " << context.device.toString() << "\n";
   if (projectPath) context.out << "project: " << projectPath->string() << "\n";
   if (auto sheetPath = args.optionalValue("--contact-sheet")) {
-    io::writePng(*sheetPath, annotate::makeMaskSheet(sink.location(), sheet));
+    io::writePng(*sheetPath, annotate::makeMaskSheet(sink.location(), sheet), io::PngWriteOptions{9});
     context.out << "contact sheet: " << *sheetPath << "\n";
   }
   if (args.flag("--profile")) {

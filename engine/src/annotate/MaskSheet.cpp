@@ -4,6 +4,7 @@
 
 #include "hf/core/Error.h"
 #include "hf/io/DatasetReader.h"
+#include "hf/io/ObjectAnnotationJson.h"
 
 namespace hf::annotate {
 
@@ -33,7 +34,8 @@ Image<Rgb8> shrink(const Image<Rgb8>& image, int width) {
 }  // namespace
 
 Rgb8 maskIdColour(std::uint16_t id) {
-  static constexpr Rgb8 kPalette[] = {{230, 25, 75},  {60, 180, 75},  {255, 225, 25}, {0, 130, 200},
+  // Green first: it stands out on skin, wood and red furniture alike.
+  static constexpr Rgb8 kPalette[] = {{40, 220, 60},  {0, 130, 255}, {255, 225, 25}, {230, 25, 75},
                                       {245, 130, 48}, {145, 30, 180}, {70, 240, 240}, {240, 50, 230}};
   return kPalette[(id + 7) % 8];
 }
@@ -64,7 +66,11 @@ Image<Rgb8> makeMaskSheet(const std::filesystem::path& dataset, const MaskSheetO
   const io::DatasetReader reader(dataset);
   if (reader.frameCount() == 0) throw Error("mask sheet: " + dataset.string() + " holds no frames");
   HF_REQUIRE(options.columns >= 1 && options.rows >= 1 && options.thumbnailWidth >= 8, "mask sheet: bad layout");
-  const int tiles = int(std::min<std::int64_t>(reader.frameCount(), std::int64_t(options.columns) * options.rows));
+  std::vector<std::int64_t> frames;  // the frames to choose from
+  for (std::int64_t i = 0; i < reader.frameCount(); ++i)
+    if (!options.skipFramesWithoutObjects || !io::readObjectAnnotations(reader.paths(i).json).empty()) frames.push_back(i);
+  if (frames.empty()) throw Error("mask sheet: " + dataset.string() + " holds no frame with an annotated object");
+  const int tiles = int(std::min<std::int64_t>(std::int64_t(frames.size()), std::int64_t(options.columns) * options.rows));
   const int columns = std::min(options.columns, tiles);
   const int rows = (tiles + columns - 1) / columns;
   const Intrinsics& k = reader.info(0).intrinsics;
@@ -72,7 +78,8 @@ Image<Rgb8> makeMaskSheet(const std::filesystem::path& dataset, const MaskSheetO
   Image<Rgb8> sheet(columns * options.thumbnailWidth + (columns + 1) * kGap, rows * tileHeight + (rows + 1) * kGap,
                     Rgb8{32, 32, 32});
   for (int t = 0; t < tiles; ++t) {
-    const std::int64_t i = tiles == 1 ? 0 : std::int64_t(t) * (reader.frameCount() - 1) / (tiles - 1);
+    const std::int64_t n = std::int64_t(frames.size());
+    const std::int64_t i = frames[std::size_t(tiles == 1 ? 0 : std::int64_t(t) * (n - 1) / (tiles - 1))];
     const io::DatasetFrame frame = reader.read(i);
     const Image<std::uint16_t> mask =
         frame.mask.empty() ? Image<std::uint16_t>(frame.color.width(), frame.color.height(), 0) : frame.mask;

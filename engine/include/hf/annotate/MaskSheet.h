@@ -23,9 +23,10 @@ struct MaskSheetOptions {
   int columns = 4;
   int rows = 3;              ///< tiles: columns x rows frames spread evenly over the dataset
   int thumbnailWidth = 200;  ///< pixels per tile
+  bool skipFramesWithoutObjects = true;  ///< choose among the frames with at least one object
 };
 
-/// A contact sheet of a dataset folder: frames spread over it, each its colour with its
+/// A contact sheet of a dataset folder: frames spread evenly over it, each its colour with its
 /// mask overlaid. Throws hf::Error naming the folder when it holds no frames.
 Image<Rgb8> makeMaskSheet(const std::filesystem::path& dataset, const MaskSheetOptions& options = {});
 
