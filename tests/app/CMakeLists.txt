@@ -78,3 +78,31 @@ set_tests_properties(hf.synth.tiny PROPERTIES FIXTURES_SETUP hf_synth_tiny)
 hf_cli_test(info.folder_of_sources --expect "^sources +[1-9]" --expect "^  dataset +[0-9]+ frames"
             --expect "^  tum +[0-9]+ frames .*\\(ground truth\\)" -- ${_hf} info ${_tmp}/synth-tiny)
 set_tests_properties(hf.info.folder_of_sources PROPERTIES FIXTURES_REQUIRED hf_synth_tiny)
+
+# hf fuse and hf ate (docs/fusion.md).
+hf_cli_test(fuse.help --expect "^Usage: hf fuse SOURCE" --expect "--volume-size" --expect "--icp-iterations A,B,C"
+            -- ${_hf} fuse --help)
+hf_cli_test(fuse.bad_input --exit 1 --one-line-stderr --expect "/nonexistent/source" -- ${_hf} fuse /nonexistent/source)
+hf_cli_test(fuse.bad_iterations --exit 2 --one-line-stderr --expect "--icp-iterations: '10,5' has 2 values"
+            -- ${_hf} fuse x --icp-iterations 10,5)
+hf_cli_test(fuse.bad_voxels --exit 2 --one-line-stderr --expect "--voxels" -- ${_hf} fuse x --voxels 2)
+# A slower tiny orbit (60 frames at 160x120) that KinectFusion can follow.
+hf_cli_test(fuse.synth.setup --fresh ${_tmp}/fuse-synth --expect "^wrote [0-9]+ frames" -- ${_hf} synth --preset tiny
+            --procedural --frames 60 --width 160 --height 120 --out ${_tmp}/fuse-synth)
+set_tests_properties(hf.fuse.synth.setup PROPERTIES FIXTURES_SETUP hf_fuse_synth)
+hf_cli_test(fuse.synth --expect "^60 frames: 59 tracked, 0 lost"
+            --expect "^mesh .*tiny.ply \\([1-9][0-9]* triangles\\)" --expect "^integrate +[0-9]+"
+            -- ${_hf} fuse ${_tmp}/fuse-synth/tum/tiny-orbit --volume-size 3 --voxels 128 --profile
+            --trajectory ${_tmp}/tiny-trajectory.txt --mesh ${_tmp}/tiny.ply --render ${_tmp}/tiny.png)
+set_tests_properties(hf.fuse.synth PROPERTIES FIXTURES_REQUIRED hf_fuse_synth FIXTURES_SETUP hf_fuse_tiny)
+hf_cli_test(ate.synth --expect "^pairs +60 of 60 estimated poses" --expect "^ATE rmse +0\\.0[0-2][0-9]* m"
+            -- ${_hf} ate ${_tmp}/tiny-trajectory.txt ${_tmp}/fuse-synth/tum/tiny-orbit/groundtruth.txt)
+set_tests_properties(hf.ate.synth PROPERTIES FIXTURES_REQUIRED "hf_fuse_tiny;hf_fuse_synth")
+hf_cli_test(ate.bad_input --exit 1 --one-line-stderr --expect "does not exist" -- ${_hf} ate /nonexistent/a.txt x)
+hf_cli_test(fuse.7scenes --needs ${_7scenes} --expect "^40 frames: 39 tracked, 0 lost"
+            -- ${_hf} fuse ${_7scenes} --frames 40 --volume-size 4 --voxels 128 --volume-near -1 --no-color
+            --trajectory ${_tmp}/7scenes-40.txt)
+set_tests_properties(hf.fuse.7scenes PROPERTIES FIXTURES_SETUP hf_fuse_7scenes)
+hf_cli_test(ate.7scenes --needs ${_7scenes} --expect "^pairs +40 of 40" --expect "^ATE rmse +0\\.0[01][0-9]* m"
+            -- ${_hf} ate ${_tmp}/7scenes-40.txt ${_7scenes})
+set_tests_properties(hf.ate.7scenes PROPERTIES FIXTURES_REQUIRED hf_fuse_7scenes)

@@ -21,8 +21,8 @@ void FusionOptions::validate() const {
   };
   require(std::isfinite(volumeSize) && volumeSize > 0.0f,
           "volumeSize must be a positive number of metres, got " + std::to_string(volumeSize));
-  require(voxelsPerSide >= 8 && voxelsPerSide <= 2048,
-          "voxelsPerSide must be in [8, 2048], got " + std::to_string(voxelsPerSide));
+  require(voxelsPerSide >= 8 && voxelsPerSide <= 4096,
+          "voxelsPerSide must be in [8, 4096], got " + std::to_string(voxelsPerSide));
   require(std::isfinite(truncation) && truncation >= 0.0f,
           "truncation must be >= 0 metres (0: 4 voxels), got " + std::to_string(truncation));
   require(effectiveTruncation() >= voxelSize(), "truncation " + std::to_string(effectiveTruncation()) +

@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -84,6 +85,7 @@ struct KinectFusion::State {
   std::int64_t frames = 0;
   int lostRun = 0;
   std::int64_t lastGoodIndex = 0;  ///< source index of the last integrated frame
+  float frameMaxDepth = 0.0f;      ///< metres, the deepest usable pixel of the current frame
   StageTimings timings;
 
   /// Runs `work` timed as `stage` (synchronising a GPU first when profiling).
@@ -105,11 +107,18 @@ struct KinectFusion::State {
                   "x" + std::to_string(frame.depth.height()) + " depth image");
   }
 
-  int countValid(const Image<float>& depth) const {
+  /// Pixels with usable depth; also sets frameMaxDepth.
+  int countValid(const Image<float>& depth) {
     const float lo = options.minDepth, hi = options.maxDepth;
     const float* d = depth.data();
     int count = 0;
-    for (std::int64_t i = 0; i < depth.pixelCount(); ++i) count += (d[i] >= lo && d[i] <= hi) ? 1 : 0;
+    float deepest = 0.0f;
+    for (std::int64_t i = 0; i < depth.pixelCount(); ++i) {
+      const bool ok = d[i] >= lo && d[i] <= hi;
+      count += ok ? 1 : 0;
+      deepest = ok ? std::max(deepest, d[i]) : deepest;
+    }
+    frameMaxDepth = deepest;
     return count;
   }
 
@@ -152,7 +161,7 @@ struct KinectFusion::State {
       p.width = intrinsics.width;
       p.height = intrinsics.height;
       p.minDepth = options.minDepth;
-      p.maxDepth = options.maxDepth;
+      p.maxDepth = std::min(options.maxDepth, frameMaxDepth);  // nothing to update beyond the deepest pixel
       detail::integrate(device, p, cleanDepth.data(), withColor ? colorImage.data() : nullptr, tsdf.data(),
                         withColor ? colors.data() : nullptr);
     });
@@ -176,7 +185,11 @@ struct KinectFusion::State {
 
   void raycastModel(const Pose& T_world_camera) {
     timed("raycast", [&] {
-      detail::raycast(device, raycastParams(T_world_camera, intrinsics), tsdf.data(), nullptr, cleanDepth.data(),
+      // Model maps for tracking: rays start just before the frame's depth; pixels
+      // without depth are skipped (the next frame rarely has depth there either).
+      RaycastParams p = raycastParams(T_world_camera, intrinsics);
+      p.hintOnly = true;
+      detail::raycast(device, p, tsdf.data(), nullptr, cleanDepth.data(),
                       modelVertices.data(), modelNormals.data(), nullptr, nullptr, nullptr);
     });
     modelPose = T_world_camera;

@@ -18,14 +18,14 @@ HF_HD_INLINE float cleanDepth(float d, float minDepth, float maxDepth) {
   return (d >= minDepth && d <= maxDepth) ? d : 0.0f;  // NaN fails both comparisons
 }
 
-/// exp(-x) for x >= 0 as (1 + x / 8)^-8: within 0.035 of it everywhere, smooth, and
-/// three multiplications and one division on either backend.
+/// exp(-x) for x >= 0 as (1 - x / 16)^16 (0 beyond x = 16): within 0.035 of it
+/// everywhere, smooth, and four multiplications on either backend (no division).
 HF_HD_INLINE float gaussianFalloff(float x) {
-  float a = 1.0f + 0.125f * x;
+  float a = fmaxf(0.0f, 1.0f - 0.0625f * x);
   a *= a;
   a *= a;
   a *= a;
-  return 1.0f / a;
+  return a * a;
 }
 
 /// Bilateral filter of one pixel over a 5x5 window of cleaned depth; 0 stays 0. The

@@ -99,6 +99,7 @@ struct RaycastParams {
   int width, height;
   float minDepth;    ///< metres along z: nothing nearer is hit
   float stepFactor;  ///< free-space stride as a fraction of the truncation distance
+  bool hintOnly = false;  ///< rays without a depth hint hit nothing (the tracking raycast)
 };
 
 struct RayHit {
@@ -114,6 +115,7 @@ struct RayHit {
 HF_HD_INLINE RayHit raycastPixel(const RaycastParams& p, const TsdfVoxel* tsdf,  // [n, n, n]
                                  int u, int v, float hintDepth) {
   RayHit result;
+  if (p.hintOnly && !(hintDepth > 0.0f)) return result;
   const VolumeParams& vol = p.volume;
   const int n = vol.n;
   const float s = vol.voxelSize, invS = 1.0f / vol.voxelSize, trunc = vol.truncation;
@@ -213,12 +215,8 @@ HF_HD_INLINE RayHit raycastPixel(const RaycastParams& p, const TsdfVoxel* tsdf, 
   if (!found) return result;
 
   const float gx = ox + t * gdx, gy = oy + t * gdy, gz = oz + t * gdz;
-  float fHit;
-  Float3 gradient;
-  if (!trilinearTsdfGradient(tsdf, n, gx, gy, gz, fHit, gradient)) return result;
-  const float length = norm(gradient);
-  if (!(length > 0.0f)) return result;
-  gradient = (1.0f / length) * gradient;
+  const Float3 gradient = tsdfGradient(tsdf, n, gx, gy, gz);
+  if (!gradient.valid()) return result;
   float wx, wy, wz, nx, ny, nz;
   vol.worldFromVolume.apply((gx + 0.5f) * s, (gy + 0.5f) * s, (gz + 0.5f) * s, wx, wy, wz);
   vol.worldFromVolume.rotate(gradient.x, gradient.y, gradient.z, nx, ny, nz);

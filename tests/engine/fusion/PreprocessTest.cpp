@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -47,7 +48,7 @@ TEST(Preprocess, BilateralFilterMatchesADirectDoublePrecisionReference) {
             if (xx < 0 || yy < 0 || xx >= kW || yy >= kH || depth[yy * kW + xx] <= 0) continue;
             const double dd = depth[yy * kW + xx] - c;
             const double arg = (dx * dx + dy * dy) / (2.0 * sigmaSpace * sigmaSpace) + dd * dd / (2.0 * sigmaDepth * sigmaDepth);
-            const double w = std::pow(1.0 + arg / 8.0, -8.0);
+            const double w = std::pow(std::max(0.0, 1.0 - arg / 16.0), 16.0);
             sum += w * depth[yy * kW + xx];
             wsum += w;
           }

@@ -134,7 +134,9 @@ TEST(TsdfIntegrate, VoxelsBehindTheSurfaceBeyondTheTruncationAreUntouched) {
         const float u = s.params.fx * px / pz + s.params.cx, vv = s.params.fy * py / pz + s.params.cy;
         if (std::abs(u - 28.0f) > 0.3f || std::abs(vv - 22.0f) > 0.3f) continue;
         const TsdfVoxel voxel = tsdf[std::size_t(v.index(x, y, z))];
-        if (pz > 0.8f + v.truncation + 1e-4f) EXPECT_EQ(voxel.weight, 0);
+        if (pz > 0.8f + v.truncation + 1e-4f) {
+          EXPECT_EQ(voxel.weight, 0);
+        }
         if (pz < 0.8f + v.truncation - 1e-4f && pz > 0.8f - v.truncation) {
           EXPECT_EQ(voxel.weight, 1);
           EXPECT_NEAR(voxel.tsdf / 32767.0f, (0.8f - pz) / v.truncation, 1e-3f);
