@@ -215,8 +215,12 @@ HF_HD_INLINE RayHit raycastPixel(const RaycastParams& p, const TsdfVoxel* tsdf, 
   if (!found) return result;
 
   const float gx = ox + t * gdx, gy = oy + t * gdy, gz = oz + t * gdz;
-  const Float3 gradient = tsdfGradient(tsdf, n, gx, gy, gz);
-  if (!gradient.valid()) return result;
+  float fHit;
+  Float3 gradient;
+  if (!trilinearTsdfGradient(tsdf, n, gx, gy, gz, fHit, gradient)) return result;
+  const float length = norm(gradient);
+  if (!(length > 0.0f)) return result;
+  gradient = (1.0f / length) * gradient;
   float wx, wy, wz, nx, ny, nz;
   vol.worldFromVolume.apply((gx + 0.5f) * s, (gy + 0.5f) * s, (gz + 0.5f) * s, wx, wy, wz);
   vol.worldFromVolume.rotate(gradient.x, gradient.y, gradient.z, nx, ny, nz);
