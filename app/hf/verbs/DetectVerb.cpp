@@ -22,6 +22,14 @@
 namespace hf::cli {
 namespace {
 
+bool orientationRefined(const std::string& how) {
+  if (how == "refined") return true;
+  if (how == "modal") return false;
+  throw UsageError("--orientation: '" + how + "' is neither modal nor refined");
+}
+
+
+
 std::string detectionsJson(std::int64_t frame, double timestamp, const detect::FrameDetections& found) {
   io::JsonWriter w;
   w.beginObject();
@@ -74,6 +82,8 @@ void declareDetect(ArgParser& parser) {
       .option({"--stride"}, "S", "vote with every S-th pixel in x and y", "1")
       .option({"--threshold"}, "T", "minimum normalised vote mass of a detection", "0.02")
       .option({"--frames", "-n"}, "N", "stop after N frames (default: all; required for a live sensor)")
+      .option({"--orientation"}, "HOW", "modal (the modal bin, as the thesis) or refined (weighted mean around it)",
+              "refined")
       .option({"--boxes"}, "DATASET", "take each class's box size from the annotations of this (training) dataset")
       .epilog("Example: hf detect -if /tmp/test/dataset/test-0 -ifo /tmp/forest/tree-*.json.gz --out /tmp/seen --profile");
 }
@@ -87,6 +97,7 @@ int runDetect(const VerbContext& context) {
   options.depth = int(args.integer("--depth", 0, 1000));
   options.stride = int(args.integer("--stride", 1, 64));
   options.meanShift.threshold = float(args.number("--threshold", 0.0, 1.0));
+  options.refineOrientation = orientationRefined(args.value("--orientation"));
   if (auto boxes = args.optionalValue("--boxes")) options.classBoxSizes = detect::classBoxSizesFromDataset(*boxes);
   const std::int64_t maxFrames = args.given("--frames") ? args.integer("--frames", 1) : 0;
   const bool profile = args.flag("--profile");

@@ -14,6 +14,15 @@
 #include "hf/forest/ForestFile.h"
 
 namespace hf::cli {
+namespace {
+
+bool orientationRefined(const std::string& how) {
+  if (how == "refined") return true;
+  if (how == "modal") return false;
+  throw UsageError("--orientation: '" + how + "' is neither modal nor refined");
+}
+
+}  // namespace
 
 void declarePredict(ArgParser& parser) {
   parser.positional("START", "the first tree depth to test (root = 1)")
@@ -25,6 +34,8 @@ void declarePredict(ArgParser& parser) {
       .option({"--frames", "-n"}, "N", "evaluate only the first N frames (default: all)")
       .option({"--block"}, "B", "evaluation-grid blocks of B x B x B Hough cells", "8")
       .option({"--threshold"}, "T", "minimum normalised vote mass of a mean-shift detection (report.json)", "0.02")
+      .option({"--orientation"}, "HOW", "modal (the modal bin, as the thesis) or refined (weighted mean around it)",
+              "refined")
       .epilog("Writes, as curfil_predict did:\n"
               "  performance.data       # Avg_Precision Avg_Accuracy Avg_Orientation_Error(Degrees)\n"
               "  precision_recall.data  # Recall Precision   (per depth)\n"
@@ -54,6 +65,7 @@ int runPredict(const VerbContext& context) {
   options.detector.stride = int(args.integer("--stride", 1, 64));
   options.detector.meanShift.threshold = float(args.number("--threshold", 0.0, 1.0));
   options.blockSize = int(args.integer("--block", 1, 64));
+  options.detector.refineOrientation = orientationRefined(args.value("--orientation"));
   if (args.given("--frames")) options.maxFrames = args.integer("--frames", 1);
   const std::vector<std::string> treeArgs = args.positionals("TREE");
   const std::vector<std::filesystem::path> treePaths(treeArgs.begin(), treeArgs.end());

@@ -123,6 +123,41 @@ kernels::RegionKernel regionKernelOf(const HoughRegion& region, const HoughGeome
   return k;
 }
 
+// The quaternion of an orientation bin's centre (qw = sqrt(1 - |q|^2), normalised).
+Eigen::Vector4d binQuaternion(const forest::OrientationGeometry& geometry, int bin) {
+  float qx, qy, qz;
+  forest::orientationBinCentre(geometry, bin, qx, qy, qz);
+  const float qw = std::sqrt(std::max(0.0f, 1.0f - qx * qx - qy * qy - qz * qz));
+  return Eigen::Vector4d(qw, qx, qy, qz).normalized();
+}
+
+// The modal bin's quaternion; refined: the vote-weighted mean of the quaternions of the
+// 3x3x3 bins around it (signs aligned with the mode), normalised.
+Eigen::Quaternionf orientationOfBins(const forest::OrientationGeometry& geometry, const u64* votes, int mode,
+                                     bool refine) {
+  const Eigen::Vector4d modal = binQuaternion(geometry, mode);
+  Eigen::Vector4d q = modal;
+  if (refine) {
+    const int m = geometry.bins;
+    const int mx = mode % m, my = (mode / m) % m, mz = mode / (m * m);
+    Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int x = mx + dx, y = my + dy, z = mz + dz;
+          if (x < 0 || y < 0 || z < 0 || x >= m || y >= m || z >= m) continue;
+          const int bin = x + m * (y + m * z);
+          if (votes[bin] == 0) continue;
+          Eigen::Vector4d b = binQuaternion(geometry, bin);
+          if (b.dot(modal) < 0.0) b = -b;
+          sum += double(votes[bin]) * b;
+        }
+    if (sum.norm() > 0.0) q = sum.normalized();
+  }
+  if (q[0] < 0.0) q = -q;
+  return Eigen::Quaternionf(float(q[0]), float(q[1]), float(q[2]), float(q[3]));
+}
+
 }  // namespace
 
 struct Detector::State {
@@ -482,10 +517,8 @@ std::vector<RegionVotes> Detector::retrieve(const std::vector<HoughRegion>& regi
         }
       }
       if (best >= 0) {
-        float qx, qy, qz;
-        forest::orientationBinCentre(orientation, best, qx, qy, qz);
-        const float qw = std::sqrt(std::max(0.0f, 1.0f - qx * qx - qy * qy - qz * qz));
-        v.orientation = Eigen::Quaternionf(qw, qx, qy, qz).normalized();
+        v.orientation = orientationOfBins(orientation, &orientations[std::size_t(r) * M], best,
+                                          options_.refineOrientation);
         v.hasOrientation = true;
       }
       out.push_back(std::move(v));

@@ -53,6 +53,9 @@ struct DetectorOptions {
   /// Box edge lengths (metres) per class for the detections; classes not listed get defaultBoxSize.
   std::map<int, Eigen::Vector3f> classBoxSizes;
   Eigen::Vector3f defaultBoxSize = Eigen::Vector3f::Constant(0.5f);
+  /// Orientation = vote-weighted mean of the 3x3x3 orientation bins around the modal bin
+  /// (finer than a bin); false: the modal bin's centre, as the thesis.
+  bool refineOrientation = true;
 };
 
 /// A region of the Hough space for the second pass: a cube of cells around a cell, or a
