@@ -73,6 +73,7 @@ void declareAnnotate(ArgParser& parser) {
       .option({"--every", "-k"}, "N", "annotate every N-th frame of the source", "1")
       .option({"--frames", "-n"}, "N", "read at most N source frames (required for a live sensor)")
       .option({"--depth-tolerance"}, "M", "metres: label only where the live depth agrees with the model (0: off)", "0")
+      .flag({"--live-points"}, "also label pixels whose live depth point lies inside a box (thin parts)")
       .option({"--min-visible"}, "F", "leave out objects with a smaller visible fraction, 0..1", "0.1")
       .flag({"--append"}, "add the frames to an existing dataset with the same camera")
       .option({"--threads"}, "T", "writer threads (0: one per core)", "0")
@@ -108,6 +109,7 @@ int runAnnotate(const VerbContext& context) {
   if (args.given("--volumetric-size") || !projectPath)
     project.volume.voxels = int(args.integer("--volumetric-size", 16, 1024));
   if (args.flag("--use-gt-poses")) project.useGroundTruthPoses = true;
+  if (args.flag("--live-points")) project.mask.labelLivePoints = true;
   if (args.given("--every") || !projectPath) project.every = int(args.integer("--every", 1, 1000000));
   if (args.given("--depth-tolerance") || !projectPath)
     project.mask.depthTolerance = float(args.number("--depth-tolerance", 0.0, 10.0));

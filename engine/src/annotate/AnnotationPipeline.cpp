@@ -137,6 +137,7 @@ AnnotatorOptions annotatorOptionsFor(const AnnotationProject& project, const std
   options.useGroundTruthPoses = project.useGroundTruthPoses;
   options.mask.depthTolerance = project.mask.depthTolerance;
   options.mask.floorMargin = project.mask.floorMargin;
+  options.mask.labelLivePoints = project.mask.labelLivePoints;
   options.minVisibleFraction = project.mask.minVisibleFraction;
   if (firstGroundTruthPose) options.fusion.initialPose = *firstGroundTruthPose;
   if (project.volume.pose) {

@@ -94,6 +94,7 @@ std::string projectToJson(const AnnotationProject& p) {
   w.field("depth_tolerance", p.mask.depthTolerance);
   w.field("floor_margin", p.mask.floorMargin);
   w.field("min_visible_fraction", p.mask.minVisibleFraction);
+  w.field("live_points", p.mask.labelLivePoints);
   w.endObject();
   w.field("every", p.every);
   w.key("edits");
@@ -149,7 +150,8 @@ AnnotationProject parseProjectJson(std::string_view text, const std::string& nam
     p.useGroundTruthPoses = kind == "ground_truth";
   }
   if (auto mask = root.optionalField("mask")) {
-    mask->requireOnlyKeys({"depth_tolerance", "floor_margin", "min_visible_fraction"});
+    mask->requireOnlyKeys({"depth_tolerance", "floor_margin", "min_visible_fraction", "live_points"});
+    if (auto v = mask->optionalField("live_points")) p.mask.labelLivePoints = v->boolean();
     if (auto v = mask->optionalField("depth_tolerance")) p.mask.depthTolerance = float(v->number());
     if (auto v = mask->optionalField("floor_margin")) p.mask.floorMargin = float(v->number());
     if (auto v = mask->optionalField("min_visible_fraction")) {

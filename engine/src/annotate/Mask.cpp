@@ -115,6 +115,7 @@ MaskResult MaskRenderer::render(const Image<fusion::Float3>& worldVertices, cons
   p.depthTolerance = options_.depthTolerance;
   p.occlusionMargin = options_.occlusionMargin;
   p.fillFromLiveDepth = options_.fillFromLiveDepth;
+  p.labelLivePoints = options_.labelLivePoints;
   p.boxCount = int(boxes.size());
   p.pixelCount = worldVertices.pixelCount();
   Buffers& b = *buffers_;
@@ -154,7 +155,7 @@ MaskResult MaskRenderer::render(const Image<fusion::Float3>& worldVertices, cons
   b.totals.assign(boxes.size() * detail::kMaskCounters, 0);
   MaskResult result;
   result.mask = Image<std::uint16_t>(intrinsics.width, intrinsics.height, 0);
-  const bool needsDepth = options_.depthTolerance > 0.0f || options_.fillFromLiveDepth;
+  const bool needsDepth = options_.depthTolerance > 0.0f || options_.fillFromLiveDepth || options_.labelLivePoints;
   const float* depth = liveDepth.empty() || !needsDepth ? nullptr : liveDepth.data();
 
   if (device_.isCpu()) {

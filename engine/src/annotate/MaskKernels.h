@@ -35,6 +35,7 @@ struct MaskParams {
   float depthTolerance = 0;   ///< metres; > 0: a live depth must agree with the model hit
   float occlusionMargin = 0;  ///< metres: a surface this far in front of a box's entry hides it
   bool fillFromLiveDepth = false;  ///< pixels without a model hit use the live depth's point
+  bool labelLivePoints = false;    ///< a live point inside a box labels its pixel too
   int boxCount = 0;
   std::int64_t pixelCount = 0;
 };
@@ -127,10 +128,18 @@ HF_HD_INLINE void maskChunk(std::int64_t chunk, const MaskParams& p,
         ++c[kCountOccluded];
         continue;
       }
-      if (label != 0 || !hit || !agrees) continue;
+      if (label != 0) continue;
       float lx = 0, ly = 0, lz = 0;
-      box.objectFromCamera.apply(hx, hy, hz, lx, ly, lz);
-      if (insideBox(box, lx, ly, lz)) {
+      bool inside = false;
+      if (hit && agrees) {
+        box.objectFromCamera.apply(hx, hy, hz, lx, ly, lz);
+        inside = insideBox(box, lx, ly, lz);
+      }
+      if (!inside && p.labelLivePoints && liveSeen) {  // the live point, where the model lost a thin part
+        box.objectFromCamera.apply(xn * live, yn * live, live, lx, ly, lz);
+        inside = insideBox(box, lx, ly, lz);
+      }
+      if (inside) {
         label = box.id;
         ++c[kCountMask];
       }

@@ -92,6 +92,7 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
       project.source = tum.string();
       project.useGroundTruthPoses = groundTruth;
       project.mask.depthTolerance = tolerance;
+      project.mask.labelLivePoints = state.range(2) == 1;
       for (const annotate::WorldBox& box : annotate::readBoxesFile(tum / "boxes.json")) project.setBox(0, box);
       const auto source = io::openFrameSource(project.source);
       annotate::AnnotationRun run;
@@ -136,15 +137,17 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
   state.counters["lost"] = double(lost);
   state.counters["frames_per_s"] = seconds > 0 ? double(processed) / seconds : 0.0;
   state.SetLabel(std::string(groundTruth ? "ground-truth poses" : "tracked poses") + ", depth tolerance " +
-                 std::to_string(state.range(1)) + " mm");
+                 std::to_string(state.range(1)) + " mm" +
+                 (state.range(2) ? ", live points" : ""));
 }
 // Arguments: poses (0 tracked, 1 ground truth), live-depth tolerance in mm (0: off).
 BENCHMARK(BM_AnnotateSynthetic)
-    ->ArgNames({"gt", "tol_mm"})
-    ->Args({0, 0})
-    ->Args({1, 0})
-    ->Args({0, 30})
-    ->Args({1, 30})
+    ->ArgNames({"gt", "tol_mm", "live"})
+    ->Args({0, 0, 0})
+    ->Args({1, 0, 0})
+    ->Args({0, 0, 1})
+    ->Args({1, 0, 1})
+    ->Args({1, 30, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

@@ -1,6 +1,6 @@
 // CPU vs CUDA object masks: the same kernel on both backends gives bit-identical masks
 // and identical integer counts (so identical visible fractions), on the tiny synthetic
-// scene from several viewpoints, with and without live-depth agreement. Skipped without
+// scene from several viewpoints, with and without live-depth agreement and live points. Skipped without
 // a GPU.
 
 #include <gtest/gtest.h>
@@ -17,6 +17,7 @@ TEST(MaskAgreementCuda, CudaMasksEqualCpuMasks) {
   for (float tolerance : {0.0f, 0.02f}) {
     MaskOptions options;
     options.depthTolerance = tolerance;
+    options.labelLivePoints = tolerance > 0.0f;
     MaskRenderer cpu(Device::cpu(), options), gpu(Device::cuda(0), options);
     for (float azimuth : {-20.0f, 40.0f, 100.0f, 200.0f}) {
       const Pose pose = test::TinyScene::viewFrom(azimuth, 1.6f);

@@ -120,6 +120,20 @@ TEST(Mask, LiveDepthMustAgreeWhenAToleranceIsGiven) {
   EXPECT_NEAR(r.objects[0].visibleFraction, 0.5f, 0.05f);
 }
 
+TEST(Mask, LivePointsInsideABoxLabelWhereTheModelLostAThinPart) {
+  const Intrinsics k = smallCamera();
+  const auto vertices = backProjectToWorld(constantDepth(k, 3.0f), k, Pose::Identity());  // model: the wall behind
+  Image<float> live = constantDepth(k, 3.0f);
+  live(32, 24) = 2.0f;  // a thin leg at 2 m that the model lost
+  const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
+  MaskOptions options;
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(32, 24), 0);
+  options.labelLivePoints = true;
+  const MaskResult r = renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options);
+  EXPECT_EQ(r.mask(32, 24), 1);
+  EXPECT_EQ(r.objects[0].maskPixels, 1);
+}
+
 TEST(Mask, FirstBoxInTheListWinsWhereBoxesOverlap) {
   const Intrinsics k = smallCamera();
   const auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());

@@ -39,6 +39,9 @@ struct MaskOptions {
   /// Pixels where the model has no surface (not yet reconstructed, a hole) are tested
   /// with the live depth's point instead, when the frame has depth there.
   bool fillFromLiveDepth = true;
+  /// A pixel whose live depth point lies inside a box is labelled even where the model
+  /// hit is not (the TSDF erodes thin parts and silhouette edges by about a pixel).
+  bool labelLivePoints = false;
 
   /// Throws hf::Error unless the values are finite and >= 0.
   void validate() const;
