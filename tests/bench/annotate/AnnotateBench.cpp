@@ -9,7 +9,8 @@
 //   frames_per_s        annotation frames/s (track + integrate + raycast + mask + write)
 // Arguments gt (0: tracked poses, 1: ground truth) and tol_mm (live-depth agreement).
 // HF_BENCH_ANNOTATE_FRAMES (default 40) and HF_BENCH_ANNOTATE_SEQUENCES (default 2) set
-// the size; the sequences are generated once into $TMPDIR/hf-bench-annotate-<frames>.
+// the size, HF_BENCH_ANNOTATE_VOLUME / _VOXELS the volume (default 2 m, 256); the
+// sequences are generated once into $TMPDIR/hf-bench-annotate-<frames>.
 // BM_MaskKernel times the mask alone (three boxes, 640x480) on each device present.
 
 #include <benchmark/benchmark.h>
@@ -91,6 +92,8 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
       annotate::AnnotationProject project;
       project.source = tum.string();
       project.useGroundTruthPoses = groundTruth;
+      if (const char* size = std::getenv("HF_BENCH_ANNOTATE_VOLUME")) project.volume.size = float(std::atof(size));
+      if (const char* voxels = std::getenv("HF_BENCH_ANNOTATE_VOXELS")) project.volume.voxels = std::atoi(voxels);
       project.mask.depthTolerance = tolerance;
       project.mask.labelLivePoints = state.range(2) == 1;
       for (const annotate::WorldBox& box : annotate::readBoxesFile(tum / "boxes.json")) project.setBox(0, box);
