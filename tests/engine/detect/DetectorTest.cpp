@@ -98,6 +98,33 @@ TEST(Detector, FindsTheCentreClassAndOrientationOfAPatch) {
   }
 }
 
+TEST(Detector, RefinedOrientationLiesBetweenTheModalBinAndItsNeighbour) {
+  const Patch patch{300, 200, 324, 224, 2.0f};
+  Image<Rgb8> color;
+  Image<float> depth;
+  test::patchFrame({patch}, color, depth);
+  forest::Tree tree = test::leafTree(objectLeaf(1), 2);
+  const std::uint32_t mode = tree.orientationBin[0];
+  tree.orientationBin = {mode, mode + 1};  // the next bin in qx
+  tree.orientationCount = {30, 10};
+  tree.orientationBegin = {0, 2};
+  float modeX, qy, qz, nextX;
+  forest::orientationBinCentre(tree.parameters.orientation, int(mode), modeX, qy, qz);
+  forest::orientationBinCentre(tree.parameters.orientation, int(mode) + 1, nextX, qy, qz);
+  DetectorOptions options;
+  options.refineOrientation = false;
+  Detector modal({tree}, options, Device::cpu());
+  const FrameDetections a = modal.detect(color, depth, Intrinsics::kinectV1());
+  ASSERT_EQ(a.detections.size(), 1u);
+  EXPECT_NEAR(a.detections[0].orientation.x(), modeX, 1e-5f);
+  Detector refined({tree}, {}, Device::cpu());
+  const FrameDetections b = refined.detect(color, depth, Intrinsics::kinectV1());
+  ASSERT_EQ(b.detections.size(), 1u);
+  EXPECT_GT(b.detections[0].orientation.x(), modeX + 0.01f);
+  EXPECT_LT(b.detections[0].orientation.x(), 0.5f * (modeX + nextX));
+  EXPECT_NEAR(b.detections[0].orientation.norm(), 1.0f, 1e-5f);
+}
+
 TEST(Detector, TwoPatchesGiveTwoDetectionsStrongestFirst) {
   const Patch big{100, 100, 124, 124, 2.0f}, small{450, 300, 466, 316, 3.0f};
   Image<Rgb8> color;
