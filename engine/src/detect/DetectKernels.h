@@ -18,7 +18,7 @@ using u64 = unsigned long long;
 
 /// Trees a Detector takes at most (they travel to kernels by value).
 inline constexpr int kMaxTrees = 16;
-/// Regions one second pass takes at most.
+/// Regions one second pass takes at most (a 64-bit mask holds them).
 inline constexpr int kMaxRegions = 64;
 /// Fixed-point scale of vote weights.
 inline constexpr float kFixedScale = 16777216.0f;  // 2^24
@@ -236,26 +236,29 @@ struct RegionKernel {
   float boundX = 0, boundY = 0, boundZ = 0, boundRadius = 0;  ///< a sphere holding the region (metres)
 };
 
-HF_HD_INLINE bool insideRegion(const RegionKernel& region, const HoughGeometry& g, float vx, float vy, float vz) {
+/// Whether a vote at (vx, vy, vz), in cell (ix, iy, iz) when `inGrid`, lies in a region.
+HF_HD_INLINE bool insideRegion(const RegionKernel& region, bool inGrid, int ix, int iy, int iz, float vx, float vy,
+                               float vz) {
   if (region.kind == 1) {
     namespace e = forest::exact;
     const float dx = e::sub(vx, region.x), dy = e::sub(vy, region.y), dz = e::sub(vz, region.z);
     return e::add(e::add(e::mul(dx, dx), e::mul(dy, dy)), e::mul(dz, dz)) <= region.radius2;
   }
-  int ix, iy, iz;
-  if (!cellOf(g, vx, vy, vz, ix, iy, iz)) return false;
+  if (!inGrid) return false;
   const int ax = ix - region.cx, ay = iy - region.cy, az = iz - region.cz;
   return ax >= -region.r && ax <= region.r && ay >= -region.r && ay <= region.r && az >= -region.r && az <= region.r;
 }
 
-/// Second pass for element i: for each region the votes of its node that fall inside
-/// are summed, then the node's class and orientation histograms are added weighted by
-/// that sum. The orientation loop starts at an entry chosen by the pixel (thesis
-/// Listing 5.2), so threads of one region do not all hit the same address at once.
+/// Second pass for element i: the votes of its node that fall inside each region are
+/// summed (each vote's cell is found once, then tested against the regions whose
+/// bounding sphere the node's voting cube can reach), then the node's class and
+/// orientation histograms are added weighted by that sum. The orientation loop starts at
+/// an entry chosen by the pixel (thesis Listing 5.2), so threads of one region do not all
+/// hit the same address at once.
 HF_HD_INLINE void retrieveElement(const ForestView& forest, const forest::FeatureImagesView& images,
                                   const VoteParams& p, std::int64_t i,
                                   const std::int32_t* reached,  // [trees, stridedHeight, stridedWidth]
-                                  const RegionKernel* regions, int regionCount,  // [regionCount]
+                                  const RegionKernel* regions, int regionCount,  // [regionCount <= 64]
                                   int classCount, int orientationBins,
                                   u64* regionMass,          // [regionCount]
                                   u64* regionClass,         // [regionCount, classCount]
@@ -271,24 +274,39 @@ HF_HD_INLINE void retrieveElement(const ForestView& forest, const forest::Featur
   float px, py, pz;
   pixelPoint(p.grid, x, y, d, px, py, pz);
   const float reach = 0.8660254f * tree.voteCube.size;  // half the cube's diagonal
-  const std::uint32_t begin = tree.voteBegin[s], end = tree.voteBegin[s + 1];
+  std::uint64_t candidates = 0;
   for (int r = 0; r < regionCount; ++r) {
     const RegionKernel& region = regions[r];
     const float bx = px - region.boundX, by = py - region.boundY, bz = pz - region.boundZ;
     const float limit = region.boundRadius + reach;
-    if (bx * bx + by * by + bz * bz > limit * limit) continue;
-    u64 mass = 0;
-    for (std::uint32_t k = begin; k < end; ++k) {
-      float vx, vy, vz;
-      votePosition(tree.voteCube, int(tree.voteBin[k]), px, py, pz, vx, vy, vz);
-      if (insideRegion(region, p.grid, vx, vy, vz)) mass += fixedVoteWeight(scale, tree.voteCount[k]);
+    if (bx * bx + by * by + bz * bz <= limit * limit) candidates |= std::uint64_t(1) << r;
+  }
+  if (candidates == 0) return;
+  u64 mass[kMaxRegions];
+  for (int r = 0; r < regionCount; ++r) mass[r] = 0;
+  const std::uint32_t begin = tree.voteBegin[s], end = tree.voteBegin[s + 1];
+  for (std::uint32_t k = begin; k < end; ++k) {
+    float vx, vy, vz;
+    votePosition(tree.voteCube, int(tree.voteBin[k]), px, py, pz, vx, vy, vz);
+    int ix = 0, iy = 0, iz = 0;
+    const bool inGrid = cellOf(p.grid, vx, vy, vz, ix, iy, iz);
+    const u64 w = fixedVoteWeight(scale, tree.voteCount[k]);
+    for (std::uint64_t left = candidates; left != 0; left &= left - 1) {
+#if defined(__CUDA_ARCH__)
+      const int r = __ffsll((long long)left) - 1;
+#else
+      const int r = __builtin_ctzll(left);
+#endif
+      if (insideRegion(regions[r], inGrid, ix, iy, iz, vx, vy, vz)) mass[r] += w;
     }
-    if (mass == 0) continue;
-    atomicAddU64(regionMass + r, mass);
+  }
+  for (int r = 0; r < regionCount; ++r) {
+    if (mass[r] == 0) continue;
+    atomicAddU64(regionMass + r, mass[r]);
     const u64 classTotal = forest.totals[t].classTotal[s];
     if (classTotal > 0)
       for (int c = 0; c < classCount; ++c) {
-        const u64 v = mass * u64(tree.classCounts[std::int64_t(s) * classCount + c]) / classTotal;
+        const u64 v = mass[r] * u64(tree.classCounts[std::int64_t(s) * classCount + c]) / classTotal;
         if (v) atomicAddU64(regionClass + std::int64_t(r) * classCount + c, v);
       }
     const u64 orientationTotal = forest.totals[t].orientationTotal[s];
@@ -299,7 +317,7 @@ HF_HD_INLINE void retrieveElement(const ForestView& forest, const forest::Featur
     for (std::uint32_t j = 0; j < n; ++j) {
       std::uint32_t k = first + j;
       k = k >= n ? k - n : k;
-      const u64 v = mass * u64(tree.orientationCount[ob + k]) / orientationTotal;
+      const u64 v = mass[r] * u64(tree.orientationCount[ob + k]) / orientationTotal;
       if (v) atomicAddU64(regionOrientation + std::int64_t(r) * orientationBins + tree.orientationBin[ob + k], v);
     }
   }
