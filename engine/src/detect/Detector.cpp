@@ -484,17 +484,17 @@ std::vector<RegionVotes> Detector::retrieve(const std::vector<HoughRegion>& regi
       ensureSize(s.deviceRegionClass, std::size_t(kernels::kMaxRegions) * C, device_);
       ensureSize(s.deviceRegionOrientation, std::size_t(kernels::kMaxRegions) * M, device_);
       // Only the R regions in use travel: zeroed, uploaded and read back.
-      detail::cudaCopyToDevice(s.deviceRegions.data(), kernelRegions.data(),
+      hf::detail::cudaCopyToDevice(s.deviceRegions.data(), kernelRegions.data(),
                                kernelRegions.size() * sizeof(kernels::RegionKernel));
-      detail::cudaZero(s.deviceRegionMass.data(), mass.size() * sizeof(u64));
-      detail::cudaZero(s.deviceRegionClass.data(), classes.size() * sizeof(u64));
-      detail::cudaZero(s.deviceRegionOrientation.data(), orientations.size() * sizeof(u64));
+      hf::detail::cudaZero(s.deviceRegionMass.data(), mass.size() * sizeof(u64));
+      hf::detail::cudaZero(s.deviceRegionClass.data(), classes.size() * sizeof(u64));
+      hf::detail::cudaZero(s.deviceRegionOrientation.data(), orientations.size() * sizeof(u64));
       detail::retrieveCuda(s.deviceForest, s.deviceImages.view(), s.params, s.deviceReached.data(),
                            s.deviceRegions.data(), R, C, M, s.deviceRegionMass.data(), s.deviceRegionClass.data(),
                            s.deviceRegionOrientation.data());
-      detail::cudaCopyToHost(mass.data(), s.deviceRegionMass.data(), mass.size() * sizeof(u64));
-      detail::cudaCopyToHost(classes.data(), s.deviceRegionClass.data(), classes.size() * sizeof(u64));
-      detail::cudaCopyToHost(orientations.data(), s.deviceRegionOrientation.data(), orientations.size() * sizeof(u64));
+      hf::detail::cudaCopyToHost(mass.data(), s.deviceRegionMass.data(), mass.size() * sizeof(u64));
+      hf::detail::cudaCopyToHost(classes.data(), s.deviceRegionClass.data(), classes.size() * sizeof(u64));
+      hf::detail::cudaCopyToHost(orientations.data(), s.deviceRegionOrientation.data(), orientations.size() * sizeof(u64));
 #else
       noCuda(device_);
 #endif
