@@ -9,7 +9,8 @@
 // most 0.8 truncation), walks the truncation band with
 // trilinear samples, and stops at the first + to - zero crossing, refined linearly.
 // A - to + crossing (a back face) or leaving the volume is no hit. The normal is the
-// normalised gradient of the trilinear TSDF at the hit (trilinearTsdfGradient).
+// normalised central-difference gradient of the trilinear TSDF (tsdfGradient), or
+// next to unobserved voxels the gradient of the hit's cell (trilinearTsdfGradient).
 
 #include <cmath>
 #include <cstdint>
@@ -215,12 +216,14 @@ HF_HD_INLINE RayHit raycastPixel(const RaycastParams& p, const TsdfVoxel* tsdf, 
   if (!found) return result;
 
   const float gx = ox + t * gdx, gy = oy + t * gdy, gz = oz + t * gdz;
-  float fHit;
-  Float3 gradient;
-  if (!trilinearTsdfGradient(tsdf, n, gx, gy, gz, fHit, gradient)) return result;
-  const float length = norm(gradient);
-  if (!(length > 0.0f)) return result;
-  gradient = (1.0f / length) * gradient;
+  Float3 gradient = tsdfGradient(tsdf, n, gx, gy, gz);
+  if (!gradient.valid()) {  // next to unobserved voxels: the gradient of the hit's own cell
+    float fHit;
+    if (!trilinearTsdfGradient(tsdf, n, gx, gy, gz, fHit, gradient)) return result;
+    const float length = norm(gradient);
+    if (!(length > 0.0f)) return result;
+    gradient = (1.0f / length) * gradient;
+  }
   float wx, wy, wz, nx, ny, nz;
   vol.worldFromVolume.apply((gx + 0.5f) * s, (gy + 0.5f) * s, (gz + 0.5f) * s, wx, wy, wz);
   vol.worldFromVolume.rotate(gradient.x, gradient.y, gradient.z, nx, ny, nz);
