@@ -84,15 +84,15 @@ std::vector<const CachedImage*> ImageStore::acquire(const std::vector<std::int64
           image->intrinsics = info.intrinsics;
           const Image<float> depth = depthMetresFromMillimetres(raw[k].depthMm, info.depthUnitMetres);
           if (cuda) {
-            const std::size_t n = std::size_t(depth.pixelCount());
+            const std::size_t pixels = std::size_t(depth.pixelCount());
             HF_REQUIRE(raw[k].color.sameSize(depth), reader_.paths(missing[k]).color.string() +
                                                          ": colour and depth sizes differ");
-            if (stagingColor_.size() != n) {
-              stagingColor_ = DeviceBuffer<Rgb8>(n, device_);
-              stagingDepth_ = DeviceBuffer<float>(n, device_);
+            if (stagingColor_.size() != pixels) {
+              stagingColor_ = DeviceBuffer<Rgb8>(pixels, device_);
+              stagingDepth_ = DeviceBuffer<float>(pixels, device_);
             }
-            stagingColor_.upload(raw[k].color.data(), n);
-            stagingDepth_.upload(depth.data(), n);
+            stagingColor_.upload(raw[k].color.data(), pixels);
+            stagingDepth_.upload(depth.data(), pixels);
             image->device = computeFeatureImagesCuda(stagingColor_.data(), stagingDepth_.data(), depth.width(),
                                                      depth.height(), options_, device_);
             if (options_.fillDepth) {
