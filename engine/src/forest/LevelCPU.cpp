@@ -11,7 +11,13 @@ namespace hf::forest::detail {
 
 namespace {
 
-constexpr int kFeatureBlock = 16;
+constexpr int kFeatureBlock = 64;
+
+struct Query {
+  TrainingSample sample;
+  float inverseDepth;  ///< exact::div(1, depth), as featureResponse computes it
+  std::int32_t node;   ///< chunk node
+};
 
 class CpuLevelBackend final : public LevelBackend {
  public:
@@ -48,25 +54,59 @@ class CpuLevelBackend final : public LevelBackend {
     const int F = settings_.featureCount, T = settings_.thresholds, stride = settings_.stride;
     const int C = settings_.classCount;
     const bool relaxed = settings_.relaxed;
-    const int blocks = (F + kFeatureBlock - 1) / kFeatureBlock;
-    const std::int64_t tasks = std::int64_t(pieces.size()) * blocks;
     const TrainingSample* samples = samples_->data();
     const Feature* features = features_.data();
     const FeatureImagesView* views = views_.data();
     const float* thresholds = thresholds_.data();
     std::int64_t* hist = hist_.data();
     const int first = firstImage_;
+
+    // Every sample of every piece, image-major and by row within an image, so that one
+    // image's integral planes (and the rows around the current sample) stay in cache
+    // while a task walks its samples. The histograms are integer sums, so the order
+    // changes no bit of the result.
+    std::int64_t n = 0;
+    for (const HistogramPiece& p : pieces) n += p.end - p.begin;
+    order_.resize(std::size_t(n));
+    {
+      std::size_t k = 0;
+      for (const HistogramPiece& p : pieces)
+        for (std::int32_t i = p.begin; i < p.end; ++i) {
+          const TrainingSample& s = samples[i];
+          const std::uint64_t key = (std::uint64_t(std::uint32_t(s.image - first)) << 32) |
+                                    (std::uint64_t(std::uint16_t(s.y)) << 16) | std::uint64_t(std::uint16_t(s.x));
+          order_[k++] = OrderEntry{key, i, p.chunkNode};
+        }
+      std::sort(order_.begin(), order_.end(), [](const OrderEntry& a, const OrderEntry& b) {
+        return a.key != b.key ? a.key < b.key : a.sample < b.sample;
+      });
+    }
+    queries_.resize(std::size_t(n));
+    for (std::int64_t k = 0; k < n; ++k) {
+      const OrderEntry& e = order_[std::size_t(k)];
+      const TrainingSample& s = samples[e.sample];
+      Query q;
+      q.sample = s;
+      q.inverseDepth = exact::div(1.0f, s.depth);
+      q.node = e.node;
+      queries_[std::size_t(k)] = q;
+    }
+    const Query* queries = queries_.data();
+
+    // One task per block of features: it owns those features' histograms of every node,
+    // so no two threads write the same entry (no atomics, no merge).
+    const int blocks = (F + kFeatureBlock - 1) / kFeatureBlock;
 #pragma omp parallel for schedule(dynamic, 1)
-    for (std::int64_t task = 0; task < tasks; ++task) {
-      const HistogramPiece piece = pieces[std::size_t(task / blocks)];
-      const int f0 = int(task % blocks) * kFeatureBlock, f1 = std::min(F, f0 + kFeatureBlock);
-      const std::int64_t pairBase = std::int64_t(piece.chunkNode) * F;
-      for (std::int32_t i = piece.begin; i < piece.end; ++i) {
-        const TrainingSample s = samples[i];
+    for (int block = 0; block < blocks; ++block) {
+      const int f0 = block * kFeatureBlock, f1 = std::min(F, f0 + kFeatureBlock);
+      for (std::int64_t k = 0; k < n; ++k) {
+        const Query& q = queries[k];
+        const TrainingSample& s = q.sample;
         const FeatureImagesView& view = views[s.image - first];
+        const std::int64_t pairBase = std::int64_t(q.node) * F;
         for (int f = f0; f < f1; ++f) {
           const std::int64_t pair = pairBase + f;
-          const float theta = featureResponse(view, features[f], s.x, s.y, s.depth);
+          const float theta = featureResponseInverseDepth(view, features[f], s.x, s.y, q.inverseDepth);
           const int bin = responseBin(theta, thresholds + pair * T, T);
           addToHistogram(s, bin, hist + pair * (T + 1) * stride, C, stride, relaxed);
         }
@@ -120,6 +160,14 @@ class CpuLevelBackend final : public LevelBackend {
   std::vector<float> thresholds_;
   std::vector<std::int64_t> hist_;
   std::vector<double> scratch_;
+
+  struct OrderEntry {
+    std::uint64_t key;    ///< (image, y, x)
+    std::int32_t sample;  ///< index into the samples
+    std::int32_t node;    ///< chunk node
+  };
+  std::vector<OrderEntry> order_;
+  std::vector<Query> queries_;
 };
 
 }  // namespace

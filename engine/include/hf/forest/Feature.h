@@ -130,12 +130,11 @@ HF_HD_INLINE float regionMeanColour(const FeatureImagesView& images, int channel
   return exact::div(float(sum), float((x1 - x0) * (y1 - y0)));
 }
 
-/// θ(q) of `feature` at pixel (x, y) whose depth is `depth` metres (> 0): metres for
-/// depth features, channel units for colour features; NaN when undefined (see above).
-HF_HD_INLINE float featureResponse(const FeatureImagesView& images, const Feature& feature, int x, int y,
-                                   float depth) {
+/// θ(q) as featureResponse, given inv = exact::div(1, depth) (computed once per query
+/// pixel by callers that evaluate many features there; the same arithmetic, so the same bits).
+HF_HD_INLINE float featureResponseInverseDepth(const FeatureImagesView& images, const Feature& feature, int x, int y,
+                                               float inv) {
   int ax0, ay0, ax1, ay1, bx0, by0, bx1, by1;
-  const float inv = exact::div(1.0f, depth);
   const bool a = clippedRegion(x + scaleByDepth(feature.offset1x, inv), y + scaleByDepth(feature.offset1y, inv),
                                scaleByDepth(feature.region1x, inv), scaleByDepth(feature.region1y, inv),
                                images.width, images.height, ax0, ay0, ax1, ay1);
@@ -151,6 +150,13 @@ HF_HD_INLINE float featureResponse(const FeatureImagesView& images, const Featur
   const float meanA = regionMeanColour(images, feature.channel1, ax0, ay0, ax1, ay1);
   const float meanB = regionMeanColour(images, feature.channel2, bx0, by0, bx1, by1);
   return exact::mul(exact::sub(meanA, meanB), images.colourScale);
+}
+
+/// θ(q) of `feature` at pixel (x, y) whose depth is `depth` metres (> 0): metres for
+/// depth features, channel units for colour features; NaN when undefined (see above).
+HF_HD_INLINE float featureResponse(const FeatureImagesView& images, const Feature& feature, int x, int y,
+                                   float depth) {
+  return featureResponseInverseDepth(images, feature, x, y, exact::div(1.0f, depth));
 }
 
 /// The split test: true → left child. NaN responses go right.
