@@ -1,6 +1,6 @@
 // The CPU level backend: the shared kernels over host memory, and a cache-friendly
-// histogram loop (per node and block of features, samples outer, features inner, so a
-// sample's neighbourhood stays in cache while all features of the block read it).
+// histogram loop (all samples of a chunk ordered by image and row, blocks of features
+// inner, so one image's planes stay in cache while every feature of the block reads them).
 
 #include <algorithm>
 
