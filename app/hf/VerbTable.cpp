@@ -12,6 +12,8 @@ void declareConvert(ArgParser& parser);
 int runConvert(const VerbContext& context);
 void declareSynth(ArgParser& parser);
 int runSynth(const VerbContext& context);
+void declareTrain(ArgParser& parser);
+int runTrain(const VerbContext& context);
 void declarePredict(ArgParser& parser);
 int runPredict(const VerbContext& context);
 void declareDetect(ArgParser& parser);
@@ -22,6 +24,7 @@ const std::vector<Verb>& verbTable() {
       {"info", "frames, resolution, intrinsics and depth range of a source", declareInfo, runInfo},
       {"convert", "any source into a dataset folder", declareConvert, runConvert},
       {"synth", "synthetic RGB-D benchmarks with exact ground truth", declareSynth, runSynth},
+      {"train", "grow a Hough forest from a dataset folder (thesis curfil_train)", declareTrain, runTrain},
       {"predict", "evaluate a forest on a test set: AP, precision-recall, confusion matrix", declarePredict,
        runPredict},
       {"detect", "Hough-forest detection per frame (JSON lines, overlays, timings)", declareDetect, runDetect},

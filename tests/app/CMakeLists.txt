@@ -89,3 +89,33 @@ hf_cli_test(predict.bad_order --exit 2 --one-line-stderr --expect "must not be b
 hf_cli_test(predict.missing_tree --exit 1 --one-line-stderr --expect "/nonexistent/tree-0.json.gz"
             -- ${_hf} predict 15 15 /nonexistent/test ${_tmp}/never-stats /nonexistent/tree-0.json.gz)
 hf_cli_test(detect.no_forest --exit 2 --one-line-stderr --expect "-ifo" -- ${_hf} detect -if /nonexistent/source)
+# hf train: the thesis's Listing B.1 verbatim (hf train for curfil_train) on the tiny
+# synthetic set, presets, profiling, and one-line reasons for bad input.
+set(_listingB1 --trees 3 --maxTrainingSamples 300 --featureCount 250 --numThresholds 20 --samplesPerImage 2000
+    --maxDepth 15 --minSampleCount 200 --boxRadius 60 --regionSize 3 --useCIELab false --cacheSizeLimit true
+    --maxAdditionalSamples 0 --percentageUsageOfDispersion 50 --trainAllDepths true --randomBucketEachTree true)
+hf_cli_test(train.listing_b1 --fresh ${_tmp}/trees-b1 --expect "^trained 3 trees \\([0-9]+ nodes"
+            --expect "trees-b1/tree-2.json.gz" -- ${_hf} train --folderTraining ${_tmp}/synth-tiny/dataset
+            --outputFolder ${_tmp}/trees-b1 ${_listingB1})
+set_tests_properties(hf.train.listing_b1 PROPERTIES FIXTURES_REQUIRED hf_synth_tiny)
+hf_cli_test(train.preset_profile --fresh ${_tmp}/trees-fast --expect "^trained 1 trees"
+            --expect "feature responses" --expect "histograms" --expect "offset uncertainty" --expect "writing"
+            -- ${_hf} train --preset fast --trees 1 --minSampleCount 50 --folderTraining ${_tmp}/synth-tiny/dataset
+            --outputFolder ${_tmp}/trees-fast --profile true --randomSeed 5 --device cpu)
+set_tests_properties(hf.train.preset_profile PROPERTIES FIXTURES_REQUIRED hf_synth_tiny)
+hf_cli_test(train.help --expect "--folderTraining DIR" --expect "--percentageUsageOfDispersion" -- ${_hf} train --help)
+hf_cli_test(train.bad_folder --exit 1 --one-line-stderr --expect "/nonexistent/train does not exist"
+            -- ${_hf} train --folderTraining /nonexistent/train --outputFolder ${_tmp}/never)
+hf_cli_test(train.bad_boolean --exit 2 --one-line-stderr --expect "--useCIELab"
+            -- ${_hf} train --folderTraining x --outputFolder y --useCIELab maybe)
+hf_cli_test(train.bad_preset --exit 2 --one-line-stderr --expect "fast or standard"
+            -- ${_hf} train --folderTraining x --outputFolder y --preset quick)
+hf_cli_test(train.bad_parameter --exit 2 --one-line-stderr --expect "--numThresholds"
+            -- ${_hf} train --folderTraining x --outputFolder y --numThresholds 0)
+# hf predict: the thesis's Listing B.2 (hf predict for curfil_predict) on the forest of Listing B.1 above.
+set_tests_properties(hf.train.listing_b1 PROPERTIES FIXTURES_SETUP hf_trees_b1)
+hf_cli_test(predict.listing_b2 --fresh ${_tmp}/stats-b2 --expect "^depth 15: AP [0-9.]+"
+            --expect "^wrote performance.data, precision_recall.data, confusion_matrix.data"
+            -- ${_hf} predict 15 15 ${_tmp}/synth-tiny/dataset ${_tmp}/stats-b2 ${_tmp}/trees-b1/tree-0.json.gz
+            ${_tmp}/trees-b1/tree-1.json.gz ${_tmp}/trees-b1/tree-2.json.gz)
+set_tests_properties(hf.predict.listing_b2 PROPERTIES FIXTURES_REQUIRED "hf_synth_tiny;hf_trees_b1")
