@@ -16,6 +16,8 @@ void declareFuse(ArgParser& parser);
 int runFuse(const VerbContext& context);
 void declareAte(ArgParser& parser);
 int runAte(const VerbContext& context);
+void declareTrain(ArgParser& parser);
+int runTrain(const VerbContext& context);
 void declarePredict(ArgParser& parser);
 int runPredict(const VerbContext& context);
 void declareDetect(ArgParser& parser);
@@ -41,6 +43,10 @@ const std::vector<Verb>& verbTable() {
        runAnnotate},
       {"export-bop", "a dataset folder in the BOP format", declareExportBop, runExportBop},
       {"train", "grow a Hough forest from a dataset folder (thesis curfil_train)", declareTrain, runTrain},
+      {"train", "grow a Hough forest from a dataset folder (thesis curfil_train)", declareTrain, runTrain},
+      {"predict", "evaluate a forest on a test set: AP, precision-recall, confusion matrix", declarePredict,
+       runPredict},
+      {"detect", "Hough-forest detection per frame (JSON lines, overlays, timings)", declareDetect, runDetect},
   };
   return table;
 }

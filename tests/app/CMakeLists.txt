@@ -107,6 +107,16 @@ set_tests_properties(hf.annotate.refuses_existing PROPERTIES FIXTURES_REQUIRED "
 set_tests_properties(hf.annotate.append PROPERTIES FIXTURES_REQUIRED "hf_synth_tiny;hf_annotated_tiny"
                      FIXTURES_SETUP hf_annotated_tiny_appended)
 set_tests_properties(hf.export_bop.tiny PROPERTIES FIXTURES_REQUIRED "hf_annotated_tiny;hf_annotated_tiny_appended")
+# hf predict / hf detect: help and bad input that need no forest (the in-process suite
+# DetectPredictVerbTest trains one and runs both verbs end to end).
+hf_cli_test(predict.help --expect "^Usage: hf predict START MAX TESTDIR STATSDIR TREE" --expect "performance.data"
+            -- ${_hf} predict --help)
+hf_cli_test(detect.help --expect "^Usage: hf detect" --expect "-ifo" --expect "--stride S" -- ${_hf} detect --help)
+hf_cli_test(predict.bad_order --exit 2 --one-line-stderr --expect "must not be below START"
+            -- ${_hf} predict 15 14 /nonexistent/test /nonexistent/stats /nonexistent/tree-0.json.gz)
+hf_cli_test(predict.missing_tree --exit 1 --one-line-stderr --expect "/nonexistent/tree-0.json.gz"
+            -- ${_hf} predict 15 15 /nonexistent/test ${_tmp}/never-stats /nonexistent/tree-0.json.gz)
+hf_cli_test(detect.no_forest --exit 2 --one-line-stderr --expect "-ifo" -- ${_hf} detect -if /nonexistent/source)
 # hf train: the thesis's Listing B.1 verbatim (hf train for curfil_train) on the tiny
 # synthetic set, presets, profiling, and one-line reasons for bad input.
 set(_listingB1 --trees 3 --maxTrainingSamples 300 --featureCount 250 --numThresholds 20 --samplesPerImage 2000
@@ -167,3 +177,10 @@ set_tests_properties(hf.fuse.7scenes PROPERTIES FIXTURES_SETUP hf_fuse_7scenes)
 hf_cli_test(ate.7scenes --needs ${_7scenes} --expect "^pairs +40 of 40" --expect "^ATE rmse +0\\.0[01][0-9]* m"
             -- ${_hf} ate ${_tmp}/7scenes-40.txt ${_7scenes})
 set_tests_properties(hf.ate.7scenes PROPERTIES FIXTURES_REQUIRED hf_fuse_7scenes)
+# hf predict: the thesis's Listing B.2 (hf predict for curfil_predict) on the forest of Listing B.1 above.
+set_tests_properties(hf.train.listing_b1 PROPERTIES FIXTURES_SETUP hf_trees_b1)
+hf_cli_test(predict.listing_b2 --fresh ${_tmp}/stats-b2 --expect "^depth 15: AP [0-9.]+"
+            --expect "^wrote performance.data, precision_recall.data, confusion_matrix.data"
+            -- ${_hf} predict 15 15 ${_tmp}/synth-tiny/dataset ${_tmp}/stats-b2 ${_tmp}/trees-b1/tree-0.json.gz
+            ${_tmp}/trees-b1/tree-1.json.gz ${_tmp}/trees-b1/tree-2.json.gz)
+set_tests_properties(hf.predict.listing_b2 PROPERTIES FIXTURES_REQUIRED "hf_synth_tiny;hf_trees_b1")
