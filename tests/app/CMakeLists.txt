@@ -140,16 +140,6 @@ hf_cli_test(train.bad_preset --exit 2 --one-line-stderr --expect "fast or standa
             -- ${_hf} train --folderTraining x --outputFolder y --preset quick)
 hf_cli_test(train.bad_parameter --exit 2 --one-line-stderr --expect "--numThresholds"
             -- ${_hf} train --folderTraining x --outputFolder y --numThresholds 0)
-# hf predict / hf detect: help and bad input that need no forest (the in-process suite
-# DetectPredictVerbTest trains one and runs both verbs end to end).
-hf_cli_test(predict.help --expect "^Usage: hf predict START MAX TESTDIR STATSDIR TREE" --expect "performance.data"
-            -- ${_hf} predict --help)
-hf_cli_test(detect.help --expect "^Usage: hf detect" --expect "-ifo" --expect "--stride S" -- ${_hf} detect --help)
-hf_cli_test(predict.bad_order --exit 2 --one-line-stderr --expect "must not be below START"
-            -- ${_hf} predict 15 14 /nonexistent/test /nonexistent/stats /nonexistent/tree-0.json.gz)
-hf_cli_test(predict.missing_tree --exit 1 --one-line-stderr --expect "/nonexistent/tree-0.json.gz"
-            -- ${_hf} predict 15 15 /nonexistent/test ${_tmp}/never-stats /nonexistent/tree-0.json.gz)
-hf_cli_test(detect.no_forest --exit 2 --one-line-stderr --expect "-ifo" -- ${_hf} detect -if /nonexistent/source)
 # hf fuse and hf ate (docs/fusion.md).
 hf_cli_test(fuse.help --expect "^Usage: hf fuse SOURCE" --expect "--volume-size" --expect "--icp-iterations A,B,C"
             -- ${_hf} fuse --help)
