@@ -16,19 +16,18 @@ void declareFuse(ArgParser& parser);
 int runFuse(const VerbContext& context);
 void declareAte(ArgParser& parser);
 int runAte(const VerbContext& context);
-void declareTrain(ArgParser& parser);
-int runTrain(const VerbContext& context);
-void declarePredict(ArgParser& parser);
-int runPredict(const VerbContext& context);
-void declareDetect(ArgParser& parser);
-int runDetect(const VerbContext& context);
 void declareAnnotate(ArgParser& parser);
 int runAnnotate(const VerbContext& context);
 void declareExportBop(ArgParser& parser);
 int runExportBop(const VerbContext& context);
 void declareTrain(ArgParser& parser);
 int runTrain(const VerbContext& context);
+void declarePredict(ArgParser& parser);
+int runPredict(const VerbContext& context);
+void declareDetect(ArgParser& parser);
+int runDetect(const VerbContext& context);
 
+// In the order of the pipeline: sources, fusion, annotation, training, evaluation, detection.
 const std::vector<Verb>& verbTable() {
   static const std::vector<Verb> table = {
       {"info", "frames, resolution, intrinsics and depth range of a source", declareInfo, runInfo},
@@ -36,16 +35,10 @@ const std::vector<Verb>& verbTable() {
       {"synth", "synthetic RGB-D benchmarks with exact ground truth", declareSynth, runSynth},
       {"fuse", "KinectFusion: trajectory (TUM format), mesh, timings", declareFuse, runFuse},
       {"ate", "absolute trajectory error of an estimate against ground truth", declareAte, runAte},
-      {"predict", "evaluate a forest on a test set: AP, precision-recall, confusion matrix", declarePredict,
-       runPredict},
-      {"detect", "Hough-forest detection per frame (JSON lines, overlays, timings)", declareDetect, runDetect},
-      {"annotate", "boxes placed once -> per-frame object poses and masks (a dataset folder)", declareAnnotate,
-       runAnnotate},
+      {"annotate", "boxes placed once -> per-frame object poses and masks (a dataset folder)", declareAnnotate, runAnnotate},
       {"export-bop", "a dataset folder in the BOP format", declareExportBop, runExportBop},
       {"train", "grow a Hough forest from a dataset folder (thesis curfil_train)", declareTrain, runTrain},
-      {"train", "grow a Hough forest from a dataset folder (thesis curfil_train)", declareTrain, runTrain},
-      {"predict", "evaluate a forest on a test set: AP, precision-recall, confusion matrix", declarePredict,
-       runPredict},
+      {"predict", "evaluate a forest on a test set: AP, precision-recall, confusion matrix", declarePredict, runPredict},
       {"detect", "Hough-forest detection per frame (JSON lines, overlays, timings)", declareDetect, runDetect},
   };
   return table;

@@ -39,7 +39,7 @@ struct World {
 const World& world() {
   static const World w = [] {
     World result;
-    const std::filesystem::path root = std::filesystem::path(HF_TEST_TMP) / "detect-predict-world";
+    const std::filesystem::path root = hf::test::processTempDir("detect-predict-world");
     std::filesystem::remove_all(root);
     synth::PresetOptions preset;
     preset.frames = 3;

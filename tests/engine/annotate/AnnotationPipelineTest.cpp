@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 // track), generated once per test binary; the tests annotate the first six.
 const fs::path& syntheticFolder() {
   static const fs::path folder = [] {
-    const fs::path out = fs::path(HF_TEST_TMP) / "annotate-pipeline-synth";
+    const fs::path out = hf::test::processTempDir("annotate-pipeline-synth");
     fs::remove_all(out);
     synth::PresetOptions options;
     options.width = 160;

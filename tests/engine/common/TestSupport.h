@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #include "hf/core/Device.h"
@@ -29,6 +30,12 @@ inline std::filesystem::path freshTempDir(const std::string& name) {
   std::filesystem::remove_all(path);
   std::filesystem::create_directories(path);
   return path;
+}
+
+/// A folder for data one test process shares between its tests (a suite fixture),
+/// named by the process id: ctest runs each test in its own process, in parallel.
+inline std::filesystem::path processTempDir(const std::string& name) {
+  return std::filesystem::path(HF_TEST_TMP) / (name + "-" + std::to_string(::getpid()));
 }
 
 /// The CPU, and every CUDA GPU when this build has CUDA and a GPU is present.

@@ -45,7 +45,7 @@ forest::TrainingParameters tinyParameters() {
 const TinyWorld& tinyWorld() {
   static const TinyWorld world = [] {
     TinyWorld w;
-    const std::filesystem::path out = std::filesystem::path(HF_TEST_TMP) / "detect-tiny-world";
+    const std::filesystem::path out = hf::test::processTempDir("detect-tiny-world");
     std::filesystem::remove_all(out);
     synth::PresetOptions preset;
     preset.frames = 4;
