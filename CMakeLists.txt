@@ -13,6 +13,7 @@ option(HF_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HF_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HF_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(HF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HF_BUILD_PEERS "Build the peer detectors of the evaluation (tools/linemod-peer: OpenCV LINEMOD, needs libopencv-contrib-dev)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -35,6 +36,9 @@ add_subdirectory(packaging)
 if(HF_BUILD_TESTS OR HF_BUILD_FUZZERS OR HF_BUILD_BENCHMARKS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HF_BUILD_PEERS)
+  add_subdirectory(tools/linemod-peer)
 endif()
 
 message(STATUS "HoughFusion ${PROJECT_VERSION}: CUDA=${HF_HAVE_CUDA} Qt=${HF_HAVE_QT} "
