@@ -152,14 +152,18 @@ TEST(LinemodModel, TemplatesRememberWhereTheCentreIs) {
   EXPECT_EQ(summary.templates, model.templateCount());
   EXPECT_EQ(summary.templates + summary.tooSmall + summary.failed, summary.objects);
   EXPECT_LE(summary.extractionSeconds, summary.seconds);
-  const io::DatasetReader reader(tinyDataset());
   for (const auto& [classId, count] : summary.templatesPerClass) {
     for (const TemplateInfo& t : model.templatesOf(classId)) {
       EXPECT_EQ(t.classId, classId);
-      // The box centre is inside the object, behind its visible surface.
-      EXPECT_GT(t.centreBehindSurface, 0.0f);
-      EXPECT_LT(t.centreBehindSurface, 0.6f);
-      EXPECT_GT(t.box.area(), 0);
+      // The box centre lies within a chair's size of its visible surface (in front of
+      // it, too, when the backrest is what the camera sees most of), and projects near
+      // the template's features.
+      EXPECT_LT(std::abs(t.centreBehindSurface), 0.6f);
+      ASSERT_GT(t.box.area(), 0);
+      EXPECT_GT(t.centreOffset.x(), -0.5f * float(t.box.width));
+      EXPECT_LT(t.centreOffset.x(), 1.5f * float(t.box.width));
+      EXPECT_GT(t.centreOffset.y(), -0.5f * float(t.box.height));
+      EXPECT_LT(t.centreOffset.y(), 1.5f * float(t.box.height));
     }
   }
 }
