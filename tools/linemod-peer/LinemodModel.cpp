@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <numeric>
 #include <string>
 
@@ -20,6 +21,8 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
+
+double cpuSeconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
 std::string classKey(int classId) { return std::to_string(classId); }
 
@@ -145,6 +148,7 @@ int LinemodModel::addFrame(const io::DatasetFrame& frame, const io::DatasetInfo&
 
 TrainingSummary LinemodModel::train(const std::filesystem::path& folder, const Progress& progress) {
   const auto start = Clock::now();
+  const double cpuStart = cpuSeconds();
   HF_REQUIRE(io::DatasetReader::isDataset(folder),
              "linemod peer: " + folder.string() +
                  " is not a dataset folder (camera.json and frame-*.json, or folders of them)");
@@ -166,6 +170,7 @@ TrainingSummary LinemodModel::train(const std::filesystem::path& folder, const P
                                         std::to_string(options_.minMaskPixels) + " mask pixels, " +
                                         std::to_string(summary.failed) + " with too few LINEMOD features)");
   summary.seconds = secondsSince(start);
+  summary.cpuSeconds = cpuSeconds() - cpuStart;
   progress.finish();
   return summary;
 }

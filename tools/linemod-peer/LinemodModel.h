@@ -79,6 +79,7 @@ struct TrainingSummary {
   std::map<int, std::int64_t> templatesPerClass;
   double seconds = 0.0;            ///< wall time of train(), reading included
   double extractionSeconds = 0.0;  ///< of that, inside cv::linemod (addTemplate)
+  double cpuSeconds = 0.0;         ///< process CPU time of train() (all threads)
 };
 
 class LinemodModel {

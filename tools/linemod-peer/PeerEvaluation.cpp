@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <set>
 #include <string>
 
@@ -31,7 +32,9 @@ std::vector<PeerFrame> detectTestSet(const LinemodModel& model, const std::files
     for (const io::ObjectAnnotation& object : frame.objects)
       if (object.classId > 0) f.truth.push_back(detect::groundTruthOf(object));
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpuStart = std::clock();
     f.detections = model.detect(frame.color, frame.depthMm, reader.info(f.sequence));
+    f.cpuSeconds = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
     f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.update(double(i + 1) / double(frames));
   }

@@ -23,7 +23,8 @@ struct PeerFrame {
   int sequence = 0;  ///< index of its sequence in the test set (sorted folder order)
   std::vector<eval::GroundTruthObject> truth;
   std::vector<PeerDetection> detections;
-  double seconds = 0.0;  ///< detection time (colour/depth conversion, matching, 3D centres)
+  double seconds = 0.0;     ///< detection wall time (colour/depth conversion, matching, 3D centres)
+  double cpuSeconds = 0.0;  ///< the same in process CPU time (all threads)
 };
 
 /// Detects every frame (the first `maxFrames`; 0: all) of the test set at `folder`,

@@ -41,8 +41,8 @@ std::string formatPeerReport(const PeerReport& report) {
   w.field("min_mask_pixels", report.options.minMaskPixels);
   w.field("train_every", report.options.trainEvery);
   w.field("max_train_frames", std::int64_t(report.options.maxTrainFrames));
-  w.field("match_threshold_percent", double(report.options.matchThreshold));
-  w.field("nms_radius_m", double(report.options.nmsRadius));
+  w.field("match_threshold_percent", report.options.matchThreshold);
+  w.field("nms_radius_m", report.options.nmsRadius);
   w.field("max_detections", report.options.maxDetections);
   w.field("detection_radius_m", 0.30);
   w.field("threshold_step", 0.002);
@@ -62,6 +62,7 @@ std::string formatPeerReport(const PeerReport& report) {
   w.endObject();
   w.field("seconds", finite(t.seconds));
   w.field("extraction_seconds", finite(t.extractionSeconds));
+  w.field("cpu_seconds", finite(t.cpuSeconds));
   w.endObject();
   w.key("test");
   w.beginObject();
@@ -69,6 +70,7 @@ std::string formatPeerReport(const PeerReport& report) {
   w.field("sequences", report.testSequences);
   w.field("frames", std::int64_t(report.multi.frames));
   w.field("ms_per_frame", finite(1e3 * report.multi.secondsPerFrame));
+  w.field("cpu_ms_per_frame", finite(1e3 * report.testCpuSecondsPerFrame));
   w.endObject();
   w.key("single_class");
   w.beginObject();

@@ -26,6 +26,7 @@ struct PeerReport {
   int testSequences = 0;
   eval::DepthEvaluation single;  ///< the first singleSequences sequences
   eval::DepthEvaluation multi;   ///< every test sequence
+  double testCpuSecondsPerFrame = 0.0;
 };
 
 /// The JSON text (every number finite).

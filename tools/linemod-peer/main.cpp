@@ -86,10 +86,10 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err, bool termi
   for (auto it = t.templatesPerClass.begin(); it != t.templatesPerClass.end(); ++it)
     out << (it == t.templatesPerClass.begin() ? "" : ", ") << "class " << it->first << ": " << it->second;
   char line[256];
-  std::snprintf(line, sizeof(line), ") from %lld frames in %.2f s (LINEMOD extraction %.2f s); %lld objects, "
-                "%lld too small, %lld without enough features\n",
-                (long long)t.frames, t.seconds, t.extractionSeconds, (long long)t.objects, (long long)t.tooSmall,
-                (long long)t.failed);
+  std::snprintf(line, sizeof(line), ") from %lld frames in %.2f s (LINEMOD extraction %.2f s; CPU %.2f s); "
+                "%lld objects, %lld too small, %lld without enough features\n",
+                (long long)t.frames, t.seconds, t.extractionSeconds, t.cpuSeconds, (long long)t.objects,
+                (long long)t.tooSmall, (long long)t.failed);
   out << line;
 
   std::vector<hf::peer::PeerFrame> frames;
@@ -102,12 +102,13 @@ int run(const ParsedArgs& args, std::ostream& out, std::ostream& err, bool termi
   report.testSequences = hf::io::DatasetReader(report.testFolder).sequenceCount();
   report.single = hf::peer::scorePeerFrames(hf::peer::firstSequences(frames, report.singleSequences));
   report.multi = hf::peer::scorePeerFrames(frames);
+  for (const hf::peer::PeerFrame& f : frames) report.testCpuSecondsPerFrame += f.cpuSeconds / double(frames.size());
   hf::peer::writePeerReport(args.value("--out"), report);
 
   out << "single-class (first " << report.singleSequences << " sequences): " << describe(report.single) << "\n";
   out << "multi-class (all " << report.testSequences << " sequences): " << describe(report.multi) << "\n";
-  std::snprintf(line, sizeof(line), "test: %.1f ms/frame over %ld frames\n", 1e3 * report.multi.secondsPerFrame,
-                report.multi.frames);
+  std::snprintf(line, sizeof(line), "test: %.1f ms/frame (CPU %.1f ms/frame) over %ld frames\n",
+                1e3 * report.multi.secondsPerFrame, 1e3 * report.testCpuSecondsPerFrame, report.multi.frames);
   out << line;
   out << "wrote report.json, single/ and multi/ to " << args.value("--out") << "\n";
   return 0;
