@@ -90,7 +90,11 @@ class LevelBackend {
                         std::vector<std::int32_t>& reached) = 0;
 };
 
-std::unique_ptr<LevelBackend> makeCpuLevelBackend();
+/// Bytes of response rows the CPU histogram pass holds at a time (a pass over more
+/// samples runs in segments of this size; any size gives the same histograms).
+inline constexpr std::size_t kCpuResponseBudgetBytes = std::size_t(128) << 20;
+
+std::unique_ptr<LevelBackend> makeCpuLevelBackend(std::size_t responseBudgetBytes = kCpuResponseBudgetBytes);
 std::unique_ptr<LevelBackend> makeCudaLevelBackend(const Device& device);
 
 }  // namespace hf::forest::detail

@@ -1,6 +1,7 @@
 // The CPU level backend: the shared kernels over host memory, and a cache-friendly
-// histogram loop (all samples of a chunk ordered by image and row, blocks of features
-// inner, so one image's planes stay in cache while every feature of the block reads them).
+// histogram loop in two phases: responses of every feature per sample, the samples
+// ordered by image and row (one image's planes stay in cache), then binning per node and
+// block of features (that node's thresholds and histograms stay in cache).
 
 #include <algorithm>
 
@@ -11,16 +12,43 @@ namespace hf::forest::detail {
 
 namespace {
 
-constexpr int kFeatureBlock = 64;
+/// Features per histogram task of phase 2 (their histograms of one node stay in L1/L2).
+constexpr int kFeatureBlock = 32;
 
-struct Query {
-  TrainingSample sample;
-  float inverseDepth;  ///< exact::div(1, depth), as featureResponse computes it
-  std::int32_t node;   ///< chunk node
+/// What a sample adds to a histogram bin, computed once per sample rather than per feature.
+struct HistogramSample {
+  std::int32_t label;
+  std::int32_t group;  ///< offset group (relaxed: label − 1), −1 for background
+  std::int64_t x, y, z, squares;
 };
+
+HistogramSample histogramSample(const TrainingSample& s, bool relaxed) {
+  HistogramSample h;
+  h.label = s.label;
+  h.group = s.label > 0 ? (relaxed ? s.label - 1 : 0) : -1;
+  h.x = s.offset[0];
+  h.y = s.offset[1];
+  h.z = s.offset[2];
+  h.squares = h.x * h.x + h.y * h.y + h.z * h.z;
+  return h;
+}
+
+/// Adds one sample to a histogram bin (the sums of LevelKernelsImpl.h's addToHistogram).
+inline void addSample(const HistogramSample& s, std::int64_t* bin,  // [stride]
+                           int classCount) {
+  bin[s.label] += 1;
+  if (s.group >= 0) {
+    std::int64_t* o = bin + classCount + 4 * s.group;
+    o[0] += s.x;
+    o[1] += s.y;
+    o[2] += s.z;
+    o[3] += s.squares;
+  }
+}
 
 class CpuLevelBackend final : public LevelBackend {
  public:
+  explicit CpuLevelBackend(std::size_t responseBudgetBytes) : responseBudgetBytes_(responseBudgetBytes) {}
   std::size_t histogramBudgetBytes() const override { return std::size_t(256) << 20; }
   std::int64_t maxPieceSamples() const override { return std::int64_t(1) << 40; }
   void setXlnxTable(const std::vector<double>& table) override { xlnx_ = table; }
@@ -60,10 +88,11 @@ class CpuLevelBackend final : public LevelBackend {
     const float* thresholds = thresholds_.data();
     std::int64_t* hist = hist_.data();
     const int first = firstImage_;
+    const int A = int(nodes_.size());
 
     // Every sample of every piece, image-major and by row within an image, so that one
     // image's integral planes (and the rows around the current sample) stay in cache
-    // while a task walks its samples. The histograms are integer sums, so the order
+    // while phase 1 walks the samples. The histograms are integer sums, so the order
     // changes no bit of the result.
     std::int64_t n = 0;
     for (const HistogramPiece& p : pieces) n += p.end - p.begin;
@@ -81,34 +110,61 @@ class CpuLevelBackend final : public LevelBackend {
         return a.key != b.key ? a.key < b.key : a.sample < b.sample;
       });
     }
-    queries_.resize(std::size_t(n));
-    for (std::int64_t k = 0; k < n; ++k) {
-      const OrderEntry& e = order_[std::size_t(k)];
-      const TrainingSample& s = samples[e.sample];
-      Query q;
-      q.sample = s;
-      q.inverseDepth = exact::div(1.0f, s.depth);
-      q.node = e.node;
-      queries_[std::size_t(k)] = q;
-    }
-    const Query* queries = queries_.data();
 
-    // One task per block of features: it owns those features' histograms of every node,
-    // so no two threads write the same entry (no atomics, no merge).
-    const int blocks = (F + kFeatureBlock - 1) / kFeatureBlock;
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int block = 0; block < blocks; ++block) {
-      const int f0 = block * kFeatureBlock, f1 = std::min(F, f0 + kFeatureBlock);
-      for (std::int64_t k = 0; k < n; ++k) {
-        const Query& q = queries[k];
-        const TrainingSample& s = q.sample;
+    // Two phases per segment of the ordered samples, so the response rows fit a budget.
+    // Phase 1 (image-major): every feature's response of each sample, into a row per
+    // sample; the rows are placed grouped by chunk node. Phase 2 (node-major): each task
+    // owns one node's histograms of a block of features and bins that node's rows, so the
+    // thresholds and histograms it touches stay in cache (image-major binning touched a
+    // different node's histograms with nearly every sample at deep levels), and no two
+    // threads write the same entry (no atomics, no merge: the same trees for any thread count).
+    const std::int64_t segment = std::max<std::int64_t>(1, std::int64_t(responseBudgetBytes_ / (sizeof(float) * F)));
+    for (std::int64_t s0 = 0; s0 < n; s0 += segment) {
+      const std::int64_t s1 = std::min(n, s0 + segment), rows = s1 - s0;
+      // Rows grouped by node: rowBegin_[a] .. rowBegin_[a + 1].
+      rowBegin_.assign(std::size_t(A) + 1, 0);
+      for (std::int64_t k = s0; k < s1; ++k) ++rowBegin_[std::size_t(order_[std::size_t(k)].node) + 1];
+      for (int a = 0; a < A; ++a) rowBegin_[std::size_t(a) + 1] += rowBegin_[std::size_t(a)];
+      rowOf_.resize(std::size_t(rows));
+      rowSample_.resize(std::size_t(rows));
+      {
+        std::vector<std::int64_t> next(rowBegin_.begin(), rowBegin_.end() - 1);
+        for (std::int64_t k = s0; k < s1; ++k) {
+          const OrderEntry& e = order_[std::size_t(k)];
+          const std::int64_t row = next[std::size_t(e.node)]++;
+          rowOf_[std::size_t(k - s0)] = row;
+          rowSample_[std::size_t(row)] = histogramSample(samples[e.sample], relaxed);
+        }
+      }
+      responses_.resize(std::size_t(rows) * std::size_t(F));
+      float* responses = responses_.data();
+      const OrderEntry* order = order_.data() + s0;
+      const std::int64_t* rowOf = rowOf_.data();
+#pragma omp parallel for schedule(dynamic, 64)
+      for (std::int64_t k = 0; k < rows; ++k) {
+        const TrainingSample& s = samples[order[k].sample];
         const FeatureImagesView& view = views[s.image - first];
-        const std::int64_t pairBase = std::int64_t(q.node) * F;
-        for (int f = f0; f < f1; ++f) {
-          const std::int64_t pair = pairBase + f;
-          const float theta = featureResponseInverseDepth(view, features[f], s.x, s.y, q.inverseDepth);
-          const int bin = responseBin(theta, thresholds + pair * T, T);
-          addToHistogram(s, bin, hist + pair * (T + 1) * stride, C, stride, relaxed);
+        const float inverseDepth = exact::div(1.0f, s.depth);  // as featureResponse computes it
+        float* out = responses + rowOf[k] * F;
+        for (int f = 0; f < F; ++f) out[f] = featureResponseInverseDepth(view, features[f], s.x, s.y, inverseDepth);
+      }
+
+      const int blocks = (F + kFeatureBlock - 1) / kFeatureBlock;
+      const std::int64_t* rowBegin = rowBegin_.data();
+      const HistogramSample* rowSample = rowSample_.data();
+#pragma omp parallel for schedule(dynamic, 1)
+      for (std::int64_t task = 0; task < std::int64_t(A) * blocks; ++task) {
+        const int a = int(task / blocks), block = int(task % blocks);
+        const int f0 = block * kFeatureBlock, f1 = std::min(F, f0 + kFeatureBlock);
+        const std::int64_t pairBase = std::int64_t(a) * F;
+        for (std::int64_t row = rowBegin[a]; row < rowBegin[a + 1]; ++row) {
+          const float* r = responses + row * F;
+          const HistogramSample& hs = rowSample[row];
+          for (int f = f0; f < f1; ++f) {
+            const std::int64_t pair = pairBase + f;
+            const int bin = responseBin(r[f], thresholds + pair * T, T);
+            addSample(hs, hist + (pair * (T + 1) + bin) * stride, C);
+          }
         }
       }
     }
@@ -150,6 +206,7 @@ class CpuLevelBackend final : public LevelBackend {
     return s;
   }
 
+  std::size_t responseBudgetBytes_;
   std::vector<double> xlnx_;
   const std::vector<TrainingSample>* samples_ = nullptr;
   std::vector<Feature> features_;
@@ -167,11 +224,15 @@ class CpuLevelBackend final : public LevelBackend {
     std::int32_t node;    ///< chunk node
   };
   std::vector<OrderEntry> order_;
-  std::vector<Query> queries_;
+  std::vector<std::int64_t> rowBegin_, rowOf_;
+  std::vector<HistogramSample> rowSample_;
+  std::vector<float> responses_;
 };
 
 }  // namespace
 
-std::unique_ptr<LevelBackend> makeCpuLevelBackend() { return std::make_unique<CpuLevelBackend>(); }
+std::unique_ptr<LevelBackend> makeCpuLevelBackend(std::size_t responseBudgetBytes) {
+  return std::make_unique<CpuLevelBackend>(responseBudgetBytes);
+}
 
 }  // namespace hf::forest::detail

@@ -1,0 +1,183 @@
+// The CPU level backend's histogram pass (responses per sample, then binning per node
+// and block of features, in segments of a response budget) against the definition: for
+// every node, sample and feature, add the sample to the bin of its response. Compared
+// through the best split of every (node, feature), bit for bit, for both objectives.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "forest/LevelBackend.h"
+#include "forest/LevelKernelsImpl.h"
+#include "forest/SplitKernels.h"
+#include "hf/forest/FeatureImages.h"
+
+namespace hf::forest::detail {
+namespace {
+
+struct Level {
+  std::vector<FeatureImages> images;
+  std::vector<FeatureImagesView> views;
+  std::vector<TrainingSample> samples;  // grouped by node, each node's samples sorted by image
+  std::vector<NodeSegment> nodes;
+  std::vector<Feature> features;
+  std::vector<std::uint8_t> objective;  // per node
+  LevelSettings settings;
+  std::vector<double> xlnx;
+};
+
+Level randomLevel(bool relaxed, unsigned seed) {
+  std::mt19937 rng(seed);
+  Level level;
+  const int w = 48, h = 36, imageCount = 3, classes = 3;
+  for (int i = 0; i < imageCount; ++i) {
+    Image<Rgb8> color(w, h);
+    Image<float> depth(w, h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        color(x, y) = Rgb8{std::uint8_t(rng() % 256), std::uint8_t(rng() % 256), std::uint8_t(rng() % 256)};
+        depth(x, y) = rng() % 6 == 0 ? 0.0f : 0.6f + float(rng() % 3000) * 0.001f;  // holes: NaN responses
+      }
+    level.images.push_back(computeFeatureImages(color.view(), depth.view(), {}));
+  }
+  for (const FeatureImages& f : level.images) level.views.push_back(f.view());
+  const int nodeSizes[] = {70, 1, 130, 45};
+  for (int a = 0; a < 4; ++a) {
+    NodeSegment node{std::int64_t(level.samples.size()), nodeSizes[a], 10 + a};
+    std::vector<TrainingSample> mine;
+    while (int(mine.size()) < nodeSizes[a]) {
+      TrainingSample s;
+      s.image = int(rng() % imageCount);
+      s.x = std::int16_t(rng() % w);
+      s.y = std::int16_t(rng() % h);
+      s.depth = level.images[std::size_t(s.image)].depth()(s.x, s.y);
+      if (!(s.depth > 0.0f)) continue;
+      s.label = int(rng() % classes);
+      if (s.label > 0)
+        for (int k = 0; k < 3; ++k) s.offset[k] = int(rng() % 200000) - 100000;
+      mine.push_back(s);
+    }
+    std::stable_sort(mine.begin(), mine.end(),
+                     [](const TrainingSample& p, const TrainingSample& q) { return p.image < q.image; });
+    level.samples.insert(level.samples.end(), mine.begin(), mine.end());
+    level.nodes.push_back(node);
+    level.objective.push_back(a % 2 == 0 ? kClassObjective : kOffsetObjective);
+  }
+  for (int f = 0; f < 37; ++f) {
+    Feature feature;
+    feature.type = f % 3 == 0 ? FeatureType::Depth : FeatureType::Colour;
+    if (feature.type == FeatureType::Colour) {
+      feature.channel1 = std::uint8_t(rng() % 3);
+      feature.channel2 = std::uint8_t(rng() % 3);
+    }
+    auto offset = [&] { return std::int16_t(int(rng() % 41) - 20); };
+    auto extent = [&] { return std::int16_t(1 + rng() % 3); };
+    feature.offset1x = offset(), feature.offset1y = offset(), feature.region1x = extent(), feature.region1y = extent();
+    feature.offset2x = offset(), feature.offset2y = offset(), feature.region2x = extent(), feature.region2y = extent();
+    level.features.push_back(feature);
+  }
+  LevelSettings& s = level.settings;
+  s.featureCount = int(level.features.size());
+  s.thresholds = 7;
+  s.classCount = classes;
+  s.offsetGroups = relaxed ? classes - 1 : 1;
+  s.relaxed = relaxed;
+  s.stride = histogramStride(classes, s.offsetGroups);
+  s.seed = seed;
+  s.thresholdStream = 5;
+  level.xlnx.assign(level.samples.size() + 1, 0.0);
+  for (std::size_t k = 1; k < level.xlnx.size(); ++k) level.xlnx[k] = double(k) * exactLog(double(k));
+  return level;
+}
+
+/// Best split per (node, feature) from histograms accumulated by the definition.
+std::vector<SplitCandidate> definitionSplits(const Level& level) {
+  const LevelSettings& s = level.settings;
+  const int A = int(level.nodes.size()), F = s.featureCount, T = s.thresholds;
+  std::vector<float> thresholds(std::size_t(A) * F * T, 0.0f);
+  thresholdResponsesImpl<Backend::Cpu>(level.views.data(), 0, int(level.views.size()), level.samples.data(),
+                                       level.features.data(), level.nodes.data(), thresholds.data(), A, F, T, s.seed,
+                                       s.thresholdStream);
+  for (std::int64_t pair = 0; pair < std::int64_t(A) * F; ++pair) sortThresholds(thresholds.data() + pair * T, T);
+  std::vector<std::int64_t> hist(std::size_t(A) * F * (T + 1) * s.stride, 0);
+  for (int a = 0; a < A; ++a)
+    for (std::int64_t i = level.nodes[a].begin; i < level.nodes[a].begin + level.nodes[a].count; ++i) {
+      const TrainingSample& sample = level.samples[std::size_t(i)];
+      for (int f = 0; f < F; ++f) {
+        const std::int64_t pair = std::int64_t(a) * F + f;
+        const float theta = featureResponse(level.views[std::size_t(sample.image)], level.features[std::size_t(f)],
+                                            sample.x, sample.y, sample.depth);
+        addToHistogram(sample, responseBin(theta, thresholds.data() + pair * T, T),
+                       hist.data() + pair * (T + 1) * s.stride, s.classCount, s.stride, s.relaxed);
+      }
+    }
+  ScoreSettings score;
+  score.classCount = s.classCount;
+  score.thresholds = T;
+  score.stride = s.stride;
+  score.offsetGroups = s.offsetGroups;
+  score.relaxed = s.relaxed;
+  score.xlnxTable = level.xlnx.data();
+  score.xlnxTableSize = std::int64_t(level.xlnx.size());
+  std::vector<SplitCandidate> out(std::size_t(A) * F);
+  std::vector<double> scratch(static_cast<std::size_t>(T));
+  for (int a = 0; a < A; ++a)
+    for (int f = 0; f < F; ++f) {
+      const std::int64_t pair = std::int64_t(a) * F + f;
+      SplitCandidate& c = out[std::size_t(pair)];
+      c.threshold = bestThreshold(hist.data() + pair * (T + 1) * s.stride, thresholds.data() + pair * T,
+                                  level.objective[std::size_t(a)] == kOffsetObjective, score, scratch.data(), c.score);
+      c.value = c.threshold >= 0 ? thresholds[std::size_t(pair * T + c.threshold)] : 0.0f;
+    }
+  return out;
+}
+
+std::vector<SplitCandidate> backendSplits(const Level& level, std::size_t responseBudgetBytes) {
+  const std::unique_ptr<LevelBackend> backend = makeCpuLevelBackend(responseBudgetBytes);
+  backend->setXlnxTable(level.xlnx);
+  backend->setSamples(level.samples);
+  backend->setFeatures(level.features);
+  backend->setImages(level.views, 0);
+  backend->beginChunk(level.nodes, level.settings);
+  backend->thresholdResponses();
+  backend->sortThresholds();
+  std::vector<HistogramPiece> pieces;
+  for (int a = 0; a < int(level.nodes.size()); ++a)
+    pieces.push_back(HistogramPiece{a, std::int32_t(level.nodes[std::size_t(a)].begin),
+                                    std::int32_t(level.nodes[std::size_t(a)].begin + level.nodes[std::size_t(a)].count)});
+  backend->accumulate(pieces);
+  std::vector<SplitCandidate> out;
+  backend->bestSplits(level.objective, kClassObjective, out);
+  backend->bestSplits(level.objective, kOffsetObjective, out);
+  return out;
+}
+
+void expectSameSplits(const std::vector<SplitCandidate>& expected, const std::vector<SplitCandidate>& actual) {
+  ASSERT_EQ(expected.size(), actual.size());
+  int splits = 0;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(expected[i].threshold, actual[i].threshold) << "pair " << i;
+    EXPECT_EQ(std::memcmp(&expected[i].score, &actual[i].score, sizeof(double)), 0) << "pair " << i;
+    EXPECT_EQ(std::memcmp(&expected[i].value, &actual[i].value, sizeof(float)), 0) << "pair " << i;
+    splits += expected[i].threshold >= 0;
+  }
+  EXPECT_GT(splits, int(expected.size()) / 2);  // the comparison is not vacuous
+}
+
+TEST(LevelCpu, HistogramsEqualTheDefinition) {
+  const Level level = randomLevel(false, 3);
+  expectSameSplits(definitionSplits(level), backendSplits(level, kCpuResponseBudgetBytes));
+}
+
+TEST(LevelCpu, HistogramsInManySegmentsEqualTheDefinition) {
+  // A budget of 5 response rows: the pass runs in ~50 segments, most nodes split across several.
+  const Level level = randomLevel(true, 4);
+  const std::size_t rows = 5 * level.features.size() * sizeof(float);
+  expectSameSplits(definitionSplits(level), backendSplits(level, rows));
+  expectSameSplits(definitionSplits(level), backendSplits(level, 1));  // one row at a time
+}
+
+}  // namespace
+}  // namespace hf::forest::detail
