@@ -1,7 +1,11 @@
 #include "hf/forest/FeatureImages.h"
 
+#include <sys/mman.h>
+
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <string>
 
 #include "forest/FeatureImagesBackends.h"
@@ -22,6 +26,23 @@ const float* srgbLinearTable() {
   }();
   return table.data();
 }
+
+void* allocatePlaneMemory(std::size_t bytes) {
+  constexpr std::size_t kHugePage = std::size_t(2) << 20;
+  if (bytes < 2 * kHugePage) {
+    if (void* p = std::malloc(bytes ? bytes : 1)) return p;
+    throw std::bad_alloc();
+  }
+  // Aligned to a huge page; only the whole huge pages are advised, so the tail does not
+  // round the block up to the next 2 MiB of memory.
+  void* p = std::aligned_alloc(kHugePage, (bytes + kHugePage - 1) / kHugePage * kHugePage);
+  if (!p) throw std::bad_alloc();
+  madvise(p, bytes / kHugePage * kHugePage, MADV_HUGEPAGE);  // a hint: ignored where THP is off
+  return p;
+}
+
+void freePlaneMemory(void* p, std::size_t) { std::free(p); }
+
 }  // namespace detail
 
 namespace {

@@ -1,7 +1,10 @@
 #pragma once
 // Feature planes of one image (compile-twice: FeatureImagesCPU.cpp, FeatureImagesCUDA.cu).
-// Pixel values first, then row prefix sums, then column prefix sums, all modulo 2^32,
-// so any order gives the same planes.
+// The per-pixel values are the shared kernels of FeatureImagesKernels.h; the sums are
+// modulo 2^32, so any order of summation gives the same planes. CUDA runs
+// element-parallel passes (pixel values, row prefix sums, column prefix sums); the CPU
+// walks the image once row by row (each row's prefix sums plus the row above), which
+// touches every plane element once instead of four times.
 
 #include <cstdint>
 
@@ -12,13 +15,54 @@ namespace hf::forest::detail {
 
 inline constexpr int kDepthFillRadius = 8;
 
+/// CPU: rows in parallel (depth, values and row prefix sums of row y into plane row
+/// y + 1), then the column sums as "row += row above", column chunks in parallel.
+inline void featurePlanesRows(const Rgb8* color,      // [h, w]
+                              const float* depthIn,   // [h, w] metres
+                              float* depthOut,        // [h, w] metres, filled when fill
+                              std::uint32_t* planes,  // [h+1, w+1, kFeaturePlaneCount]
+                              const float* linear,    // [256] sRGB → linear (CIELab only)
+                              int w, int h, bool lab, bool fill) {
+  const std::int64_t rowStride = std::int64_t(w + 1) * kFeaturePlaneCount;
+  for (std::int64_t j = 0; j < rowStride; ++j) planes[j] = 0;
+  parallelFor<Backend::Cpu>(h, [=](std::int64_t y) {
+    const std::int64_t first = y * w;
+    for (int x = 0; x < w; ++x)
+      depthOut[first + x] = fill ? filledDepth(depthIn, w, x, int(y), kDepthFillRadius)
+                                 : (depthIn[first + x] > 0.0f ? depthIn[first + x] : 0.0f);
+    std::uint32_t* row = planes + (y + 1) * rowStride;
+    std::uint32_t sum[kFeaturePlaneCount] = {};
+    for (int p = 0; p < kFeaturePlaneCount; ++p) row[p] = 0;
+    for (int x = 0; x < w; ++x) {
+      std::uint32_t v[kFeaturePlaneCount];
+      pixelPlaneValues(color[first + x], depthOut[first + x], linear, lab, v);
+      std::uint32_t* out = row + std::int64_t(x + 1) * kFeaturePlaneCount;
+      for (int p = 0; p < kFeaturePlaneCount; ++p) {
+        sum[p] += v[p];
+        out[p] = sum[p];
+      }
+    }
+  });
+  constexpr std::int64_t kChunk = 1024;  // elements of a row per task (cache lines stay whole)
+  const std::int64_t chunks = (rowStride + kChunk - 1) / kChunk;
+  parallelFor<Backend::Cpu>(chunks, [=](std::int64_t c) {
+    const std::int64_t j0 = c * kChunk, j1 = j0 + kChunk < rowStride ? j0 + kChunk : rowStride;
+    for (int y = 2; y <= h; ++y) {
+      std::uint32_t* row = planes + std::int64_t(y) * rowStride;
+      const std::uint32_t* above = row - rowStride;
+      for (std::int64_t j = j0; j < j1; ++j) row[j] += above[j];
+    }
+  });
+}
+
+/// CUDA (and the CPU in tests): element-parallel passes.
 template <Backend B>
-void featurePlanesImpl(const Rgb8* color,      // [h, w]
-                       const float* depthIn,   // [h, w] metres
-                       float* depthOut,        // [h, w] metres, filled when fill
-                       std::uint32_t* planes,  // [h+1, w+1, kFeaturePlaneCount]
-                       const float* linear,    // [256] sRGB → linear (CIELab only)
-                       int w, int h, bool lab, bool fill) {
+void featurePlanesPasses(const Rgb8* color,      // [h, w]
+                         const float* depthIn,   // [h, w] metres
+                         float* depthOut,        // [h, w] metres, filled when fill
+                         std::uint32_t* planes,  // [h+1, w+1, kFeaturePlaneCount]
+                         const float* linear,    // [256] sRGB → linear (CIELab only)
+                         int w, int h, bool lab, bool fill) {
   const std::int64_t rowStride = std::int64_t(w + 1) * kFeaturePlaneCount;
   parallelFor<B>(std::int64_t(w) * h, [=] HF_HD(std::int64_t i) {
     const int x = int(i % w), y = int(i / w);
@@ -32,19 +76,7 @@ void featurePlanesImpl(const Rgb8* color,      // [h, w]
       return;
     }
     const std::int64_t pixel = std::int64_t(y) * w + x;
-    const std::uint32_t mm = depthMillimetres(depthOut[pixel]);
-    out[kDepthPlane] = mm;
-    out[kValidPlane] = mm > 0 ? 1u : 0u;
-    const Rgb8 c = color[pixel];
-    if (lab) {
-      std::int32_t v[3];
-      labFixedPoint(c, linear, v);
-      for (int k = 0; k < 3; ++k) out[kColourPlane0 + k] = std::uint32_t(v[k]);
-    } else {
-      out[kColourPlane0 + 0] = c.r;
-      out[kColourPlane0 + 1] = c.g;
-      out[kColourPlane0 + 2] = c.b;
-    }
+    pixelPlaneValues(color[pixel], depthOut[pixel], linear, lab, out);
   });
   // Row prefix sums: one element per (row, plane).
   parallelFor<B>(std::int64_t(h) * kFeaturePlaneCount, [=] HF_HD(std::int64_t i) {
@@ -65,6 +97,17 @@ void featurePlanesImpl(const Rgb8* color,      // [h, w]
       planes[y * rowStride + column] = sum;
     }
   });
+}
+
+template <Backend B>
+void featurePlanesImpl(const Rgb8* color,      // [h, w]
+                       const float* depthIn,   // [h, w] metres
+                       float* depthOut,        // [h, w] metres, filled when fill
+                       std::uint32_t* planes,  // [h+1, w+1, kFeaturePlaneCount]
+                       const float* linear,    // [256] sRGB → linear (CIELab only)
+                       int w, int h, bool lab, bool fill) {
+  if constexpr (B == Backend::Cpu) featurePlanesRows(color, depthIn, depthOut, planes, linear, w, h, lab, fill);
+  else featurePlanesPasses<B>(color, depthIn, depthOut, planes, linear, w, h, lab, fill);
 }
 
 }  // namespace hf::forest::detail

@@ -73,4 +73,22 @@ HF_HD_INLINE std::uint32_t depthMillimetres(float metres) {
   return metres > 0.0f ? std::uint32_t(floorf(exact::add(exact::mul(metres, 1000.0f), 0.5f))) : 0u;
 }
 
+/// The kFeaturePlaneCount plane values of one pixel (before summation): depth in
+/// millimetres, valid flag, three colour channels (RGB, or CIELab in fixed point).
+HF_HD_INLINE void pixelPlaneValues(Rgb8 c, float depthMetres, const float* linear,  // [256]
+                                   bool lab, std::uint32_t out[kFeaturePlaneCount]) {
+  const std::uint32_t mm = depthMillimetres(depthMetres);
+  out[kDepthPlane] = mm;
+  out[kValidPlane] = mm > 0 ? 1u : 0u;
+  if (lab) {
+    std::int32_t v[3];
+    labFixedPoint(c, linear, v);
+    for (int k = 0; k < 3; ++k) out[kColourPlane0 + k] = std::uint32_t(v[k]);
+  } else {
+    out[kColourPlane0 + 0] = c.r;
+    out[kColourPlane0 + 1] = c.g;
+    out[kColourPlane0 + 2] = c.b;
+  }
+}
+
 }  // namespace hf::forest::detail

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <utility>
 #include <set>
 
 #include "hf/core/Error.h"
@@ -82,7 +83,7 @@ std::vector<const CachedImage*> ImageStore::acquire(const std::vector<std::int64
           const io::DatasetInfo& info = reader_.info(sequence);
           image->frame = missing[k];
           image->intrinsics = info.intrinsics;
-          const Image<float> depth = depthMetresFromMillimetres(raw[k].depthMm, info.depthUnitMetres);
+          Image<float> depth = depthMetresFromMillimetres(raw[k].depthMm, info.depthUnitMetres);
           if (cuda) {
             const std::size_t pixels = std::size_t(depth.pixelCount());
             HF_REQUIRE(raw[k].color.sameSize(depth), reader_.paths(missing[k]).color.string() +
@@ -100,11 +101,10 @@ std::vector<const CachedImage*> ImageStore::acquire(const std::vector<std::int64
               image->depth = Image<float>(depth.width(), depth.height());
               std::copy(filled.begin(), filled.end(), image->depth.data());
             } else {
-              image->depth = depth;
+              image->depth = std::move(depth);
             }
           } else {
             image->host = computeFeatureImages(raw[k].color.view(), depth.view(), options_);
-            image->depth = image->host.depth();
           }
           image->mask = std::move(raw[k].mask);
           image->objects = std::move(raw[k].objects);

@@ -22,7 +22,7 @@ struct CachedImage {
   std::int64_t frame = 0;
   FeatureImages host;            ///< CPU backend
   DeviceFeatureImages device;    ///< CUDA backend
-  Image<float> depth;            ///< metres, the query depth (filled if enabled)
+  Image<float> depth;            ///< CUDA backend: metres, the query depth (filled if enabled)
   Image<std::uint16_t> mask;     ///< object id per pixel
   std::vector<io::ObjectAnnotation> objects;
   Intrinsics intrinsics;
@@ -30,6 +30,9 @@ struct CachedImage {
 
   /// View for the backend that owns the planes.
   FeatureImagesView view() const { return device.width() > 0 ? device.view() : host.view(); }
+  /// The query depth in metres (filled if enabled), on the host for sampling; the CPU
+  /// backend's planes hold it already, so it is not copied.
+  const Image<float>& queryDepth() const { return host.width() > 0 ? host.depth() : depth; }
 };
 
 class ImageStore {

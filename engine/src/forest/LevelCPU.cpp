@@ -12,8 +12,8 @@ namespace hf::forest::detail {
 
 namespace {
 
-/// Features per histogram task of phase 2 (their histograms of one node stay in L1/L2).
-constexpr int kFeatureBlock = 32;
+/// Features per histogram task of phase 2 (their histograms of one node stay in L2).
+constexpr int kFeatureBlock = 64;
 
 /// What a sample adds to a histogram bin, computed once per sample rather than per feature.
 struct HistogramSample {
@@ -35,7 +35,7 @@ HistogramSample histogramSample(const TrainingSample& s, bool relaxed) {
 
 /// Adds one sample to a histogram bin (the sums of LevelKernelsImpl.h's addToHistogram).
 inline void addSample(const HistogramSample& s, std::int64_t* bin,  // [stride]
-                           int classCount) {
+                      int classCount) {
   bin[s.label] += 1;
   if (s.group >= 0) {
     std::int64_t* o = bin + classCount + 4 * s.group;

@@ -214,16 +214,14 @@ HF_HD_INLINE int bestThreshold(const std::int64_t* hist,      // [thresholds + 1
 /// of thresholds below θ; NaN responses go to the last bin (right of every threshold).
 HF_HD_INLINE int responseBin(float theta, const float* sorted, int T) {
   if (theta != theta) return T;
-  // Branch-free lower bound (conditional moves, no mispredictions): the first index
-  // whose threshold is not below theta; NaN thresholds (sorted last) count as not below.
-  const float* base = sorted;
-  int n = T;
-  while (n > 1) {
-    const int half = n >> 1;
-    base = base[half] < theta ? base + half : base;
-    n -= half;
-  }
-  return int(base - sorted) + (T > 0 && base[0] < theta ? 1 : 0);
+  // The thresholds below θ are a prefix of the sorted list (NaN thresholds, sorted last,
+  // never are), so counting them is the lower bound. One independent compare per
+  // threshold: no branch, no chain of dependent loads; the CPU compiler vectorises it,
+  // and the GPU threads of a block, which share one (node, feature), read each threshold
+  // from shared memory as a broadcast.
+  int below = 0;
+  for (int t = 0; t < T; ++t) below += sorted[t] < theta ? 1 : 0;
+  return below;
 }
 
 /// Sorts a few floats ascending with NaNs last (insertion sort; deterministic).

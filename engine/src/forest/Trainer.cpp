@@ -99,13 +99,14 @@ void sampleImage(const detail::CachedImage& image, int localImage, int count, co
     info.q = quaternionXyzwPositive(o.cameraFromObject.linear());
     objects[o.id] = info;
   }
-  const int w = image.depth.width(), h = image.depth.height();
+  const Image<float>& depth = image.queryDepth();
+  const int w = depth.width(), h = depth.height();
   HF_REQUIRE(image.mask.sameSize(w, h), where + ": the mask is missing or has the wrong size");
   std::vector<std::vector<std::int32_t>> byClass(static_cast<std::size_t>(classCount));
   std::vector<std::int32_t> all;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      if (!(image.depth(x, y) > 0.0f)) continue;
+      if (!(depth(x, y) > 0.0f)) continue;
       const int id = image.mask(x, y);
       int label = 0;
       if (id != 0) {
@@ -151,7 +152,7 @@ void sampleImage(const detail::CachedImage& image, int localImage, int count, co
     s.image = localImage;
     s.x = std::int16_t(x);
     s.y = std::int16_t(y);
-    s.depth = image.depth(x, y);
+    s.depth = depth(x, y);
     const int id = image.mask(x, y);
     Quaternion q{0, 0, 0, 1};
     if (id != 0) {

@@ -6,8 +6,9 @@
 #include <cmath>
 #include <random>
 
-#include "forest/FeatureImagesKernels.h"
 #include "forest/FeatureImagesBackends.h"
+#include "forest/FeatureImagesImpl.h"
+#include "forest/FeatureImagesKernels.h"
 #include "hf/forest/FeatureImages.h"
 
 namespace hf::forest {
@@ -131,6 +132,26 @@ TEST(FeatureResponse, DepthFillingFillsHolesFromTheRow) {
   EXPECT_EQ(images.depth()(0, 0), 1.0f);
   EXPECT_EQ(images.depth()(3, 0), 2.0f);  // tie between 1 m and 2 m: the farther
   EXPECT_EQ(images.depth()(7, 0), 2.0f);
+}
+
+TEST(FeatureResponse, CpuRowWalkGivesThePlanesOfTheCudaPasses) {
+  // The CPU builds the planes in one row-by-row walk, CUDA in element-parallel passes;
+  // run the CUDA algorithm on the host and require the very same planes and depth.
+  for (const bool lab : {false, true})
+    for (const bool fill : {false, true}) {
+      const Frame f = randomFrame(37, 23, 11);
+      const int w = f.color.width(), h = f.color.height();
+      std::vector<std::uint32_t> rows(std::size_t((w + 1) * (h + 1) * kFeaturePlaneCount), 7u);
+      std::vector<std::uint32_t> passes(rows.size(), 9u);
+      std::vector<float> rowsDepth(std::size_t(w * h)), passesDepth(std::size_t(w * h));
+      detail::featurePlanesRows(f.color.data(), f.depth.data(), rowsDepth.data(), rows.data(),
+                                detail::srgbLinearTable(), w, h, lab, fill);
+      detail::featurePlanesPasses<Backend::Cpu>(f.color.data(), f.depth.data(), passesDepth.data(), passes.data(),
+                                                detail::srgbLinearTable(), w, h, lab, fill);
+      EXPECT_EQ(rows, passes) << "lab " << lab << " fill " << fill;
+      EXPECT_EQ(rowsDepth, passesDepth) << "lab " << lab << " fill " << fill;
+      EXPECT_NE(rows.back(), 0u);
+    }
 }
 
 TEST(FeatureResponse, MismatchedSizesAreRejected) {

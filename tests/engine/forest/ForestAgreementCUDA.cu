@@ -30,7 +30,8 @@ TEST(ForestAgreementCuda, FeaturePlanesAreIdentical) {
     for (bool fill : {false, true}) {
       const FeatureImages cpu = computeFeatureImages(color.view(), depth.view(), {lab, fill});
       const DeviceFeatureImages gpu = computeFeatureImagesOnDevice(Device::cuda(), color.view(), depth.view(), {lab, fill});
-      EXPECT_EQ(gpu.planesToHost(), cpu.planes()) << "lab " << lab << " fill " << fill;
+      const std::vector<std::uint32_t> host(cpu.planes().begin(), cpu.planes().end());
+      EXPECT_EQ(gpu.planesToHost(), host) << "lab " << lab << " fill " << fill;
       const std::vector<float> d = gpu.depthToHost();
       EXPECT_TRUE(std::equal(d.begin(), d.end(), cpu.depth().data())) << "lab " << lab << " fill " << fill;
     }

@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "hf/core/Device.h"
@@ -26,6 +27,34 @@ struct FeatureImageOptions {
   bool fillDepth = false;    ///< fill missing depth from the nearest valid pixels of the row (Stückler-style)
 };
 
+namespace detail {
+/// Raw host memory for PlaneAllocator (FeatureImages.cpp); throws std::bad_alloc.
+void* allocatePlaneMemory(std::size_t bytes);
+void freePlaneMemory(void* p, std::size_t bytes);
+
+/// Host memory for feature planes: elements are not zeroed on allocation (every one is
+/// written once), and large blocks are aligned to and advised for transparent huge pages,
+/// so the first touch of a frame's ~6 MB costs a few page faults instead of ~1500.
+template <class T>
+struct PlaneAllocator {
+  using value_type = T;
+  PlaneAllocator() = default;
+  template <class U>
+  PlaneAllocator(const PlaneAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(allocatePlaneMemory(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t n) { freePlaneMemory(p, n * sizeof(T)); }
+  template <class U>
+  void construct(U* p) {
+    ::new (static_cast<void*>(p)) U;  // default-initialised: no zeroing
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... args) {
+    ::new (static_cast<void*>(p)) U(static_cast<A&&>(args)...);
+  }
+  friend bool operator==(const PlaneAllocator&, const PlaneAllocator&) { return true; }
+};
+}  // namespace detail
+
 /// Host feature planes of one image (value type).
 class FeatureImages {
  public:
@@ -34,7 +63,7 @@ class FeatureImages {
   int height() const { return height_; }
   bool useCIELab() const { return cieLab_; }
   /// [height+1, width+1, kFeaturePlaneCount] interleaved integral planes.
-  const std::vector<std::uint32_t>& planes() const { return planes_; }
+  std::span<const std::uint32_t> planes() const { return planes_; }
   /// [height, width] depth in metres used for queries (filled if fillDepth), 0 = none.
   const Image<float>& depth() const { return depth_; }
   /// A view for CPU code (host pointers).
@@ -46,7 +75,7 @@ class FeatureImages {
   friend FeatureImages computeFeatureImages(ImageView<const Rgb8>, ImageView<const float>, const FeatureImageOptions&);
   int width_ = 0, height_ = 0;
   bool cieLab_ = false;
-  std::vector<std::uint32_t> planes_;
+  std::vector<std::uint32_t, detail::PlaneAllocator<std::uint32_t>> planes_;
   Image<float> depth_;
 };
 
