@@ -65,13 +65,15 @@ class CpuLevelBackend final : public LevelBackend {
     const std::size_t pairs = nodes.size() * std::size_t(settings.featureCount);
     thresholds_.assign(pairs * std::size_t(settings.thresholds), 0.0f);
     hist_.assign(pairs * std::size_t(settings.thresholds + 1) * std::size_t(settings.stride), 0);
+    picks_.resize(nodes.size() * std::size_t(settings.thresholds));
+    thresholdSamplesImpl<Backend::Cpu>(nodes_.data(), picks_.data(), int(nodes_.size()), settings.thresholds,
+                                       settings.seed, settings.thresholdStream);
   }
 
   void thresholdResponses() override {
     thresholdResponsesImpl<Backend::Cpu>(views_.data(), firstImage_, int(views_.size()), samples_->data(),
-                                         features_.data(), nodes_.data(), thresholds_.data(), int(nodes_.size()),
-                                         settings_.featureCount, settings_.thresholds, settings_.seed,
-                                         settings_.thresholdStream);
+                                         features_.data(), picks_.data(), thresholds_.data(), int(nodes_.size()),
+                                         settings_.featureCount, settings_.thresholds);
   }
   void sortThresholds() override {
     sortThresholdsImpl<Backend::Cpu>(thresholds_.data(), std::int64_t(nodes_.size()) * settings_.featureCount,
@@ -214,6 +216,7 @@ class CpuLevelBackend final : public LevelBackend {
   int firstImage_ = 0;
   std::vector<NodeSegment> nodes_;
   LevelSettings settings_;
+  std::vector<std::int64_t> picks_;  ///< [nodes, thresholds] the samples of the thresholds
   std::vector<float> thresholds_;
   std::vector<std::int64_t> hist_;
   std::vector<double> scratch_;

@@ -90,7 +90,7 @@ class CudaLevelBackend final : public LevelBackend {
  public:
   explicit CudaLevelBackend(const Device& device)
       : device_(device), xlnx_(device), samples_(device), features_(device), views_(device), nodes_(device),
-        thresholds_(device), hist_(device), scratch_(device), candidates_(device), objective_(device),
+        picks_(device), thresholds_(device), hist_(device), scratch_(device), candidates_(device), objective_(device),
         pieces_(device), activeNode_(device), nodeFeature_(device), nodeThreshold_(device), flags_(device),
         extra_(device), reached_(device) {
     HF_CUDA_CHECK(cudaSetDevice(device.index()));
@@ -117,7 +117,10 @@ class CudaLevelBackend final : public LevelBackend {
   void beginChunk(const std::vector<NodeSegment>& nodes, const LevelSettings& settings) override {
     settings_ = settings;
     chunkNodes_ = std::int64_t(nodes.size());
-    nodes_.upload(nodes);
+    const NodeSegment* d = nodes_.upload(nodes);
+    thresholdSamplesImpl<Backend::Cuda>(d, picks_.reserve(nodes.size() * std::size_t(settings.thresholds)),
+                                        int(nodes.size()), settings.thresholds, settings.seed,
+                                        settings.thresholdStream);
     const std::size_t pairs = std::size_t(chunkNodes_) * std::size_t(settings.featureCount);
     const std::size_t t = pairs * std::size_t(settings.thresholds);
     HF_CUDA_CHECK(cudaMemset(thresholds_.reserve(t), 0, t * sizeof(float)));
@@ -132,8 +135,8 @@ class CudaLevelBackend final : public LevelBackend {
 
   void thresholdResponses() override {
     thresholdResponsesImpl<Backend::Cuda>(views_.data(), firstImage_, imageCount_, samples_.data(), features_.data(),
-                                          nodes_.data(), thresholds_.data(), int(chunkNodes_), settings_.featureCount,
-                                          settings_.thresholds, settings_.seed, settings_.thresholdStream);
+                                          picks_.data(), thresholds_.data(), int(chunkNodes_), settings_.featureCount,
+                                          settings_.thresholds);
     HF_CUDA_CHECK(cudaDeviceSynchronize());
   }
   void sortThresholds() override {
@@ -218,6 +221,7 @@ class CudaLevelBackend final : public LevelBackend {
   Scratch<FeatureImagesView> views_;
   int imageCount_ = 0, firstImage_ = 0;
   Scratch<NodeSegment> nodes_;
+  Scratch<std::int64_t> picks_;  ///< [chunk nodes, thresholds] the samples of the thresholds
   std::int64_t chunkNodes_ = 0;
   LevelSettings settings_;
   Scratch<float> thresholds_;

@@ -14,23 +14,34 @@
 namespace hf::forest::detail {
 
 /// Threshold t of node a is the response of a random sample of the node (the same
-/// samples for every feature), drawn from CounterRng(seed, stream, node·T + t).
+/// samples for every feature), drawn from CounterRng(seed, stream, node·T + t): here the
+/// sample of each (node, threshold), once per chunk rather than once per feature.
+template <Backend B>
+void thresholdSamplesImpl(const NodeSegment* nodes,  // [A]
+                          std::int64_t* picks,       // [A, T] sample indices
+                          int A, int T, std::uint64_t seed, std::uint32_t stream) {
+  parallelFor<B>(std::int64_t(A) * T, [=] HF_HD(std::int64_t i) {
+    const int t = int(i % T), a = int(i / T);
+    const NodeSegment node = nodes[a];
+    CounterRng rng(seed, stream, std::uint64_t(node.node) * std::uint64_t(T) + std::uint64_t(t));
+    picks[i] = node.begin + std::int64_t(rng.below(std::uint32_t(node.count)));
+  });
+}
+
+/// The thresholds [A, F, T] of the picked samples whose images are in the batch.
 template <Backend B>
 void thresholdResponsesImpl(const FeatureImagesView* views,   // [imageCount]
                             int firstImage, int imageCount,
                             const TrainingSample* samples,    // [samples]
                             const Feature* features,          // [F]
-                            const NodeSegment* nodes,         // [A]
+                            const std::int64_t* picks,        // [A, T] from thresholdSamplesImpl
                             float* thresholds,                // [A, F, T]
-                            int A, int F, int T, std::uint64_t seed, std::uint32_t stream) {
+                            int A, int F, int T) {
   parallelFor<B>(std::int64_t(A) * T * F, [=] HF_HD(std::int64_t i) {
     const int f = int(i % F);
     const std::int64_t at = i / F;
-    const int t = int(at % T), a = int(at / T);
-    const NodeSegment node = nodes[a];
-    CounterRng rng(seed, stream, std::uint64_t(node.node) * std::uint64_t(T) + std::uint64_t(t));
-    const std::int64_t s = node.begin + std::int64_t(rng.below(std::uint32_t(node.count)));
-    const TrainingSample sample = samples[s];
+    const int a = int(at / T), t = int(at % T);
+    const TrainingSample sample = samples[picks[at]];
     const int local = sample.image - firstImage;
     if (local < 0 || local >= imageCount) return;
     thresholds[(std::int64_t(a) * F + f) * T + t] =

@@ -1,7 +1,8 @@
-// The CPU level backend's histogram pass (responses per sample, then binning per node
-// and block of features, in segments of a response budget) against the definition: for
-// every node, sample and feature, add the sample to the bin of its response. Compared
-// through the best split of every (node, feature), bit for bit, for both objectives.
+// The CPU level backend's thresholds and histogram pass (responses per sample, then
+// binning per node and block of features, in segments of a response budget) against the
+// definition: thresholds are responses of the samples CounterRng draws per (node,
+// threshold); every sample of a node goes to the bin of its response, for every feature.
+// Compared through the best split of every (node, feature), bit for bit, for both objectives.
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include "forest/LevelBackend.h"
 #include "forest/LevelKernelsImpl.h"
 #include "forest/SplitKernels.h"
+#include "hf/core/Random.h"
 #include "hf/forest/FeatureImages.h"
 
 namespace hf::forest::detail {
@@ -96,10 +98,17 @@ Level randomLevel(bool relaxed, unsigned seed) {
 std::vector<SplitCandidate> definitionSplits(const Level& level) {
   const LevelSettings& s = level.settings;
   const int A = int(level.nodes.size()), F = s.featureCount, T = s.thresholds;
+  // Threshold t of node a: the response of the node's sample drawn by CounterRng(seed, stream, node·T + t).
   std::vector<float> thresholds(std::size_t(A) * F * T, 0.0f);
-  thresholdResponsesImpl<Backend::Cpu>(level.views.data(), 0, int(level.views.size()), level.samples.data(),
-                                       level.features.data(), level.nodes.data(), thresholds.data(), A, F, T, s.seed,
-                                       s.thresholdStream);
+  for (int a = 0; a < A; ++a)
+    for (int t = 0; t < T; ++t) {
+      const NodeSegment& node = level.nodes[std::size_t(a)];
+      CounterRng rng(s.seed, s.thresholdStream, std::uint64_t(node.node) * std::uint64_t(T) + std::uint64_t(t));
+      const TrainingSample& sample = level.samples[std::size_t(node.begin + rng.below(std::uint32_t(node.count)))];
+      for (int f = 0; f < F; ++f)
+        thresholds[std::size_t((std::int64_t(a) * F + f) * T + t)] = featureResponse(
+            level.views[std::size_t(sample.image)], level.features[std::size_t(f)], sample.x, sample.y, sample.depth);
+    }
   for (std::int64_t pair = 0; pair < std::int64_t(A) * F; ++pair) sortThresholds(thresholds.data() + pair * T, T);
   std::vector<std::int64_t> hist(std::size_t(A) * F * (T + 1) * s.stride, 0);
   for (int a = 0; a < A; ++a)
