@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <new>
 #include <string>
+#include <utility>
 
 #include "forest/FeatureImagesBackends.h"
 #include "hf/Config.h"
@@ -78,45 +79,70 @@ FeatureImages computeFeatureImages(ImageView<const Rgb8> color, ImageView<const 
   return result;
 }
 
-DeviceFeatureImages computeFeatureImagesCuda(const Rgb8* deviceColor, const float* deviceDepth, int width,
-                                             int height, const FeatureImageOptions& options, const Device& device) {
+DeviceFeatureImagesBuilder::DeviceFeatureImagesBuilder(const Device& device) : device_(device) {
 #if HF_HAVE_CUDA
-  HF_REQUIRE(device.isCuda(), "computeFeatureImagesCuda needs a CUDA device, got " + device.toString());
-  HF_REQUIRE(width > 0 && height > 0, "computeFeatureImagesCuda: empty image");
-  DeviceFeatureImages result;
+  HF_REQUIRE(device.isCuda(), "feature images on the GPU need a CUDA device, got " + device.toString());
+  table_ = DeviceBuffer<float>(256, device);
+  table_.upload(detail::srgbLinearTable(), 256);
+#else
+  throw Error("feature images on " + device.toString() + ": this build of HoughFusion was built without CUDA");
+#endif
+}
+
+DeviceFeatureImages DeviceFeatureImagesBuilder::buildFromDevice(const Rgb8* deviceColor, const float* deviceDepth,
+                                                                int width, int height,
+                                                                const FeatureImageOptions& options,
+                                                                DeviceFeatureImages recycled) {
+#if HF_HAVE_CUDA
+  HF_REQUIRE(width > 0 && height > 0, "feature images on the GPU: empty image");
+  const std::size_t planeCount = std::size_t(width + 1) * std::size_t(height + 1) * kFeaturePlaneCount;
+  const std::size_t pixels = std::size_t(width) * std::size_t(height);
+  DeviceFeatureImages result = std::move(recycled);
+  if (result.planes_.size() != planeCount) result.planes_ = DeviceBuffer<std::uint32_t>(planeCount, device_);
+  if (result.depth_.size() != pixels) result.depth_ = DeviceBuffer<float>(pixels, device_);
   result.width_ = width;
   result.height_ = height;
   result.cieLab_ = options.useCIELab;
-  result.planes_ = DeviceBuffer<std::uint32_t>(std::size_t(width + 1) * std::size_t(height + 1) * kFeaturePlaneCount,
-                                               device);
-  result.depth_ = DeviceBuffer<float>(std::size_t(width) * std::size_t(height), device);
-  DeviceBuffer<float> table(256, device);
-  table.upload(detail::srgbLinearTable(), 256);
-  detail::featurePlanesCuda(deviceColor, deviceDepth, result.depth_.data(), result.planes_.data(), table.data(),
+  detail::featurePlanesCuda(deviceColor, deviceDepth, result.depth_.data(), result.planes_.data(), table_.data(),
                             width, height, options.useCIELab, options.fillDepth);
-  synchronize(device);
   return result;
 #else
-  (void)deviceColor, (void)deviceDepth, (void)width, (void)height, (void)options;
-  throw Error("feature images on " + device.toString() + ": this build of HoughFusion was built without CUDA");
+  (void)deviceColor, (void)deviceDepth, (void)width, (void)height, (void)options, (void)recycled;
+  throw Error("feature images on " + device_.toString() + ": this build of HoughFusion was built without CUDA");
 #endif
+}
+
+DeviceFeatureImages DeviceFeatureImagesBuilder::build(ImageView<const Rgb8> color, ImageView<const float> depth,
+                                                      const FeatureImageOptions& options,
+                                                      DeviceFeatureImages recycled) {
+  checkSizes(color, depth);
+  const std::size_t n = std::size_t(color.pixelCount());
+  if (color_.size() != n) {
+    color_ = DeviceBuffer<Rgb8>(n, device_);
+    depth_ = DeviceBuffer<float>(n, device_);
+  }
+  // Ordered after the kernels of the previous frame on the default stream, which read
+  // these buffers; the host buffers are free again when the copies return.
+  color_.upload(color.data, n);
+  depth_.upload(depth.data, n);
+  return buildFromDevice(color_.data(), depth_.data(), color.width, color.height, options, std::move(recycled));
+}
+
+DeviceFeatureImages computeFeatureImagesCuda(const Rgb8* deviceColor, const float* deviceDepth, int width,
+                                             int height, const FeatureImageOptions& options, const Device& device) {
+  DeviceFeatureImagesBuilder builder(device);
+  DeviceFeatureImages result = builder.buildFromDevice(deviceColor, deviceDepth, width, height, options);
+  synchronize(device);
+  return result;
 }
 
 DeviceFeatureImages computeFeatureImagesOnDevice(const Device& device, ImageView<const Rgb8> color,
                                                  ImageView<const float> depth, const FeatureImageOptions& options) {
   checkSizes(color, depth);
-#if HF_HAVE_CUDA
-  HF_REQUIRE(device.isCuda(), "computeFeatureImagesOnDevice needs a CUDA device, got " + device.toString());
-  const std::size_t n = std::size_t(color.pixelCount());
-  DeviceBuffer<Rgb8> c(n, device);
-  c.upload(color.data, n);
-  DeviceBuffer<float> d(n, device);
-  d.upload(depth.data, n);
-  return computeFeatureImagesCuda(c.data(), d.data(), color.width, color.height, options, device);
-#else
-  (void)options;
-  throw Error("feature images on " + device.toString() + ": this build of HoughFusion was built without CUDA");
-#endif
+  DeviceFeatureImagesBuilder builder(device);
+  DeviceFeatureImages result = builder.build(color, depth, options);
+  synchronize(device);
+  return result;
 }
 
 Image<float> depthMetresFromMillimetres(const Image<std::uint16_t>& depthMm, double metresPerUnit) {

@@ -43,10 +43,14 @@ std::vector<const CachedImage*> ImageStore::acquire(const std::vector<std::int64
       missing.push_back(f);
       neededBytes += estimatedBytes(f);
     }
-  // Evict what this batch does not need until the new images fit.
+  // Evict what this batch does not need until the new images fit; the GPU planes of
+  // evicted frames are refilled by this batch's frames (same size) instead of freed.
+  std::vector<DeviceFeatureImages> recycled;
   for (auto it = cache_.begin(); it != cache_.end() && cachedBytes_ + neededBytes > limitBytes_;) {
     if (!wanted.count(it->first)) {
       cachedBytes_ -= it->second->bytes;
+      if (it->second->device.width() > 0 && recycled.size() < missing.size())
+        recycled.push_back(std::move(it->second->device));
       it = cache_.erase(it);
     } else {
       ++it;
@@ -74,7 +78,8 @@ std::vector<const CachedImage*> ImageStore::acquire(const std::vector<std::int64
       ScopedTimer timer(timings_, "integral images");
       const long n = long(missing.size());
       const bool cuda = device_.isCuda();
-#pragma omp parallel for schedule(dynamic, 1) if (!cuda)
+      // Host work of every frame in parallel: depth in metres, and on the CPU the planes.
+#pragma omp parallel for schedule(dynamic, 1)
       for (long i = 0; i < n; ++i) {
         try {
           const std::size_t k = std::size_t(i);
@@ -85,24 +90,9 @@ std::vector<const CachedImage*> ImageStore::acquire(const std::vector<std::int64
           image->intrinsics = info.intrinsics;
           Image<float> depth = depthMetresFromMillimetres(raw[k].depthMm, info.depthUnitMetres);
           if (cuda) {
-            const std::size_t pixels = std::size_t(depth.pixelCount());
             HF_REQUIRE(raw[k].color.sameSize(depth), reader_.paths(missing[k]).color.string() +
                                                          ": colour and depth sizes differ");
-            if (stagingColor_.size() != pixels) {
-              stagingColor_ = DeviceBuffer<Rgb8>(pixels, device_);
-              stagingDepth_ = DeviceBuffer<float>(pixels, device_);
-            }
-            stagingColor_.upload(raw[k].color.data(), pixels);
-            stagingDepth_.upload(depth.data(), pixels);
-            image->device = computeFeatureImagesCuda(stagingColor_.data(), stagingDepth_.data(), depth.width(),
-                                                     depth.height(), options_, device_);
-            if (options_.fillDepth) {
-              const std::vector<float> filled = image->device.depthToHost();
-              image->depth = Image<float>(depth.width(), depth.height());
-              std::copy(filled.begin(), filled.end(), image->depth.data());
-            } else {
-              image->depth = std::move(depth);
-            }
+            image->depth = std::move(depth);
           } else {
             image->host = computeFeatureImages(raw[k].color.view(), depth.view(), options_);
           }
@@ -116,7 +106,26 @@ std::vector<const CachedImage*> ImageStore::acquire(const std::vector<std::int64
       }
       for (auto& e : errors)
         if (e) std::rethrow_exception(e);
-      if (cuda) synchronize(device_);
+      // CUDA: uploads and planes one frame after another on the device's stream, one
+      // synchronisation for the batch.
+      if (cuda) {
+        if (!builder_) builder_ = std::make_unique<DeviceFeatureImagesBuilder>(device_);
+        for (std::size_t k = 0; k < loaded.size(); ++k) {
+          CachedImage& image = *loaded[k];
+          DeviceFeatureImages reuse;
+          if (!recycled.empty()) {
+            reuse = std::move(recycled.back());
+            recycled.pop_back();
+          }
+          image.device = builder_->build(raw[k].color.view(), image.depth.view(), options_, std::move(reuse));
+          if (options_.fillDepth) {
+            // Sampling must see the filled depth the planes were built from.
+            const std::vector<float> filled = image.device.depthToHost();
+            std::copy(filled.begin(), filled.end(), image.depth.data());
+          }
+        }
+        synchronize(device_);
+      }
     }
     for (auto& image : loaded) {
       cachedBytes_ += image->bytes;

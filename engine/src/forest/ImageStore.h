@@ -55,8 +55,7 @@ class ImageStore {
   StageTimings* timings_;
   std::map<std::int64_t, std::unique_ptr<CachedImage>> cache_;
   std::size_t cachedBytes_ = 0;
-  DeviceBuffer<Rgb8> stagingColor_;  ///< CUDA: upload buffers reused for every frame
-  DeviceBuffer<float> stagingDepth_;
+  std::unique_ptr<DeviceFeatureImagesBuilder> builder_;  ///< CUDA: table and upload buffers kept across frames
 };
 
 }  // namespace hf::forest::detail

@@ -79,6 +79,8 @@ class FeatureImages {
   Image<float> depth_;
 };
 
+class DeviceFeatureImagesBuilder;
+
 /// Feature planes in GPU memory (move-only).
 class DeviceFeatureImages {
  public:
@@ -93,11 +95,37 @@ class DeviceFeatureImages {
   std::vector<float> depthToHost() const { return depth_.toHost(); }
 
  private:
-  friend DeviceFeatureImages computeFeatureImagesCuda(const Rgb8*, const float*, int, int, const FeatureImageOptions&,
-                                                      const Device&);
+  friend class DeviceFeatureImagesBuilder;
   int width_ = 0, height_ = 0;
   bool cieLab_ = false;
   DeviceBuffer<std::uint32_t> planes_;
+  DeviceBuffer<float> depth_;
+};
+
+/// Builds feature planes of successive frames on one CUDA device, keeping the colour
+/// table and the upload buffers from frame to frame (a trainer's image cache, a frame
+/// loop): per frame only the uploads, the kernels and, unless recycled, the planes'
+/// allocation; no free and no device-wide synchronisation.
+class DeviceFeatureImagesBuilder {
+ public:
+  /// Throws hf::Error when the device is not CUDA or this build has no CUDA.
+  explicit DeviceFeatureImagesBuilder(const Device& device);
+  /// Uploads a host frame (colour and depth in metres, same size) and builds its planes,
+  /// into `recycled`'s memory when that has the frame's size. The planes are ready for
+  /// work queued after this on the device's default stream; synchronize(device) before
+  /// the host reads them.
+  DeviceFeatureImages build(ImageView<const Rgb8> color, ImageView<const float> depth,
+                            const FeatureImageOptions& options, DeviceFeatureImages recycled = {});
+  /// The same for a frame already in GPU memory (contiguous [height, width]).
+  DeviceFeatureImages buildFromDevice(const Rgb8* deviceColor,  // [height, width]
+                                      const float* deviceDepth,  // [height, width] metres
+                                      int width, int height, const FeatureImageOptions& options,
+                                      DeviceFeatureImages recycled = {});
+
+ private:
+  Device device_;
+  DeviceBuffer<float> table_;  ///< [256] sRGB → linear
+  DeviceBuffer<Rgb8> color_;   ///< upload buffers
   DeviceBuffer<float> depth_;
 };
 
