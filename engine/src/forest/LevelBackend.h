@@ -63,7 +63,11 @@ class LevelBackend {
   /// The n·ln n table for the scores.
   virtual void setXlnxTable(const std::vector<double>& table) = 0;
 
+  /// The tree's samples (once per tree; the backend keeps its own copy, resident on a GPU).
   virtual void setSamples(const std::vector<TrainingSample>& samples) = 0;
+  /// After a level's partition: sample i becomes the former sample source[i] (the
+  /// trainer applies the same permutation to its own array).
+  virtual void permuteSamples(const std::vector<std::int32_t>& source) = 0;
   virtual void setFeatures(const std::vector<Feature>& features) = 0;
   /// The images of the current batch (views in this backend's memory): sample.image − firstImage indexes them.
   virtual void setImages(const std::vector<FeatureImagesView>& views, int firstImage) = 0;

@@ -52,7 +52,13 @@ class CpuLevelBackend final : public LevelBackend {
   std::size_t histogramBudgetBytes() const override { return std::size_t(256) << 20; }
   std::int64_t maxPieceSamples() const override { return std::int64_t(1) << 40; }
   void setXlnxTable(const std::vector<double>& table) override { xlnx_ = table; }
-  void setSamples(const std::vector<TrainingSample>& samples) override { samples_ = &samples; }
+  void setSamples(const std::vector<TrainingSample>& samples) override { samples_ = samples; }
+  void permuteSamples(const std::vector<std::int32_t>& source) override {
+    // The same kernel as the CUDA backend's, so the trainer's permutation is checked here too.
+    permuted_.resize(samples_.size());
+    permuteSamplesImpl<Backend::Cpu>(samples_.data(), source.data(), permuted_.data(), std::int64_t(samples_.size()));
+    samples_.swap(permuted_);
+  }
   void setFeatures(const std::vector<Feature>& features) override { features_ = features; }
   void setImages(const std::vector<FeatureImagesView>& views, int firstImage) override {
     views_ = views;
@@ -71,7 +77,7 @@ class CpuLevelBackend final : public LevelBackend {
   }
 
   void thresholdResponses() override {
-    thresholdResponsesImpl<Backend::Cpu>(views_.data(), firstImage_, int(views_.size()), samples_->data(),
+    thresholdResponsesImpl<Backend::Cpu>(views_.data(), firstImage_, int(views_.size()), samples_.data(),
                                          features_.data(), picks_.data(), thresholds_.data(), int(nodes_.size()),
                                          settings_.featureCount, settings_.thresholds);
   }
@@ -84,7 +90,7 @@ class CpuLevelBackend final : public LevelBackend {
     const int F = settings_.featureCount, T = settings_.thresholds, stride = settings_.stride;
     const int C = settings_.classCount;
     const bool relaxed = settings_.relaxed;
-    const TrainingSample* samples = samples_->data();
+    const TrainingSample* samples = samples_.data();
     const Feature* features = features_.data();
     const FeatureImagesView* views = views_.data();
     const float* thresholds = thresholds_.data();
@@ -183,9 +189,9 @@ class CpuLevelBackend final : public LevelBackend {
 
   void splitFlags(const std::vector<std::int32_t>& activeNodeOfSample, const std::vector<Feature>& nodeFeature,
                   const std::vector<float>& nodeThreshold, int imageCount, std::vector<std::uint8_t>& flags) override {
-    splitFlagsImpl<Backend::Cpu>(views_.data(), firstImage_, imageCount, samples_->data(), activeNodeOfSample.data(),
+    splitFlagsImpl<Backend::Cpu>(views_.data(), firstImage_, imageCount, samples_.data(), activeNodeOfSample.data(),
                                  nodeFeature.data(), nodeThreshold.data(), flags.data(),
-                                 std::int64_t(samples_->size()));
+                                 std::int64_t(samples_.size()));
   }
 
   void traverse(const Tree& tree, const std::vector<TrainingSample>& samples, int imageCount,
@@ -210,7 +216,7 @@ class CpuLevelBackend final : public LevelBackend {
 
   std::size_t responseBudgetBytes_;
   std::vector<double> xlnx_;
-  const std::vector<TrainingSample>* samples_ = nullptr;
+  std::vector<TrainingSample> samples_, permuted_;
   std::vector<Feature> features_;
   std::vector<FeatureImagesView> views_;
   int firstImage_ = 0;

@@ -89,7 +89,7 @@ class Scratch {
 class CudaLevelBackend final : public LevelBackend {
  public:
   explicit CudaLevelBackend(const Device& device)
-      : device_(device), xlnx_(device), samples_(device), features_(device), views_(device), nodes_(device),
+      : device_(device), xlnx_(device), samples_(device), permuted_(device), source_(device), features_(device), views_(device), nodes_(device),
         picks_(device), thresholds_(device), hist_(device), scratch_(device), candidates_(device), objective_(device),
         pieces_(device), activeNode_(device), nodeFeature_(device), nodeThreshold_(device), flags_(device),
         extra_(device), reached_(device) {
@@ -106,6 +106,14 @@ class CudaLevelBackend final : public LevelBackend {
   void setSamples(const std::vector<TrainingSample>& samples) override {
     samples_.upload(samples);
     sampleCount_ = std::int64_t(samples.size());
+  }
+  void permuteSamples(const std::vector<std::int32_t>& source) override {
+    // The samples stay on the device: 4 bytes per sample up instead of 28.
+    const std::int32_t* s = source_.upload(source);
+    permuteSamplesImpl<Backend::Cuda>(samples_.data(), s, permuted_.reserve(std::size_t(sampleCount_)),
+                                      sampleCount_);
+    HF_CUDA_CHECK(cudaDeviceSynchronize());
+    std::swap(samples_, permuted_);
   }
   void setFeatures(const std::vector<Feature>& features) override { features_.upload(features); }
   void setImages(const std::vector<FeatureImagesView>& views, int firstImage) override {
@@ -215,7 +223,8 @@ class CudaLevelBackend final : public LevelBackend {
   Device device_;
   Scratch<double> xlnx_;
   std::int64_t xlnxSize_ = 0;
-  Scratch<TrainingSample> samples_;
+  Scratch<TrainingSample> samples_, permuted_;  ///< the tree's samples, resident; permuted_ is the next order
+  Scratch<std::int32_t> source_;
   std::int64_t sampleCount_ = 0;
   Scratch<Feature> features_;
   Scratch<FeatureImagesView> views_;

@@ -49,6 +49,15 @@ void thresholdResponsesImpl(const FeatureImagesView* views,   // [imageCount]
   });
 }
 
+/// out[i] = in[source[i]]: the trainer's partition of a level, applied to a backend's samples.
+template <Backend B>
+void permuteSamplesImpl(const TrainingSample* in,     // [n]
+                        const std::int32_t* source,   // [n] a permutation of [0, n)
+                        TrainingSample* out,          // [n]
+                        std::int64_t n) {
+  parallelFor<B>(n, [=] HF_HD(std::int64_t i) { out[i] = in[source[i]]; });
+}
+
 template <Backend B>
 void sortThresholdsImpl(float* thresholds,  // [A, F, T]
                         std::int64_t pairs, int T) {

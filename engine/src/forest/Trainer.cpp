@@ -306,6 +306,7 @@ class TreeTrainer {
     settings.backgroundWeight = p_.backgroundWeight;
     settings.seed = p_.randomSeed;
     const std::size_t pairBytes = std::size_t(F) * std::size_t(T + 1) * std::size_t(settings.stride) * 8;
+    backend_.setSamples(samples_);
 
     for (int level = 1; !current.empty(); ++level) {
       progress_.throwIfCancelled();
@@ -334,7 +335,6 @@ class TreeTrainer {
         return std::tuple(int(a.type), a.channel1, a.channel2) < std::tuple(int(b.type), b.channel1, b.channel2);
       });
       backend_.setFeatures(features);
-      backend_.setSamples(samples_);
       settings.thresholdStream = streamOf(kThresholds, treeIndex_, level);
 
       std::vector<int> bestFeature(active.size(), -1);
@@ -406,26 +406,22 @@ class TreeTrainer {
           backend_.splitFlags(activeOfSample, nodeFeature, nodeThreshold, int(batches_[b].size()), flags);
         }
       }
+      // Stable partition of each split node's samples (left, then right, each in order),
+      // as a permutation that the host arrays and the backend's copy both apply.
+      std::vector<std::int32_t> source(samples_.size());
+      for (std::size_t i = 0; i < source.size(); ++i) source[i] = std::int32_t(i);
       std::vector<int> next;
       for (std::size_t a = 0; a < active.size(); ++a) {
         if (bestFeature[a] < 0) continue;
         const int node = active[a];
         const std::int64_t b = begin_[std::size_t(node)], n = count_[std::size_t(node)];
         std::int64_t left = 0;
-        std::vector<TrainingSample> rs;
-        std::vector<Quaternion> rq;
+        for (std::int64_t i = b; i < b + n; ++i) left += flags[std::size_t(i)] ? 1 : 0;
+        std::int64_t toLeft = b, toRight = b + left;
         for (std::int64_t i = b; i < b + n; ++i) {
-          if (flags[std::size_t(i)]) {
-            samples_[std::size_t(b + left)] = samples_[std::size_t(i)];
-            quats_[std::size_t(b + left)] = quats_[std::size_t(i)];
-            ++left;
-          } else {
-            rs.push_back(samples_[std::size_t(i)]);
-            rq.push_back(quats_[std::size_t(i)]);
-          }
+          const std::int64_t to = flags[std::size_t(i)] ? toLeft++ : toRight++;
+          source[std::size_t(to)] = std::int32_t(i);
         }
-        std::copy(rs.begin(), rs.end(), samples_.begin() + b + left);
-        std::copy(rq.begin(), rq.end(), quats_.begin() + b + left);
         if (left == 0 || left == n) continue;  // cannot happen for a valid split; keep it a leaf
         TreeNode& parent = nodes_[std::size_t(node)];
         parent.feature = nodeFeature[a];
@@ -442,9 +438,20 @@ class TreeTrainer {
           next.push_back(int(nodes_.size()) - 1);
         }
       }
+      permute(samples_, source);
+      permute(quats_, source);
+      backend_.permuteSamples(source);
       current = std::move(next);
     }
     progress_.update(1.0);
+  }
+
+  /// v[i] = former v[source[i]].
+  template <class T>
+  static void permute(std::vector<T>& v, const std::vector<std::int32_t>& source) {
+    std::vector<T> out(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) out[i] = v[std::size_t(source[i])];
+    v.swap(out);
   }
 
   /// Per-node pieces of samples whose images are in [first, last) (samples of a node are sorted by image).
