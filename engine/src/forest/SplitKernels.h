@@ -136,17 +136,17 @@ struct ScoreSettings {
   std::int64_t xlnxTableSize = 0;
 };
 
-/// bestThreshold for at most MaxClasses classes and MaxGroups offset groups: the arrays
-/// are sized by the capacity, so the common case (few classes, one group) keeps ~0.2 KB
-/// per GPU thread instead of ~3 KB of local memory. Same arithmetic for any capacity.
-template <int MaxClasses, int MaxGroups>
-HF_HD_INLINE int bestThresholdWithCapacity(const std::int64_t* hist,      // [thresholds + 1, stride]
-                                           const float* sortedThresholds,  // [thresholds]
-                                           bool offsetObjective, const ScoreSettings& s,
-                                           double* scratch,  // [thresholds]
-                                           double& bestScore) {
+/// The best threshold of one (node, feature): returns the index into the sorted
+/// thresholds (or -1 when no threshold splits the samples into two non-empty sets) and
+/// its score (higher is better: information gain, or minus the total offset
+/// uncertainty O = D(left) + D(right), Eq. 3/4). Ties go to the lowest index.
+/// `scratch` holds thresholds doubles.
+HF_HD_INLINE int bestThreshold(const std::int64_t* hist,      // [thresholds + 1, stride]
+                               const float* sortedThresholds,  // [thresholds]
+                               bool offsetObjective, const ScoreSettings& s, double* scratch,  // [thresholds]
+                               double& bestScore) {
   const int C = s.classCount, T = s.thresholds;
-  std::int64_t total[MaxClasses], left[MaxClasses];
+  std::int64_t total[kMaxClasses], left[kMaxClasses];
   std::int64_t n = 0;
   for (int c = 0; c < C; ++c) {
     total[c] = 0;
@@ -156,7 +156,7 @@ HF_HD_INLINE int bestThresholdWithCapacity(const std::int64_t* hist,      // [th
     for (int c = 0; c < C; ++c) total[c] += hist[b * s.stride + c];
   for (int c = 0; c < C; ++c) n += total[c];
 
-  OffsetMoments groups[MaxGroups];
+  OffsetMoments groups[kMaxOffsetGroups];
   if (offsetObjective) {
     // Right sides, from the last bin down: scratch[t] = Σ_g S(right of threshold t).
     for (int g = 0; g < s.offsetGroups; ++g) groups[g] = OffsetMoments{};
@@ -196,7 +196,7 @@ HF_HD_INLINE int bestThresholdWithCapacity(const std::int64_t* hist,      // [th
     if (offsetObjective) {
       score = -exact::add(dLeft, scratch[t]);
     } else {
-      std::int64_t right[MaxClasses];
+      std::int64_t right[kMaxClasses];
       for (int c = 0; c < C; ++c) right[c] = total[c] - left[c];
       const double hl = entropyTimesCount(left, C, nLeft, s.backgroundWeight, s.xlnxTable, s.xlnxTableSize);
       const double hr = entropyTimesCount(right, C, n - nLeft, s.backgroundWeight, s.xlnxTable, s.xlnxTableSize);
@@ -208,25 +208,6 @@ HF_HD_INLINE int bestThresholdWithCapacity(const std::int64_t* hist,      // [th
     }
   }
   return best;
-}
-
-/// The best threshold of one (node, feature): returns the index into the sorted
-/// thresholds (or -1 when no threshold splits the samples into two non-empty sets) and
-/// its score (higher is better: information gain, or minus the total offset
-/// uncertainty O = D(left) + D(right), Eq. 3/4). Ties go to the lowest index.
-/// `scratch` holds thresholds doubles. At most kMaxClasses classes and kMaxOffsetGroups groups.
-HF_HD_INLINE int bestThreshold(const std::int64_t* hist,      // [thresholds + 1, stride]
-                               const float* sortedThresholds,  // [thresholds]
-                               bool offsetObjective, const ScoreSettings& s, double* scratch,  // [thresholds]
-                               double& bestScore) {
-  constexpr int kFewClasses = 8;
-  if (s.classCount <= kFewClasses && s.offsetGroups <= 1)
-    return bestThresholdWithCapacity<kFewClasses, 1>(hist, sortedThresholds, offsetObjective, s, scratch, bestScore);
-  if (s.classCount <= kFewClasses)
-    return bestThresholdWithCapacity<kFewClasses, kFewClasses - 1>(hist, sortedThresholds, offsetObjective, s,
-                                                                   scratch, bestScore);
-  return bestThresholdWithCapacity<kMaxClasses, kMaxOffsetGroups>(hist, sortedThresholds, offsetObjective, s, scratch,
-                                                                  bestScore);
 }
 
 /// Histogram bin of a response for sorted thresholds (NaN thresholds last): the number

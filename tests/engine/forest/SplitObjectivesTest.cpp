@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <vector>
 
@@ -146,12 +145,6 @@ void expectMatchesBruteForce(int n, int classes, bool offsetObjective, bool rela
   ASSERT_GE(ref.best, 0);
   EXPECT_NEAR(score, ref.score, 1e-6 * std::abs(ref.score)) << "n=" << n << " classes=" << classes;
   EXPECT_EQ(set.thresholds[std::size_t(t)], set.thresholds[std::size_t(ref.best)]);
-  // The largest array capacity (what every class count used before) gives the same bits.
-  double wide = 0;
-  const int tw = bestThresholdWithCapacity<kMaxClasses, kMaxOffsetGroups>(hist.data(), set.thresholds.data(),
-                                                                         offsetObjective, s, scratch.data(), wide);
-  EXPECT_EQ(tw, t);
-  EXPECT_EQ(std::memcmp(&wide, &score, sizeof score), 0) << "n=" << n << " classes=" << classes;
 }
 
 TEST(SplitObjectives, InformationGainEqualsBruteForce) {
@@ -171,7 +164,6 @@ TEST(SplitObjectives, RelaxedPerClassUncertaintyEqualsTwoPassReference) {
 }
 
 TEST(SplitObjectives, ManyClassesEqualBruteForce) {
-  // More classes than the small-capacity score keeps in its arrays.
   for (unsigned seed = 1; seed <= 3; ++seed) {
     expectMatchesBruteForce(3000, 12, false, false, 0.0, seed);
     expectMatchesBruteForce(3000, 12, false, false, 2.0, seed);
