@@ -22,7 +22,7 @@ struct CachedImage {
   std::int64_t frame = 0;
   FeatureImages host;            ///< CPU backend
   DeviceFeatureImages device;    ///< CUDA backend
-  Image<float> depth;            ///< metres, the query depth (filled if enabled)
+  Image<float> depth;            ///< CUDA backend: metres, the query depth (filled if enabled)
   Image<std::uint16_t> mask;     ///< object id per pixel
   std::vector<io::ObjectAnnotation> objects;
   Intrinsics intrinsics;
@@ -30,6 +30,9 @@ struct CachedImage {
 
   /// View for the backend that owns the planes.
   FeatureImagesView view() const { return device.width() > 0 ? device.view() : host.view(); }
+  /// The query depth in metres (filled if enabled), on the host for sampling; the CPU
+  /// backend's planes hold it already, so it is not copied.
+  const Image<float>& queryDepth() const { return host.width() > 0 ? host.depth() : depth; }
 };
 
 class ImageStore {
@@ -52,8 +55,7 @@ class ImageStore {
   StageTimings* timings_;
   std::map<std::int64_t, std::unique_ptr<CachedImage>> cache_;
   std::size_t cachedBytes_ = 0;
-  DeviceBuffer<Rgb8> stagingColor_;  ///< CUDA: upload buffers reused for every frame
-  DeviceBuffer<float> stagingDepth_;
+  std::unique_ptr<DeviceFeatureImagesBuilder> builder_;  ///< CUDA: table and upload buffers kept across frames
 };
 
 }  // namespace hf::forest::detail

@@ -89,8 +89,8 @@ class Scratch {
 class CudaLevelBackend final : public LevelBackend {
  public:
   explicit CudaLevelBackend(const Device& device)
-      : device_(device), xlnx_(device), samples_(device), features_(device), views_(device), nodes_(device),
-        thresholds_(device), hist_(device), scratch_(device), candidates_(device), objective_(device),
+      : device_(device), xlnx_(device), samples_(device), permuted_(device), source_(device), features_(device), views_(device), nodes_(device),
+        picks_(device), thresholds_(device), hist_(device), scratch_(device), candidates_(device), objective_(device),
         pieces_(device), activeNode_(device), nodeFeature_(device), nodeThreshold_(device), flags_(device),
         extra_(device), reached_(device) {
     HF_CUDA_CHECK(cudaSetDevice(device.index()));
@@ -107,6 +107,14 @@ class CudaLevelBackend final : public LevelBackend {
     samples_.upload(samples);
     sampleCount_ = std::int64_t(samples.size());
   }
+  void permuteSamples(const std::vector<std::int32_t>& source) override {
+    // The samples stay on the device: 4 bytes per sample up instead of 28.
+    const std::int32_t* s = source_.upload(source);
+    permuteSamplesImpl<Backend::Cuda>(samples_.data(), s, permuted_.reserve(std::size_t(sampleCount_)),
+                                      sampleCount_);
+    HF_CUDA_CHECK(cudaDeviceSynchronize());
+    std::swap(samples_, permuted_);
+  }
   void setFeatures(const std::vector<Feature>& features) override { features_.upload(features); }
   void setImages(const std::vector<FeatureImagesView>& views, int firstImage) override {
     views_.upload(views);
@@ -117,7 +125,10 @@ class CudaLevelBackend final : public LevelBackend {
   void beginChunk(const std::vector<NodeSegment>& nodes, const LevelSettings& settings) override {
     settings_ = settings;
     chunkNodes_ = std::int64_t(nodes.size());
-    nodes_.upload(nodes);
+    const NodeSegment* d = nodes_.upload(nodes);
+    thresholdSamplesImpl<Backend::Cuda>(d, picks_.reserve(nodes.size() * std::size_t(settings.thresholds)),
+                                        int(nodes.size()), settings.thresholds, settings.seed,
+                                        settings.thresholdStream);
     const std::size_t pairs = std::size_t(chunkNodes_) * std::size_t(settings.featureCount);
     const std::size_t t = pairs * std::size_t(settings.thresholds);
     HF_CUDA_CHECK(cudaMemset(thresholds_.reserve(t), 0, t * sizeof(float)));
@@ -132,8 +143,8 @@ class CudaLevelBackend final : public LevelBackend {
 
   void thresholdResponses() override {
     thresholdResponsesImpl<Backend::Cuda>(views_.data(), firstImage_, imageCount_, samples_.data(), features_.data(),
-                                          nodes_.data(), thresholds_.data(), int(chunkNodes_), settings_.featureCount,
-                                          settings_.thresholds, settings_.seed, settings_.thresholdStream);
+                                          picks_.data(), thresholds_.data(), int(chunkNodes_), settings_.featureCount,
+                                          settings_.thresholds);
     HF_CUDA_CHECK(cudaDeviceSynchronize());
   }
   void sortThresholds() override {
@@ -212,12 +223,14 @@ class CudaLevelBackend final : public LevelBackend {
   Device device_;
   Scratch<double> xlnx_;
   std::int64_t xlnxSize_ = 0;
-  Scratch<TrainingSample> samples_;
+  Scratch<TrainingSample> samples_, permuted_;  ///< the tree's samples, resident; permuted_ is the next order
+  Scratch<std::int32_t> source_;
   std::int64_t sampleCount_ = 0;
   Scratch<Feature> features_;
   Scratch<FeatureImagesView> views_;
   int imageCount_ = 0, firstImage_ = 0;
   Scratch<NodeSegment> nodes_;
+  Scratch<std::int64_t> picks_;  ///< [chunk nodes, thresholds] the samples of the thresholds
   std::int64_t chunkNodes_ = 0;
   LevelSettings settings_;
   Scratch<float> thresholds_;

@@ -163,6 +163,15 @@ TEST(SplitObjectives, RelaxedPerClassUncertaintyEqualsTwoPassReference) {
   for (unsigned seed = 1; seed <= 6; ++seed) expectMatchesBruteForce(3000, 4, true, true, 0.0, seed);
 }
 
+TEST(SplitObjectives, ManyClassesEqualBruteForce) {
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    expectMatchesBruteForce(3000, 12, false, false, 0.0, seed);
+    expectMatchesBruteForce(3000, 12, false, false, 2.0, seed);
+    expectMatchesBruteForce(3000, 12, true, false, 0.0, seed);
+    expectMatchesBruteForce(3000, 12, true, true, 0.0, seed);
+  }
+}
+
 TEST(SplitObjectives, ChanCombinationOfBatchesEqualsOneBatch) {
   std::mt19937 rng(5);
   std::normal_distribution<double> offset(1.0, 0.2);  // far mean, small spread: the hard case
