@@ -2,15 +2,26 @@
 // Backend entry points of detection; every pointer is in the backend's memory.
 
 #include <cstdint>
+#include <vector>
 
 #include "detect/DetectKernels.h"
+#include "detect/MeanShiftKernels.h"
 
 namespace hf::detect::detail {
 
 using kernels::u64;
 
+/// The CPU voting pass's own grids (one per thread after the first), kept between
+/// frames so they are allocated once and all zero between calls; and whether it walks
+/// the trees with the SIMD walk (WalkSimd.h, where the CPU has it) or in scalar code.
+struct CpuVoteScratch {
+  std::vector<std::vector<u64>> grids;
+  bool simd = false;
+};
+
+/// Zeroes `grid` and votes into it; fills `reached`.
 void voteCpu(const kernels::ForestView& forest, const forest::FeatureImagesView& images, const kernels::VoteParams& p,
-             std::int32_t* reached, u64* grid);
+             std::int32_t* reached, u64* grid, CpuVoteScratch& scratch);
 void retrieveCpu(const kernels::ForestView& forest, const forest::FeatureImagesView& images,
                  const kernels::VoteParams& p, const std::int32_t* reached, const kernels::RegionKernel* regions,
                  int regionCount, int classCount, int orientationBins, u64* regionMass, u64* regionClass,
@@ -18,11 +29,13 @@ void retrieveCpu(const kernels::ForestView& forest, const forest::FeatureImagesV
 void blockClassesCpu(const kernels::ForestView& forest, const forest::FeatureImagesView& images,
                      const kernels::VoteParams& p, const std::int32_t* reached, int blockSize, int bx, int by,
                      int classCount, u64* blockClass);
-void meanShiftCpu(const u64* grid, const std::uint8_t* occupied, const HoughGeometry& g, int spacing, int radius,
-                  int maxIterations, int starts, kernels::MeanShiftResult* out);
-/// Sum of the grid; marks the occupancy blocks (spacing^3 cells, zeroed) holding votes.
-u64 sumCpu(const u64* grid, const HoughGeometry& g, int spacing, std::uint8_t* occupied);
+/// The summed-area table of the grid (MeanShiftKernels.h); `sat` holds
+/// satCornerCount(g) · 4 values whose X, Y or Z = 0 corners are zero.
+void summedAreaCpu(const u64* grid, const HoughGeometry& g, u64* sat);
+void meanShiftCpu(const u64* sat, const HoughGeometry& g, int spacing, int radius, int maxIterations, int starts,
+                  kernels::MeanShiftResult* out);
 
+/// Votes into `grid` (zeroed by the caller) with integer atomics; fills `reached`.
 void voteCuda(const kernels::ForestView& forest, const forest::FeatureImagesView& images, const kernels::VoteParams& p,
               std::int32_t* reached, u64* grid);
 void retrieveCuda(const kernels::ForestView& forest, const forest::FeatureImagesView& images,
@@ -32,10 +45,10 @@ void retrieveCuda(const kernels::ForestView& forest, const forest::FeatureImages
 void blockClassesCuda(const kernels::ForestView& forest, const forest::FeatureImagesView& images,
                       const kernels::VoteParams& p, const std::int32_t* reached, int blockSize, int bx, int by,
                       int classCount, u64* blockClass);
-/// All starts at once, one thread block each; `out` in device memory.
-void meanShiftCuda(const u64* grid, const std::uint8_t* occupied, const HoughGeometry& g, int spacing, int radius,
-                   int maxIterations, int starts, kernels::MeanShiftResult* out);
-/// Sum into *result (device memory, zeroed here); marks the occupancy blocks (zeroed).
-void sumCuda(const u64* grid, const HoughGeometry& g, int spacing, u64* result, std::uint8_t* occupied);
+/// As summedAreaCpu, on the device (queued, no synchronisation).
+void summedAreaCuda(const u64* grid, const HoughGeometry& g, u64* sat);
+/// All starts at once, one thread each; `out` in device memory (queued).
+void meanShiftCuda(const u64* sat, const HoughGeometry& g, int spacing, int radius, int maxIterations, int starts,
+                   kernels::MeanShiftResult* out);
 
 }  // namespace hf::detect::detail

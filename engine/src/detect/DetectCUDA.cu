@@ -5,103 +5,71 @@
 namespace hf::detect::detail {
 namespace {
 
-constexpr int kMeanShiftThreads = 128;
 constexpr unsigned kFullMask = 0xffffffffu;
+constexpr int kMeanShiftThreads = 128;
+constexpr int kScanThreads = 256;
 
-__device__ __forceinline__ u64 warpSum(u64 v) {
-  for (int offset = 16; offset > 0; offset /= 2) v += __shfl_down_sync(kFullMask, v, offset);
-  return v;
+// Row prefix (along x) of the 4 channels: one warp per row (iy, iz), 32 cells at a time
+// with a warp scan; writes corners (X = ix+1, Y = iy+1, Z = iz+1).
+__global__ void satRowsKernel(const u64* grid,  // [nz, ny, nx]
+                              HoughGeometry g,
+                              u64* sat) {  // [(nz+1), (ny+1), (nx+1), 4]
+  const std::int64_t rows = std::int64_t(g.ny) * g.nz;
+  const std::int64_t row = (std::int64_t(blockIdx.x) * blockDim.x + threadIdx.x) / 32;
+  const int lane = threadIdx.x % 32;
+  if (row >= rows) return;  // whole warps leave together: rows are warp-uniform
+  const int iy = int(row % g.ny), iz = int(row / g.ny);
+  const u64* line = grid + cellIndex(g, 0, iy, iz);
+  u64 carry[kernels::kSatChannels] = {0, 0, 0, 0};
+  for (int x0 = 0; x0 < g.nx; x0 += 32) {
+    const int ix = x0 + lane;
+    u64 v[kernels::kSatChannels] = {0, 0, 0, 0};
+    if (ix < g.nx) kernels::cellChannels(line[ix], ix, iy, iz, v);
+    for (int c = 0; c < kernels::kSatChannels; ++c) {
+      for (int offset = 1; offset < 32; offset *= 2) {
+        const u64 up = __shfl_up_sync(kFullMask, v[c], offset);
+        if (lane >= offset) v[c] += up;
+      }
+      v[c] += carry[c];
+      carry[c] = __shfl_sync(kFullMask, v[c], 31);
+    }
+    if (ix < g.nx) {
+      u64* out = sat + kernels::satIndex(g, ix + 1, iy + 1, iz + 1);
+      for (int c = 0; c < kernels::kSatChannels; ++c) out[c] = v[c];
+    }
+  }
 }
 
-// One block per start; the block's threads share the window, thread 0 moves it.
-__global__ void meanShiftKernel(const u64* grid,              // [nz, ny, nx]
-                                const std::uint8_t* occupied,  // [bz, by, bx]
+// Prefix along y (axis 1) or z (axis 2) of every channel of the corners X, Y, Z >= 1: one
+// thread per (X, channel) and per Z (axis 1) or Y (axis 2), so a warp reads contiguously.
+__global__ void satScanKernel(HoughGeometry g, int axis,
+                              u64* sat) {  // [(nz+1), (ny+1), (nx+1), 4]
+  const std::int64_t lanes = std::int64_t(g.nx) * kernels::kSatChannels;
+  const std::int64_t i = std::int64_t(blockIdx.x) * blockDim.x + threadIdx.x;
+  const int other = axis == 1 ? g.nz : g.ny;
+  if (i >= lanes * other) return;
+  const int X = int((i % lanes) / kernels::kSatChannels) + 1, c = int(i % kernels::kSatChannels);
+  const int fixed = int(i / lanes) + 1;
+  const int n = axis == 1 ? g.ny : g.nz;
+  u64 sum = 0;
+  for (int k = 1; k <= n; ++k) {
+    u64* p = sat + (axis == 1 ? kernels::satIndex(g, X, k, fixed) : kernels::satIndex(g, X, fixed, k)) + c;
+    sum += *p;
+    *p = sum;
+  }
+}
+
+__global__ void meanShiftKernel(const u64* sat,  // [(nz+1), (ny+1), (nx+1), 4]
                                 HoughGeometry g, int spacing, int radius, int maxIterations, int starts,
                                 kernels::MeanShiftResult* out) {  // [starts]
-  const int k = blockIdx.x;
+  const int k = blockIdx.x * blockDim.x + threadIdx.x;
   if (k >= starts) return;
-  constexpr int kWarps = kMeanShiftThreads / 32;
-  __shared__ u64 partial[4][kWarps];
-  __shared__ int centre[3];
-  __shared__ int iterations;
-  __shared__ int done;
-  const int lane = threadIdx.x % 32, warp = threadIdx.x / 32;
-  if (threadIdx.x == 0) {
-    kernels::startCell(g, spacing, k, centre[0], centre[1], centre[2]);
-    iterations = 0;
-    done = 0;
-    if (!kernels::windowMayHoldVotes(occupied, g, spacing, centre[0], centre[1], centre[2], radius)) {
-      kernels::MeanShiftResult result;
-      result.cell[0] = centre[0];
-      result.cell[1] = centre[1];
-      result.cell[2] = centre[2];
-      out[k] = result;
-      done = 1;
-    }
-  }
-  __syncthreads();
-  if (done) return;
-  while (true) {
-    kernels::WindowSums local;
-    kernels::addWindowCells(grid, g, centre[0], centre[1], centre[2], radius, threadIdx.x, blockDim.x, local);
-    local.m = warpSum(local.m);
-    local.mx = warpSum(local.mx);
-    local.my = warpSum(local.my);
-    local.mz = warpSum(local.mz);
-    if (lane == 0) {
-      partial[0][warp] = local.m;
-      partial[1][warp] = local.mx;
-      partial[2][warp] = local.my;
-      partial[3][warp] = local.mz;
-    }
-    __syncthreads();
-    if (threadIdx.x == 0) {
-      kernels::WindowSums sums;
-      for (int w = 0; w < kWarps; ++w) {
-        sums.m += partial[0][w];
-        sums.mx += partial[1][w];
-        sums.my += partial[2][w];
-        sums.mz += partial[3][w];
-      }
-      int nx = centre[0], ny = centre[1], nz = centre[2];
-      if (!kernels::centroidCell(sums, nx, ny, nz) || iterations >= maxIterations ||
-          (nx == centre[0] && ny == centre[1] && nz == centre[2])) {
-        done = 1;
-        kernels::MeanShiftResult result;
-        result.cell[0] = centre[0];
-        result.cell[1] = centre[1];
-        result.cell[2] = centre[2];
-        result.iterations = iterations;
-        result.sums = sums;
-        out[k] = result;
-      } else {
-        centre[0] = nx;
-        centre[1] = ny;
-        centre[2] = nz;
-        ++iterations;
-      }
-    }
-    __syncthreads();
-    if (done) break;
-  }
+  kernels::MeanShiftResult result;
+  kernels::meanShiftStart(sat, g, spacing, radius, maxIterations, k, result);
+  out[k] = result;
 }
 
-__global__ void sumKernel(const u64* grid,  // [nz, ny, nx]
-                          HoughGeometry g, int spacing, u64* result,
-                          std::uint8_t* occupied) {  // [bz, by, bx]
-  u64 local = 0;
-  const std::int64_t n = g.cellCount();
-  const std::int64_t stride = std::int64_t(blockDim.x) * gridDim.x;
-  for (std::int64_t i = std::int64_t(blockIdx.x) * blockDim.x + threadIdx.x; i < n; i += stride) {
-    const u64 v = grid[i];
-    if (v) {
-      local += v;
-      occupied[kernels::occupancyBlockOfCell(g, spacing, i)] = 1;
-    }
-  }
-  local = warpSum(local);
-  if (threadIdx.x % 32 == 0 && local) atomicAdd(result, local);
-}
+unsigned blocksFor(std::int64_t n, int threads) { return unsigned((n + threads - 1) / threads); }
 
 }  // namespace
 
@@ -124,22 +92,23 @@ void blockClassesCuda(const kernels::ForestView& forest, const forest::FeatureIm
   blockClassesImpl<Backend::Cuda>(forest, images, p, reached, blockSize, bx, by, classCount, blockClass);
 }
 
-void meanShiftCuda(const u64* grid, const std::uint8_t* occupied, const HoughGeometry& g, int spacing, int radius,
-                   int maxIterations, int starts, kernels::MeanShiftResult* out) {
-  if (starts <= 0) return;
-  meanShiftKernel<<<starts, kMeanShiftThreads>>>(grid, occupied, g, spacing, radius, maxIterations, starts, out);
+void summedAreaCuda(const u64* grid, const HoughGeometry& g, u64* sat) {
+  const std::int64_t rows = std::int64_t(g.ny) * g.nz;
+  if (rows <= 0 || g.nx <= 0) return;
+  satRowsKernel<<<blocksFor(rows * 32, kScanThreads), kScanThreads>>>(grid, g, sat);
+  HF_CUDA_CHECK_LAUNCH();
+  const std::int64_t lanes = std::int64_t(g.nx) * kernels::kSatChannels;
+  satScanKernel<<<blocksFor(lanes * g.nz, kScanThreads), kScanThreads>>>(g, 1, sat);
+  HF_CUDA_CHECK_LAUNCH();
+  satScanKernel<<<blocksFor(lanes * g.ny, kScanThreads), kScanThreads>>>(g, 2, sat);
   HF_CUDA_CHECK_LAUNCH();
 }
 
-void sumCuda(const u64* grid, const HoughGeometry& g, int spacing, u64* result, std::uint8_t* occupied) {
-  HF_CUDA_CHECK(cudaMemsetAsync(result, 0, sizeof(u64)));
-  const std::int64_t n = g.cellCount();
-  const std::int64_t occupancy = std::int64_t(kernels::blocksAlong(g.nx, spacing)) * kernels::blocksAlong(g.ny, spacing) *
-                                 kernels::blocksAlong(g.nz, spacing);
-  HF_CUDA_CHECK(cudaMemsetAsync(occupied, 0, std::size_t(occupancy)));
-  if (n <= 0) return;
-  const std::int64_t blocks = std::min<std::int64_t>((n + 255) / 256, 132 * 8);
-  sumKernel<<<unsigned(blocks), 256>>>(grid, g, spacing, result, occupied);
+void meanShiftCuda(const u64* sat, const HoughGeometry& g, int spacing, int radius, int maxIterations, int starts,
+                   kernels::MeanShiftResult* out) {
+  if (starts <= 0) return;
+  meanShiftKernel<<<blocksFor(starts, kMeanShiftThreads), kMeanShiftThreads>>>(sat, g, spacing, radius, maxIterations,
+                                                                               starts, out);
   HF_CUDA_CHECK_LAUNCH();
 }
 

@@ -7,12 +7,14 @@
 
 namespace hf::detect::detail {
 
+/// Votes with integer atomics into one shared grid (CUDA; the CPU with many threads).
 template <Backend B>
 void voteImpl(const kernels::ForestView& forest, const forest::FeatureImagesView& images, const kernels::VoteParams& p,
               std::int32_t* reached,  // [trees, stridedHeight, stridedWidth]
               kernels::u64* grid) {   // [nz, ny, nx], zeroed
   const std::int64_t n = p.pixelsPerTree() * forest.treeCount;
-  parallelFor<B>(n, [=] HF_HD(std::int64_t i) { kernels::voteElement(forest, images, p, i, reached, grid); });
+  const kernels::AtomicGridAdd add{grid};
+  parallelFor<B>(n, [=] HF_HD(std::int64_t i) { kernels::voteElement(forest, images, p, i, reached, add); });
 }
 
 template <Backend B>
@@ -26,7 +28,7 @@ void retrieveImpl(const kernels::ForestView& forest, const forest::FeatureImages
   const std::int64_t n = p.pixelsPerTree() * forest.treeCount;
   parallelFor<B>(n, [=] HF_HD(std::int64_t i) {
     kernels::retrieveElement(forest, images, p, i, reached, regions, regionCount, classCount, orientationBins,
-                             regionMass, regionClass, regionOrientation);
+                             regionMass, regionClass, regionOrientation, kernels::AtomicAdd{});
   });
 }
 

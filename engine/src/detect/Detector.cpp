@@ -5,9 +5,13 @@
 #include <numeric>
 #include <optional>
 #include <sstream>
+#include <type_traits>
 #include <unordered_map>
 
 #include "detect/DetectBackends.h"
+#include "detect/ForestTables.h"
+#include "detect/WalkSimd.h"
+#include "forest/FeatureImagesBackends.h"
 #include "hf/Config.h"
 #include "hf/core/DeviceBuffer.h"
 #include "hf/core/Error.h"
@@ -23,36 +27,6 @@ using kernels::u64;
 namespace {
 
 constexpr double kFixedToVotes = 1.0 / double(kernels::kFixedScale);
-
-struct TreeTotals {
-  std::vector<float> voteScale;
-  std::vector<std::uint32_t> classTotal, orientationTotal;
-};
-
-TreeTotals totalsOf(const forest::Tree& tree) {
-  TreeTotals totals;
-  const int n = tree.statisticsCount();
-  totals.voteScale.assign(std::size_t(n), 0.0f);
-  totals.classTotal.assign(std::size_t(n), 0);
-  totals.orientationTotal.assign(std::size_t(n), 0);
-  for (int s = 0; s < n; ++s) {
-    std::uint64_t all = 0;
-    for (int c = 0; c < tree.classCount; ++c) all += tree.classCounts[std::size_t(s) * tree.classCount + c];
-    const std::uint64_t background = tree.classCount > 0 ? tree.classCounts[std::size_t(s) * tree.classCount] : 0;
-    std::uint64_t votes = 0;
-    for (std::uint32_t k = tree.voteBegin[s]; k < tree.voteBegin[s + 1]; ++k) votes += tree.voteCount[k];
-    std::uint64_t orientations = 0;
-    for (std::uint32_t k = tree.orientationBegin[s]; k < tree.orientationBegin[s + 1]; ++k)
-      orientations += tree.orientationCount[k];
-    totals.classTotal[s] = std::uint32_t(std::min<std::uint64_t>(all, 0xffffffffu));
-    totals.orientationTotal[s] = std::uint32_t(std::min<std::uint64_t>(orientations, 0xffffffffu));
-    if (all > 0 && votes > 0) {
-      const double objectProbability = double(all - background) / double(all);
-      totals.voteScale[s] = float(objectProbability / double(votes));
-    }
-  }
-  return totals;
-}
 
 std::string treeName(const forest::Tree& tree) { return "tree-" + std::to_string(tree.index); }
 
@@ -162,7 +136,7 @@ Eigen::Quaternionf orientationOfBins(const forest::OrientationGeometry& geometry
 
 struct Detector::State {
   std::vector<forest::Tree> trees;
-  std::vector<TreeTotals> totals;
+  std::vector<ForestTables> totals;
   int depth = 0;
   int classCount = 0;
   int orientationBins = 0;
@@ -174,30 +148,38 @@ struct Detector::State {
   kernels::VoteParams params;
   u64 total = 0;
 
-  // CPU buffers.
-  forest::FeatureImages hostImages;
+  // The feature planes of the last frame (forest/FeatureImages.h), in buffers kept
+  // across frames: views of hostPlanes/hostDepth or devicePlanes/deviceFilledDepth.
+  forest::FeatureImagesView images;
+
+  // CPU buffers, allocated on the first frame and reused.
+  std::vector<std::uint32_t> hostPlanes;
+  std::vector<float> hostDepth;
   std::vector<std::int32_t> reached;
   std::vector<u64> grid;
-  std::vector<std::uint8_t> occupied;
+  std::vector<u64> sat;  // the grid's summed-area table (MeanShiftKernels.h)
+  detail::CpuVoteScratch voteScratch;
 
-  // CUDA buffers (empty on the CPU).
+  // CUDA buffers (empty on the CPU), likewise kept across frames.
   kernels::ForestView deviceForest;
   std::vector<forest::DeviceTree> deviceTrees;
   std::vector<DeviceBuffer<float>> deviceScale;
   std::vector<DeviceBuffer<std::uint32_t>> deviceClassTotal, deviceOrientationTotal;
+  std::vector<DeviceBuffer<kernels::VoteEntry>> deviceVotes;
+  std::vector<DeviceBuffer<kernels::WalkNode>> deviceWalk;
+  std::vector<DeviceBuffer<float>> deviceVoteBox;
+  DeviceBuffer<float> deviceLinear;  // the sRGB → linear table of the CIELab planes
   DeviceBuffer<Rgb8> deviceColor;
-  DeviceBuffer<float> deviceDepth;
-  forest::DeviceFeatureImages deviceImages;
+  DeviceBuffer<float> deviceDepth, deviceFilledDepth;
+  DeviceBuffer<std::uint32_t> devicePlanes;
   DeviceBuffer<std::int32_t> deviceReached;
-  DeviceBuffer<u64> deviceGrid, deviceTotal;
-  DeviceBuffer<std::uint8_t> deviceOccupied;
+  DeviceBuffer<u64> deviceGrid, deviceSat;
   DeviceBuffer<kernels::MeanShiftResult> deviceMeanShift;
   DeviceBuffer<kernels::RegionKernel> deviceRegions;
-  DeviceBuffer<u64> deviceRegionMass, deviceRegionClass, deviceRegionOrientation, deviceBlockClass;
+  // Second-pass sums of up to kMaxRegions regions in one buffer (one zeroing, one copy):
+  // [mass: R][class: R·C][orientation: R·M].
+  DeviceBuffer<u64> deviceRegionSums, deviceBlockClass;
 
-  forest::FeatureImagesView imagesView(const Device& device) const {
-    return device.isCuda() ? deviceImages.view() : hostImages.view();
-  }
   const std::int32_t* reachedData(const Device& device) const {
     return device.isCuda() ? deviceReached.data() : reached.data();
   }
@@ -214,6 +196,25 @@ namespace {
 template <class T>
 void ensureSize(DeviceBuffer<T>& buffer, std::size_t count, const Device& device) {
   if (buffer.size() != count) buffer = DeviceBuffer<T>(count, device);
+}
+
+/// A summed-area table's buffer: its X, Y or Z = 0 corners must be zero, and the kernels
+/// never write them, so it is zeroed when (re)allocated only.
+template <class Buffer>
+void ensureZeroedOnce(Buffer& buffer, std::size_t count, const Device& device) {
+  if constexpr (std::is_same_v<Buffer, std::vector<u64>>) {
+    (void)device;
+    if (buffer.size() != count) buffer.assign(count, 0);
+  } else {
+    if (buffer.size() != count) {
+      buffer = Buffer(count, device);
+      buffer.zero();
+    }
+  }
+}
+
+float colourScaleOf(const forest::FeatureImageOptions& options) {
+  return options.useCIELab ? 1.0f / float(forest::kLabFixedPointScale) : 1.0f;
 }
 
 #if !HF_HAVE_CUDA
@@ -235,6 +236,9 @@ Detector::Detector(std::vector<forest::Tree> trees, DetectorOptions options, Dev
   const HoughGeometry& g = options_.grid;
   HF_REQUIRE(g.nx > 0 && g.ny > 0 && g.nz > 0 && g.zNear > 0.0f && g.zStep > 0.0f,
              "detector: the Hough grid needs positive cell counts, near plane and step");
+  HF_REQUIRE(g.cellCount() < (std::int64_t(1) << 31),
+             "detector: the Hough grid has " + std::to_string(g.cellCount()) +
+                 " cells; at most 2^31 - 1 are supported");
   const MeanShiftOptions& ms = options_.meanShift;
   HF_REQUIRE(ms.windowRadius >= 0 && ms.startSpacing >= 1 && ms.maxIterations >= 0 && ms.mergeDistance >= 0.0f &&
                  ms.maxDetections >= 0 && std::isfinite(ms.threshold),
@@ -267,6 +271,7 @@ Detector::Detector(std::vector<forest::Tree> trees, DetectorOptions options, Dev
                   std::to_string(deepest) + "); only trees trained with --trainAllDepths can stop early");
   }
   State& s = *state_;
+  s.voteScratch.simd = detail::cpuHasSimdWalk();
   s.depth = options_.depth > 0 ? options_.depth : deepest;
   s.classCount = first.classCount;
   s.orientationBins = p.orientation.bins * p.orientation.bins * p.orientation.bins;
@@ -274,11 +279,10 @@ Detector::Detector(std::vector<forest::Tree> trees, DetectorOptions options, Dev
   s.featureOptions.fillDepth = p.useDepthFilling;
   s.trees = std::move(trees);
   s.hostForest.treeCount = int(s.trees.size());
-  for (const forest::Tree& tree : s.trees) s.totals.push_back(totalsOf(tree));
+  for (const forest::Tree& tree : s.trees) s.totals.push_back(forestTablesOf(tree, s.depth));
   for (std::size_t t = 0; t < s.trees.size(); ++t) {
     s.hostForest.trees[t] = s.trees[t].view();
-    s.hostForest.totals[t] = {s.totals[t].voteScale.data(), s.totals[t].classTotal.data(),
-                              s.totals[t].orientationTotal.data()};
+    s.hostForest.totals[t] = s.totals[t].view();
   }
   if (device_.isCuda()) {
 #if HF_HAVE_CUDA
@@ -288,11 +292,16 @@ Detector::Detector(std::vector<forest::Tree> trees, DetectorOptions options, Dev
       s.deviceScale.push_back(DeviceBuffer<float>::fromHost(s.totals[t].voteScale, device_));
       s.deviceClassTotal.push_back(DeviceBuffer<std::uint32_t>::fromHost(s.totals[t].classTotal, device_));
       s.deviceOrientationTotal.push_back(DeviceBuffer<std::uint32_t>::fromHost(s.totals[t].orientationTotal, device_));
+      s.deviceVotes.push_back(DeviceBuffer<kernels::VoteEntry>::fromHost(s.totals[t].votes, device_));
+      s.deviceWalk.push_back(DeviceBuffer<kernels::WalkNode>::fromHost(s.totals[t].walk, device_));
+      s.deviceVoteBox.push_back(DeviceBuffer<float>::fromHost(s.totals[t].voteBox, device_));
       s.deviceForest.trees[t] = s.deviceTrees.back().view();
       s.deviceForest.totals[t] = {s.deviceScale.back().data(), s.deviceClassTotal.back().data(),
-                                  s.deviceOrientationTotal.back().data()};
+                                  s.deviceOrientationTotal.back().data(), s.deviceVotes.back().data(),
+                                  s.deviceWalk.back().data(), s.deviceVoteBox.back().data()};
     }
-    s.deviceTotal = DeviceBuffer<u64>(1, device_);
+    s.deviceLinear = DeviceBuffer<float>(256, device_);
+    s.deviceLinear.upload(forest::detail::srgbLinearTable(), 256);
 #else
     noCuda(device_);
 #endif
@@ -325,17 +334,15 @@ FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& d
   p.grid.cy = camera.cy;
   p.grid.width = camera.width;
   p.grid.height = camera.height;
+  p.cells = cellMapOf(p.grid);
   p.stride = options_.stride;
   p.stridedWidth = (camera.width + p.stride - 1) / p.stride;
   p.stridedHeight = (camera.height + p.stride - 1) / p.stride;
-  p.maxDepth = s.depth;
   const std::size_t elements = std::size_t(p.pixelsPerTree()) * s.trees.size();
   const std::size_t cells = std::size_t(p.grid.cellCount());
   const MeanShiftOptions& ms = options_.meanShift;
   const int starts = kernels::startCount(p.grid, ms.startSpacing);
-  const std::size_t occupancyBlocks = std::size_t(kernels::blocksAlong(p.grid.nx, ms.startSpacing)) *
-                                      kernels::blocksAlong(p.grid.ny, ms.startSpacing) *
-                                      kernels::blocksAlong(p.grid.nz, ms.startSpacing);
+  const std::size_t satValues = std::size_t(kernels::satCornerCount(p.grid)) * kernels::kSatChannels;
   std::vector<kernels::MeanShiftResult> shifted(static_cast<std::size_t>(starts));
 
   FrameDetections result;
@@ -343,26 +350,37 @@ FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& d
     for (int x = 0; x < depth.width(); x += p.stride)
       if (depth(x, y) > 0.0f) ++result.validPixels;
 
+  const int w = camera.width, h = camera.height;
+  const std::size_t planeValues = std::size_t(w + 1) * std::size_t(h + 1) * forest::kFeaturePlaneCount;
   [[maybe_unused]] const bool sync = timings != nullptr;
   std::optional<ScopedTimer> timer;
   if (device_.isCpu()) {
     {
       ScopedTimer stage(timings, "preprocessing");
-      s.hostImages = forest::computeFeatureImages(color.view(), depth.view(), s.featureOptions);
+      // One word more than the planes: the SIMD walk reads 64 bits at the last corner's plane 4.
+      s.hostPlanes.resize(planeValues + 1);
+      s.hostDepth.resize(std::size_t(w) * std::size_t(h));
+      forest::detail::featurePlanesCpu(color.data(), depth.data(), s.hostDepth.data(), s.hostPlanes.data(),
+                                       forest::detail::srgbLinearTable(), w, h, s.featureOptions.useCIELab,
+                                       s.featureOptions.fillDepth);
+      s.images = {s.hostPlanes.data(), s.hostDepth.data(), w, h, colourScaleOf(s.featureOptions)};
     }
     {
       ScopedTimer stage(timings, "voting");
       s.reached.resize(elements);
-      s.grid.assign(cells, 0);
-      detail::voteCpu(s.hostForest, s.hostImages.view(), p, s.reached.data(), s.grid.data());
+      s.grid.resize(cells);
+      detail::voteCpu(s.hostForest, s.images, p, s.reached.data(), s.grid.data(), s.voteScratch);
     }
     timer.emplace(timings, "mean shift");
-    s.occupied.assign(occupancyBlocks, 0);
-    s.total = detail::sumCpu(s.grid.data(), p.grid, ms.startSpacing, s.occupied.data());
-    detail::meanShiftCpu(s.grid.data(), s.occupied.data(), p.grid, ms.startSpacing, ms.windowRadius,
-                         ms.maxIterations, starts, shifted.data());
+    ensureZeroedOnce(s.sat, satValues, device_);
+    detail::summedAreaCpu(s.grid.data(), p.grid, s.sat.data());
+    s.total = kernels::gridTotal(s.sat.data(), p.grid);
+    detail::meanShiftCpu(s.sat.data(), p.grid, ms.startSpacing, ms.windowRadius, ms.maxIterations, starts,
+                         shifted.data());
   } else {
 #if HF_HAVE_CUDA
+    // Every stage is queued on the default stream; the host waits only for the mean-shift
+    // results (and after each stage when timing it).
     {
       ScopedTimer stage(timings, "upload");
       ensureSize(s.deviceColor, std::size_t(color.pixelCount()), device_);
@@ -373,8 +391,12 @@ FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& d
     }
     {
       ScopedTimer stage(timings, "preprocessing");
-      s.deviceImages = forest::computeFeatureImagesCuda(s.deviceColor.data(), s.deviceDepth.data(), camera.width,
-                                                        camera.height, s.featureOptions, device_);
+      ensureSize(s.devicePlanes, planeValues, device_);
+      ensureSize(s.deviceFilledDepth, std::size_t(w) * std::size_t(h), device_);
+      forest::detail::featurePlanesCuda(s.deviceColor.data(), s.deviceDepth.data(), s.deviceFilledDepth.data(),
+                                        s.devicePlanes.data(), s.deviceLinear.data(), w, h,
+                                        s.featureOptions.useCIELab, s.featureOptions.fillDepth);
+      s.images = {s.devicePlanes.data(), s.deviceFilledDepth.data(), w, h, colourScaleOf(s.featureOptions)};
       if (sync) synchronize(device_);
     }
     {
@@ -382,17 +404,17 @@ FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& d
       ensureSize(s.deviceReached, elements, device_);
       ensureSize(s.deviceGrid, cells, device_);
       s.deviceGrid.zero();
-      detail::voteCuda(s.deviceForest, s.deviceImages.view(), p, s.deviceReached.data(), s.deviceGrid.data());
+      detail::voteCuda(s.deviceForest, s.images, p, s.deviceReached.data(), s.deviceGrid.data());
       if (sync) synchronize(device_);
     }
     timer.emplace(timings, "mean shift");
     ensureSize(s.deviceMeanShift, std::size_t(starts), device_);
-    ensureSize(s.deviceOccupied, occupancyBlocks, device_);
-    detail::sumCuda(s.deviceGrid.data(), p.grid, ms.startSpacing, s.deviceTotal.data(), s.deviceOccupied.data());
-    detail::meanShiftCuda(s.deviceGrid.data(), s.deviceOccupied.data(), p.grid, ms.startSpacing, ms.windowRadius,
-                          ms.maxIterations, starts, s.deviceMeanShift.data());
+    ensureZeroedOnce(s.deviceSat, satValues, device_);
+    detail::summedAreaCuda(s.deviceGrid.data(), p.grid, s.deviceSat.data());
+    detail::meanShiftCuda(s.deviceSat.data(), p.grid, ms.startSpacing, ms.windowRadius, ms.maxIterations, starts,
+                          s.deviceMeanShift.data());
     s.deviceMeanShift.download(shifted.data(), shifted.size());
-    s.deviceTotal.download(&s.total, 1);
+    hf::detail::cudaCopyToHost(&s.total, s.deviceSat.data() + (satValues - kernels::kSatChannels), sizeof(u64));
 #else
     noCuda(device_);
 #endif
@@ -473,28 +495,26 @@ std::vector<RegionVotes> Detector::retrieve(const std::vector<HoughRegion>& regi
     const int R = int(std::min<std::size_t>(kernels::kMaxRegions, regions.size() - begin));
     std::vector<kernels::RegionKernel> kernelRegions;
     for (int r = 0; r < R; ++r) kernelRegions.push_back(regionKernelOf(regions[begin + std::size_t(r)], s.params.grid));
-    std::vector<u64> mass(std::size_t(R), 0), classes(std::size_t(R) * C, 0), orientations(std::size_t(R) * M, 0);
+    // [mass: R][class: R·C][orientation: R·M], so CUDA zeroes and reads back one block.
+    std::vector<u64> sums(std::size_t(R) * std::size_t(1 + C + M), 0);
+    u64* const mass = sums.data();
+    u64* const classes = mass + R;
+    u64* const orientations = classes + std::size_t(R) * C;
     if (device_.isCpu()) {
-      detail::retrieveCpu(s.hostForest, s.hostImages.view(), s.params, s.reached.data(), kernelRegions.data(), R, C, M,
-                          mass.data(), classes.data(), orientations.data());
+      detail::retrieveCpu(s.hostForest, s.images, s.params, s.reached.data(), kernelRegions.data(), R, C, M, mass,
+                          classes, orientations);
     } else {
 #if HF_HAVE_CUDA
       ensureSize(s.deviceRegions, std::size_t(kernels::kMaxRegions), device_);
-      ensureSize(s.deviceRegionMass, std::size_t(kernels::kMaxRegions), device_);
-      ensureSize(s.deviceRegionClass, std::size_t(kernels::kMaxRegions) * C, device_);
-      ensureSize(s.deviceRegionOrientation, std::size_t(kernels::kMaxRegions) * M, device_);
+      ensureSize(s.deviceRegionSums, std::size_t(kernels::kMaxRegions) * std::size_t(1 + C + M), device_);
       // Only the R regions in use travel: zeroed, uploaded and read back.
       hf::detail::cudaCopyToDevice(s.deviceRegions.data(), kernelRegions.data(),
-                               kernelRegions.size() * sizeof(kernels::RegionKernel));
-      hf::detail::cudaZero(s.deviceRegionMass.data(), mass.size() * sizeof(u64));
-      hf::detail::cudaZero(s.deviceRegionClass.data(), classes.size() * sizeof(u64));
-      hf::detail::cudaZero(s.deviceRegionOrientation.data(), orientations.size() * sizeof(u64));
-      detail::retrieveCuda(s.deviceForest, s.deviceImages.view(), s.params, s.deviceReached.data(),
-                           s.deviceRegions.data(), R, C, M, s.deviceRegionMass.data(), s.deviceRegionClass.data(),
-                           s.deviceRegionOrientation.data());
-      hf::detail::cudaCopyToHost(mass.data(), s.deviceRegionMass.data(), mass.size() * sizeof(u64));
-      hf::detail::cudaCopyToHost(classes.data(), s.deviceRegionClass.data(), classes.size() * sizeof(u64));
-      hf::detail::cudaCopyToHost(orientations.data(), s.deviceRegionOrientation.data(), orientations.size() * sizeof(u64));
+                                   kernelRegions.size() * sizeof(kernels::RegionKernel));
+      u64* const deviceMass = s.deviceRegionSums.data();
+      hf::detail::cudaZero(deviceMass, sums.size() * sizeof(u64));
+      detail::retrieveCuda(s.deviceForest, s.images, s.params, s.deviceReached.data(), s.deviceRegions.data(), R, C,
+                           M, deviceMass, deviceMass + R, deviceMass + R + std::size_t(R) * C);
+      hf::detail::cudaCopyToHost(sums.data(), deviceMass, sums.size() * sizeof(u64));
 #else
       noCuda(device_);
 #endif
@@ -551,13 +571,13 @@ std::vector<EvaluationBlock> Detector::evaluationBlocks(int blockSize) {
   const int C = s.classCount;
   std::vector<u64> blockClass(blocks * C, 0);
   if (device_.isCpu()) {
-    detail::blockClassesCpu(s.hostForest, s.hostImages.view(), s.params, s.reached.data(), blockSize, bx, by, C,
+    detail::blockClassesCpu(s.hostForest, s.images, s.params, s.reached.data(), blockSize, bx, by, C,
                             blockClass.data());
   } else {
 #if HF_HAVE_CUDA
     ensureSize(s.deviceBlockClass, blocks * C, device_);
     s.deviceBlockClass.zero();
-    detail::blockClassesCuda(s.deviceForest, s.deviceImages.view(), s.params, s.deviceReached.data(), blockSize, bx, by,
+    detail::blockClassesCuda(s.deviceForest, s.images, s.params, s.deviceReached.data(), blockSize, bx, by,
                              C, s.deviceBlockClass.data());
     blockClass = s.deviceBlockClass.toHost();
 #else

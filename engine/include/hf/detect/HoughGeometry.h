@@ -25,28 +25,73 @@ struct HoughGeometry {
   HF_HD_INLINE float zFar() const { return zNear + zStep * float(nz); }
 };
 
+/// The map from a camera-frame point to continuous cell coordinates, derived once from a
+/// geometry: cx' = ax·(x/z) + bx, cy' = ay·(y/z) + by, cz' = (z − zNear)·rz, i.e. the
+/// pixel u = fx·x/z + cx scaled by nx/width with the pixel centre at +0.5 (and likewise
+/// y), folded into one multiply-add after the single division x·(1/z). Every vote goes
+/// through it, so the constants are computed once (correctly rounded, no FMA) and
+/// passed to the kernels: both backends map every point to the same cell.
+struct CellMap {
+  float ax = 0, bx = 0, ay = 0, by = 0;
+  float zNear = 0, rz = 0;
+  int nx = 0, ny = 0, nz = 0;
+};
+
+HF_HD_INLINE CellMap cellMapOf(const HoughGeometry& g) {
+  namespace e = forest::exact;
+  CellMap m;
+  const float sx = e::div(float(g.nx), float(g.width)), sy = e::div(float(g.ny), float(g.height));
+  m.ax = e::mul(g.fx, sx);
+  m.bx = e::mul(e::add(g.cx, 0.5f), sx);
+  m.ay = e::mul(g.fy, sy);
+  m.by = e::mul(e::add(g.cy, 0.5f), sy);
+  m.zNear = g.zNear;
+  m.rz = e::div(1.0f, g.zStep);
+  m.nx = g.nx;
+  m.ny = g.ny;
+  m.nz = g.nz;
+  return m;
+}
+
 /// Continuous cell coordinates of a camera-frame point (metres); false when z <= 0.
-HF_HD_INLINE bool cellCoordinates(const HoughGeometry& g, float x, float y, float z, float& fx, float& fy, float& fz) {
+HF_HD_INLINE bool cellCoordinates(const CellMap& m, float x, float y, float z, float& fx, float& fy, float& fz) {
   namespace e = forest::exact;
   if (!(z > 0.0f)) return false;
-  const float u = e::add(e::div(e::mul(g.fx, x), z), g.cx);
-  const float v = e::add(e::div(e::mul(g.fy, y), z), g.cy);
-  fx = e::div(e::mul(e::add(u, 0.5f), float(g.nx)), float(g.width));
-  fy = e::div(e::mul(e::add(v, 0.5f), float(g.ny)), float(g.height));
-  fz = e::div(e::sub(z, g.zNear), g.zStep);
+  const float inv = e::div(1.0f, z);
+  fx = e::add(e::mul(m.ax, e::mul(x, inv)), m.bx);
+  fy = e::add(e::mul(m.ay, e::mul(y, inv)), m.by);
+  fz = e::mul(e::sub(z, m.zNear), m.rz);
   return true;
 }
 
+/// The linear index of the cell holding a camera-frame point, or -1 when it is outside
+/// the space; branch-free, so a CPU loop over many points vectorises.
+HF_HD_INLINE std::int32_t cellIndexOf(const CellMap& m, float x, float y, float z) {
+  namespace e = forest::exact;
+  const float inv = e::div(1.0f, z);
+  const float fx = e::add(e::mul(m.ax, e::mul(x, inv)), m.bx);
+  const float fy = e::add(e::mul(m.ay, e::mul(y, inv)), m.by);
+  const float fz = e::mul(e::sub(z, m.zNear), m.rz);
+  const bool inside = (z > 0.0f) & (fx >= 0.0f) & (fy >= 0.0f) & (fz >= 0.0f) & (fx < float(m.nx)) &
+                      (fy < float(m.ny)) & (fz < float(m.nz));
+  // Truncate clamped values, so points outside (or NaN) convert without overflow.
+  const int ix = int(inside ? fx : 0.0f), iy = int(inside ? fy : 0.0f), iz = int(inside ? fz : 0.0f);
+  return inside ? ix + m.nx * (iy + m.ny * iz) : -1;
+}
+
 /// The cell holding a camera-frame point; false when it is outside the space.
-HF_HD_INLINE bool cellOf(const HoughGeometry& g, float x, float y, float z, int& ix, int& iy, int& iz) {
+HF_HD_INLINE bool cellOf(const CellMap& m, float x, float y, float z, int& ix, int& iy, int& iz) {
   float fx, fy, fz;
-  if (!cellCoordinates(g, x, y, z, fx, fy, fz)) return false;
-  if (!(fx >= 0.0f && fy >= 0.0f && fz >= 0.0f && fx < float(g.nx) && fy < float(g.ny) && fz < float(g.nz)))
+  if (!cellCoordinates(m, x, y, z, fx, fy, fz)) return false;
+  if (!(fx >= 0.0f && fy >= 0.0f && fz >= 0.0f && fx < float(m.nx) && fy < float(m.ny) && fz < float(m.nz)))
     return false;
   ix = int(fx);
   iy = int(fy);
   iz = int(fz);
   return true;
+}
+HF_HD_INLINE bool cellOf(const HoughGeometry& g, float x, float y, float z, int& ix, int& iy, int& iz) {
+  return cellOf(cellMapOf(g), x, y, z, ix, iy, iz);
 }
 
 HF_HD_INLINE std::int64_t cellIndex(const HoughGeometry& g, int ix, int iy, int iz) {

@@ -1,0 +1,32 @@
+#pragma once
+// What the detector derives from each tree once (kernels::NodeTotalsView): per statistics
+// node the vote scale (object probability / votes in the cube), class and orientation
+// totals and the box of its votes' offsets; per vote entry the bin's centre
+// (kernels::VoteEntry); per node the walk node (WalkKernels.h) at the chosen depth.
+
+#include <cstdint>
+#include <vector>
+
+#include "detect/DetectKernels.h"
+#include "hf/forest/TreeModel.h"
+
+namespace hf::detect {
+
+/// One tree's tables on the host.
+struct ForestTables {
+  std::vector<float> voteScale;
+  std::vector<std::uint32_t> classTotal, orientationTotal;
+  std::vector<kernels::VoteEntry> votes;
+  std::vector<kernels::WalkNode> walk;
+  std::vector<float> voteBox;  // [statisticsCount, 6]
+
+  /// Host pointers for the CPU kernels.
+  kernels::NodeTotalsView view() const {
+    return {voteScale.data(), classTotal.data(), orientationTotal.data(), votes.data(), walk.data(), voteBox.data()};
+  }
+};
+
+/// The tables of `tree` walked to depth `depth` (root = 1).
+ForestTables forestTablesOf(const forest::Tree& tree, int depth);
+
+}  // namespace hf::detect
