@@ -82,7 +82,9 @@ void declareDetect(ArgParser& parser) {
       .option({"--stride"}, "S", "vote with every S-th pixel in x and y", "1")
       .option({"--threshold"}, "T", "minimum normalised vote mass of a detection", "0.02")
       .option({"--frames", "-n"}, "N", "stop after N frames (default: all; required for a live sensor)")
-      .option({"--orientation"}, "HOW", "modal (the modal bin, as the thesis) or refined (weighted mean around it)",
+      .option({"--orientation"}, "HOW",
+              "modal (the modal bin of all votes, as the thesis) or refined (class-weighted votes, kernel-density "
+              "mode and mean shift over rotations)",
               "refined")
       .option({"--boxes"}, "DATASET", "take each class's box size from the annotations of this (training) dataset")
       .epilog("Example: hf detect -if /tmp/test/dataset/test-0 -ifo /tmp/forest/tree-*.json.gz --out /tmp/seen --profile");

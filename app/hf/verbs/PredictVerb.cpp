@@ -34,7 +34,9 @@ void declarePredict(ArgParser& parser) {
       .option({"--frames", "-n"}, "N", "evaluate only the first N frames (default: all)")
       .option({"--block"}, "B", "evaluation-grid blocks of B x B x B Hough cells", "8")
       .option({"--threshold"}, "T", "minimum normalised vote mass of a mean-shift detection (report.json)", "0.02")
-      .option({"--orientation"}, "HOW", "modal (the modal bin, as the thesis) or refined (weighted mean around it)",
+      .option({"--orientation"}, "HOW",
+              "modal (the modal bin of all votes, as the thesis) or refined (class-weighted votes, kernel-density "
+              "mode and mean shift over rotations)",
               "refined")
       .epilog("Writes, as curfil_predict did:\n"
               "  performance.data       # Avg_Precision Avg_Accuracy Avg_Orientation_Error(Degrees)\n"

@@ -24,8 +24,8 @@ void voteCpu(const kernels::ForestView& forest, const forest::FeatureImagesView&
              std::int32_t* reached, u64* grid, CpuVoteScratch& scratch);
 void retrieveCpu(const kernels::ForestView& forest, const forest::FeatureImagesView& images,
                  const kernels::VoteParams& p, const std::int32_t* reached, const kernels::RegionKernel* regions,
-                 int regionCount, int classCount, int orientationBins, u64* regionMass, u64* regionClass,
-                 u64* regionOrientation);
+                 int regionCount, int classCount, int orientationBins, bool classOrientations, u64* regionMass,
+                 u64* regionClass, u64* regionOrientation);
 void blockClassesCpu(const kernels::ForestView& forest, const forest::FeatureImagesView& images,
                      const kernels::VoteParams& p, const std::int32_t* reached, int blockSize, int bx, int by,
                      int classCount, u64* blockClass);
@@ -40,8 +40,8 @@ void voteCuda(const kernels::ForestView& forest, const forest::FeatureImagesView
               std::int32_t* reached, u64* grid);
 void retrieveCuda(const kernels::ForestView& forest, const forest::FeatureImagesView& images,
                   const kernels::VoteParams& p, const std::int32_t* reached, const kernels::RegionKernel* regions,
-                  int regionCount, int classCount, int orientationBins, u64* regionMass, u64* regionClass,
-                  u64* regionOrientation);
+                  int regionCount, int classCount, int orientationBins, bool classOrientations, u64* regionMass,
+                  u64* regionClass, u64* regionOrientation);
 void blockClassesCuda(const kernels::ForestView& forest, const forest::FeatureImagesView& images,
                       const kernels::VoteParams& p, const std::int32_t* reached, int blockSize, int bx, int by,
                       int classCount, u64* blockClass);

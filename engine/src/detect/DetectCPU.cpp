@@ -147,13 +147,13 @@ void voteCpu(const kernels::ForestView& forest, const forest::FeatureImagesView&
 
 void retrieveCpu(const kernels::ForestView& forest, const forest::FeatureImagesView& images,
                  const kernels::VoteParams& p, const std::int32_t* reached, const kernels::RegionKernel* regions,
-                 int regionCount, int classCount, int orientationBins, u64* regionMass, u64* regionClass,
-                 u64* regionOrientation) {
+                 int regionCount, int classCount, int orientationBins, bool classOrientations, u64* regionMass,
+                 u64* regionClass, u64* regionOrientation) {
   // Each thread sums into its own copy (a locked add per histogram entry cost more than
   // the rest of the pass), then the copies are added up: integers, so in any order.
   const std::int64_t n = p.pixelsPerTree() * forest.treeCount;
   const std::size_t R = std::size_t(regionCount), classValues = R * std::size_t(classCount),
-                    orientationValues = R * std::size_t(orientationBins);
+                    orientationValues = R * std::size_t(classOrientations ? classCount : 1) * std::size_t(orientationBins);
 #pragma omp parallel
   {
     std::vector<u64> own(R + classValues + orientationValues, 0);
@@ -164,7 +164,8 @@ void retrieveCpu(const kernels::ForestView& forest, const forest::FeatureImagesV
     for (std::int64_t begin = 0; begin < n; begin += kVoteChunk) {
       const std::int64_t end = std::min(n, begin + kVoteChunk);
       for (std::int64_t i = begin; i < end; ++i)
-        kernels::retrieveElement(forest, images, p, i, reached, regions, regionCount, classCount, orientationBins, mass,
+        kernels::retrieveElement(forest, images, p, i, reached, regions, regionCount, classCount, orientationBins,
+                                 classOrientations, mass,
                                  classes, orientations, kernels::PlainAdd{});
     }
 #pragma omp critical(hf_detect_retrieve)

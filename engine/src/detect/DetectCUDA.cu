@@ -80,10 +80,10 @@ void voteCuda(const kernels::ForestView& forest, const forest::FeatureImagesView
 
 void retrieveCuda(const kernels::ForestView& forest, const forest::FeatureImagesView& images,
                   const kernels::VoteParams& p, const std::int32_t* reached, const kernels::RegionKernel* regions,
-                  int regionCount, int classCount, int orientationBins, u64* regionMass, u64* regionClass,
-                  u64* regionOrientation) {
-  retrieveImpl<Backend::Cuda>(forest, images, p, reached, regions, regionCount, classCount, orientationBins, regionMass,
-                              regionClass, regionOrientation);
+                  int regionCount, int classCount, int orientationBins, bool classOrientations, u64* regionMass,
+                  u64* regionClass, u64* regionOrientation) {
+  retrieveImpl<Backend::Cuda>(forest, images, p, reached, regions, regionCount, classCount, orientationBins,
+                              classOrientations, regionMass, regionClass, regionOrientation);
 }
 
 void blockClassesCuda(const kernels::ForestView& forest, const forest::FeatureImagesView& images,

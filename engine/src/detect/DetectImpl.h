@@ -21,14 +21,14 @@ template <Backend B>
 void retrieveImpl(const kernels::ForestView& forest, const forest::FeatureImagesView& images,
                   const kernels::VoteParams& p, const std::int32_t* reached,
                   const kernels::RegionKernel* regions,  // [regionCount]
-                  int regionCount, int classCount, int orientationBins,
+                  int regionCount, int classCount, int orientationBins, bool classOrientations,
                   kernels::u64* regionMass,           // [regionCount], zeroed
                   kernels::u64* regionClass,          // [regionCount, classCount], zeroed
-                  kernels::u64* regionOrientation) {  // [regionCount, orientationBins], zeroed
+                  kernels::u64* regionOrientation) {  // [regionCount, classCount or 1, orientationBins], zeroed
   const std::int64_t n = p.pixelsPerTree() * forest.treeCount;
   parallelFor<B>(n, [=] HF_HD(std::int64_t i) {
     kernels::retrieveElement(forest, images, p, i, reached, regions, regionCount, classCount, orientationBins,
-                             regionMass, regionClass, regionOrientation, kernels::AtomicAdd{});
+                             classOrientations, regionMass, regionClass, regionOrientation, kernels::AtomicAdd{});
   });
 }
 

@@ -41,7 +41,13 @@ struct NodeTotalsView {
   const VoteEntry* votes = nullptr;  ///< [voteEntries] the tree's voteBin/voteCount, indexed like them
   const WalkNode* walk = nullptr;    ///< [nodeCount] the tree's nodes as walkNodesOf gives them
   const float* voteBox = nullptr;    ///< [statisticsCount, 6] min x, y, z then max x, y, z of the votes' offsets
+  /// [statisticsCount] how much the node's orientation histogram counts, 2^-16 fixed point:
+  /// its purity Σ p² over the bins (1 = every sample in one bin).
+  const std::uint32_t* orientationWeight = nullptr;
 };
+
+/// Fixed-point scale of NodeTotalsView::orientationWeight.
+inline constexpr int kOrientationWeightBits = 16;
 
 /// The entry of bin `bin` (forest::voteBinCentre) with count `count`.
 HF_HD_INLINE VoteEntry voteEntryOf(const forest::VoteCubeGeometry& cube, int bin, std::uint32_t count) {
@@ -205,10 +211,10 @@ HF_HD_INLINE void retrieveElement(const ForestView& forest, const forest::Featur
                                   const VoteParams& p, std::int64_t i,
                                   const std::int32_t* reached,  // [trees, stridedHeight, stridedWidth]
                                   const RegionKernel* regions, int regionCount,  // [regionCount <= 64]
-                                  int classCount, int orientationBins,
-                                  u64* regionMass,          // [regionCount]
-                                  u64* regionClass,         // [regionCount, classCount]
-                                  u64* regionOrientation,  // [regionCount, orientationBins]
+                                  int classCount, int orientationBins, bool classOrientations,
+                                  u64* regionMass,         // [regionCount]
+                                  u64* regionClass,        // [regionCount, classCount]
+                                  u64* regionOrientation,  // [regionCount, classCount or 1, orientationBins]
                                   const Add& add) {
   const int s = reached[i];
   if (s < 0) return;
@@ -272,11 +278,32 @@ HF_HD_INLINE void retrieveElement(const ForestView& forest, const forest::Featur
     const std::uint32_t n = oe - ob;
     if (orientationTotal == 0 || n == 0) continue;
     const std::uint32_t first = std::uint32_t(i % std::int64_t(n));
-    for (std::uint32_t j = 0; j < n; ++j) {
-      std::uint32_t k = first + j;
-      k = k >= n ? k - n : k;
-      const u64 v = mass[r] * u64(tree.orientationCount[ob + k]) / orientationTotal;
-      if (v) add(regionOrientation + std::int64_t(r) * orientationBins + tree.orientationBin[ob + k], v);
+    if (!classOrientations) {
+      // The thesis: one histogram per region, each node's weighted by its votes' mass.
+      for (std::uint32_t j = 0; j < n; ++j) {
+        std::uint32_t k = first + j;
+        k = k >= n ? k - n : k;
+        const u64 v = mass[r] * u64(tree.orientationCount[ob + k]) / orientationTotal;
+        if (v) add(regionOrientation + std::int64_t(r) * orientationBins + tree.orientationBin[ob + k], v);
+      }
+      continue;
+    }
+    // One histogram per region and object class: each node's weighted by its votes'
+    // mass × its share of that class × its purity, so the nodes of other objects, of the
+    // background and of no particular orientation count less.
+    if (classTotal == 0) continue;
+    const u64 weight = forest.totals[t].orientationWeight[s];
+    for (int c = 1; c < classCount; ++c) {
+      const u64 classMass = mass[r] * u64(tree.classCounts[std::int64_t(s) * classCount + c]) / classTotal;
+      const u64 w = (classMass * weight) >> kOrientationWeightBits;
+      if (w == 0) continue;
+      u64* histogram = regionOrientation + (std::int64_t(r) * classCount + c) * orientationBins;
+      for (std::uint32_t j = 0; j < n; ++j) {
+        std::uint32_t k = first + j;
+        k = k >= n ? k - n : k;
+        const u64 v = w * u64(tree.orientationCount[ob + k]) / orientationTotal;
+        if (v) add(histogram + tree.orientationBin[ob + k], v);
+      }
     }
   }
 }

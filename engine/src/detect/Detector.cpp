@@ -10,6 +10,7 @@
 
 #include "detect/DetectBackends.h"
 #include "detect/ForestTables.h"
+#include "detect/OrientationEstimate.h"
 #include "detect/WalkSimd.h"
 #include "forest/FeatureImagesBackends.h"
 #include "hf/Config.h"
@@ -95,41 +96,6 @@ kernels::RegionKernel regionKernelOf(const HoughRegion& region, const HoughGeome
   }
   k.boundRadius = bound * 1.001f + 1e-4f;
   return k;
-}
-
-// The quaternion of an orientation bin's centre (qw = sqrt(1 - |q|^2), normalised).
-Eigen::Vector4d binQuaternion(const forest::OrientationGeometry& geometry, int bin) {
-  float qx, qy, qz;
-  forest::orientationBinCentre(geometry, bin, qx, qy, qz);
-  const float qw = std::sqrt(std::max(0.0f, 1.0f - qx * qx - qy * qy - qz * qz));
-  return Eigen::Vector4d(qw, qx, qy, qz).normalized();
-}
-
-// The modal bin's quaternion; refined: the vote-weighted mean of the quaternions of the
-// 3x3x3 bins around it (signs aligned with the mode), normalised.
-Eigen::Quaternionf orientationOfBins(const forest::OrientationGeometry& geometry, const u64* votes, int mode,
-                                     bool refine) {
-  const Eigen::Vector4d modal = binQuaternion(geometry, mode);
-  Eigen::Vector4d q = modal;
-  if (refine) {
-    const int m = geometry.bins;
-    const int mx = mode % m, my = (mode / m) % m, mz = mode / (m * m);
-    Eigen::Vector4d sum = Eigen::Vector4d::Zero();
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int x = mx + dx, y = my + dy, z = mz + dz;
-          if (x < 0 || y < 0 || z < 0 || x >= m || y >= m || z >= m) continue;
-          const int bin = x + m * (y + m * z);
-          if (votes[bin] == 0) continue;
-          Eigen::Vector4d b = binQuaternion(geometry, bin);
-          if (b.dot(modal) < 0.0) b = -b;
-          sum += double(votes[bin]) * b;
-        }
-    if (sum.norm() > 0.0) q = sum.normalized();
-  }
-  if (q[0] < 0.0) q = -q;
-  return Eigen::Quaternionf(float(q[0]), float(q[1]), float(q[2]), float(q[3]));
 }
 
 }  // namespace
@@ -243,6 +209,8 @@ Detector::Detector(std::vector<forest::Tree> trees, DetectorOptions options, Dev
   HF_REQUIRE(ms.windowRadius >= 0 && ms.startSpacing >= 1 && ms.maxIterations >= 0 && ms.mergeDistance >= 0.0f &&
                  ms.maxDetections >= 0 && std::isfinite(ms.threshold),
              "detector: bad mean-shift options (radius >= 0, spacing >= 1, iterations >= 0, merge distance >= 0)");
+  HF_REQUIRE(options_.orientationKernelDegrees > 0.0f && options_.orientationKernelDegrees <= 180.0f,
+             "detector: the orientation kernel must be in (0, 180] degrees");
   HF_REQUIRE(ms.maxDetections <= kernels::kMaxRegions,
              "detector: at most " + std::to_string(kernels::kMaxRegions) + " detections per frame");
 
@@ -495,25 +463,28 @@ std::vector<RegionVotes> Detector::retrieve(const std::vector<HoughRegion>& regi
     const int R = int(std::min<std::size_t>(kernels::kMaxRegions, regions.size() - begin));
     std::vector<kernels::RegionKernel> kernelRegions;
     for (int r = 0; r < R; ++r) kernelRegions.push_back(regionKernelOf(regions[begin + std::size_t(r)], s.params.grid));
-    // [mass: R][class: R·C][orientation: R·M], so CUDA zeroes and reads back one block.
-    std::vector<u64> sums(std::size_t(R) * std::size_t(1 + C + M), 0);
+    // [mass: R][class: R·C][orientation: R·L·M], L = C histograms per region (one per
+    // class) when refining, else 1; so CUDA zeroes and reads back one block.
+    const bool perClass = options_.refineOrientation;
+    const int L = perClass ? C : 1;
+    std::vector<u64> sums(std::size_t(R) * std::size_t(1 + C + L * M), 0);
     u64* const mass = sums.data();
     u64* const classes = mass + R;
     u64* const orientations = classes + std::size_t(R) * C;
     if (device_.isCpu()) {
-      detail::retrieveCpu(s.hostForest, s.images, s.params, s.reached.data(), kernelRegions.data(), R, C, M, mass,
-                          classes, orientations);
+      detail::retrieveCpu(s.hostForest, s.images, s.params, s.reached.data(), kernelRegions.data(), R, C, M, perClass,
+                          mass, classes, orientations);
     } else {
 #if HF_HAVE_CUDA
       ensureSize(s.deviceRegions, std::size_t(kernels::kMaxRegions), device_);
-      ensureSize(s.deviceRegionSums, std::size_t(kernels::kMaxRegions) * std::size_t(1 + C + M), device_);
+      ensureSize(s.deviceRegionSums, std::size_t(kernels::kMaxRegions) * std::size_t(1 + C + C * M), device_);
       // Only the R regions in use travel: zeroed, uploaded and read back.
       hf::detail::cudaCopyToDevice(s.deviceRegions.data(), kernelRegions.data(),
                                    kernelRegions.size() * sizeof(kernels::RegionKernel));
       u64* const deviceMass = s.deviceRegionSums.data();
       hf::detail::cudaZero(deviceMass, sums.size() * sizeof(u64));
       detail::retrieveCuda(s.deviceForest, s.images, s.params, s.deviceReached.data(), s.deviceRegions.data(), R, C,
-                           M, deviceMass, deviceMass + R, deviceMass + R + std::size_t(R) * C);
+                           M, perClass, deviceMass, deviceMass + R, deviceMass + R + std::size_t(R) * C);
       hf::detail::cudaCopyToHost(sums.data(), deviceMass, sums.size() * sizeof(u64));
 #else
       noCuda(device_);
@@ -525,22 +496,23 @@ std::vector<RegionVotes> Detector::retrieve(const std::vector<HoughRegion>& regi
       v.classScores.resize(std::size_t(C));
       for (int c = 0; c < C; ++c) v.classScores[std::size_t(c)] = double(classes[std::size_t(r) * C + c]) * kFixedToVotes;
       v.classId = eval::argmaxObjectClass(v.classScores);
+      // The region's histogram: of its class when refining (of all object classes when
+      // no class votes reached it), else the thesis's one.
+      std::vector<u64> histogram(std::size_t(M), 0);
+      const u64* layers = orientations + std::size_t(r) * L * M;
+      if (!perClass) {
+        std::copy(layers, layers + M, histogram.begin());
+      } else if (v.classId > 0) {
+        std::copy(layers + std::size_t(v.classId) * M, layers + std::size_t(v.classId + 1) * M, histogram.begin());
+      } else {
+        for (int c = 1; c < C; ++c)
+          for (int b = 0; b < M; ++b) histogram[std::size_t(b)] += layers[std::size_t(c) * M + b];
+      }
       v.orientationVotes.resize(std::size_t(M));
-      int best = -1;
-      u64 bestVotes = 0;
-      for (int b = 0; b < M; ++b) {
-        const u64 value = orientations[std::size_t(r) * M + b];
-        v.orientationVotes[std::size_t(b)] = double(value) * kFixedToVotes;
-        if (value > bestVotes) {
-          bestVotes = value;
-          best = b;
-        }
-      }
-      if (best >= 0) {
-        v.orientation = orientationOfBins(orientation, &orientations[std::size_t(r) * M], best,
-                                          options_.refineOrientation);
-        v.hasOrientation = true;
-      }
+      for (int b = 0; b < M; ++b) v.orientationVotes[std::size_t(b)] = double(histogram[std::size_t(b)]) * kFixedToVotes;
+      v.hasOrientation = perClass ? refinedOrientation(orientation, histogram.data(), options_.orientationKernelDegrees,
+                                                       v.orientation)
+                                  : modalOrientation(orientation, histogram.data(), v.orientation);
       out.push_back(std::move(v));
     }
   }

@@ -1,6 +1,7 @@
 #include "detect/ForestTables.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace hf::detect {
@@ -12,6 +13,7 @@ ForestTables forestTablesOf(const forest::Tree& tree, int depth) {
   totals.voteScale.assign(std::size_t(n), 0.0f);
   totals.classTotal.assign(std::size_t(n), 0);
   totals.orientationTotal.assign(std::size_t(n), 0);
+  totals.orientationWeight.assign(std::size_t(n), 0);
   for (std::size_t k = 0; k < tree.voteBin.size(); ++k)
     totals.votes.push_back(kernels::voteEntryOf(tree.parameters.voteCube, int(tree.voteBin[k]), tree.voteCount[k]));
   totals.voteBox.assign(std::size_t(n) * 6, 0.0f);
@@ -42,6 +44,15 @@ ForestTables forestTablesOf(const forest::Tree& tree, int depth) {
       orientations += tree.orientationCount[k];
     totals.classTotal[s] = std::uint32_t(std::min<std::uint64_t>(all, 0xffffffffu));
     totals.orientationTotal[s] = std::uint32_t(std::min<std::uint64_t>(orientations, 0xffffffffu));
+    // Purity Σ p² of the orientation histogram, 2^-16 fixed point (rounded on the host
+    // once, so both backends weight alike).
+    double purity = 0.0;
+    for (std::uint32_t k = tree.orientationBegin[s]; k < tree.orientationBegin[s + 1]; ++k) {
+      const double share = double(tree.orientationCount[k]) / double(orientations);
+      purity += share * share;
+    }
+    totals.orientationWeight[s] =
+        std::uint32_t(std::lround(std::min(1.0, purity) * double(1u << kernels::kOrientationWeightBits)));
     if (all > 0 && votes > 0) {
       const double objectProbability = double(all - background) / double(all);
       totals.voteScale[s] = float(objectProbability / double(votes));

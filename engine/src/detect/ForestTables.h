@@ -1,7 +1,7 @@
 #pragma once
 // What the detector derives from each tree once (kernels::NodeTotalsView): per statistics
 // node the vote scale (object probability / votes in the cube), class and orientation
-// totals and the box of its votes' offsets; per vote entry the bin's centre
+// totals, the box of its votes' offsets and the weight of its orientation histogram; per vote entry the bin's centre
 // (kernels::VoteEntry); per node the walk node (WalkKernels.h) at the chosen depth.
 
 #include <cstdint>
@@ -19,10 +19,12 @@ struct ForestTables {
   std::vector<kernels::VoteEntry> votes;
   std::vector<kernels::WalkNode> walk;
   std::vector<float> voteBox;  // [statisticsCount, 6]
+  std::vector<std::uint32_t> orientationWeight;  // [statisticsCount], 2^-16
 
   /// Host pointers for the CPU kernels.
   kernels::NodeTotalsView view() const {
-    return {voteScale.data(), classTotal.data(), orientationTotal.data(), votes.data(), walk.data(), voteBox.data()};
+    return {voteScale.data(), classTotal.data(), orientationTotal.data(), votes.data(),
+            walk.data(),      voteBox.data(),    orientationWeight.data()};
   }
 };
 

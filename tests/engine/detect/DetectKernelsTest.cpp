@@ -279,16 +279,22 @@ TEST(DetectCpu, SecondPassWithOwnSumsIsTheAtomicPass) {
     regions.push_back(sphere);
   }
   const int R = int(regions.size()), C = 4, M = 1331;
-  std::vector<u64> massA(std::size_t(R), 0), classA(std::size_t(R) * C, 0), orientationA(std::size_t(R) * M, 0);
-  std::vector<u64> mass = massA, classes = classA, orientations = orientationA;
-  detail::retrieveImpl<Backend::Cpu>(f.forestView, f.view, f.p, reached.data(), regions.data(), R, C, M, massA.data(),
-                                     classA.data(), orientationA.data());
-  detail::retrieveCpu(f.forestView, f.view, f.p, reached.data(), regions.data(), R, C, M, mass.data(), classes.data(),
-                      orientations.data());
-  for (int r = 0; r < R; ++r) EXPECT_GT(massA[std::size_t(r)], 0u) << "region " << r;
-  EXPECT_EQ(mass, massA);
-  EXPECT_EQ(classes, classA);
-  EXPECT_EQ(orientations, orientationA);
+  for (const bool perClass : {false, true}) {
+    const std::size_t L = perClass ? std::size_t(C) : 1;
+    std::vector<u64> massA(std::size_t(R), 0), classA(std::size_t(R) * C, 0), orientationA(std::size_t(R) * L * M, 0);
+    std::vector<u64> mass = massA, classes = classA, orientations = orientationA;
+    detail::retrieveImpl<Backend::Cpu>(f.forestView, f.view, f.p, reached.data(), regions.data(), R, C, M, perClass,
+                                       massA.data(), classA.data(), orientationA.data());
+    detail::retrieveCpu(f.forestView, f.view, f.p, reached.data(), regions.data(), R, C, M, perClass, mass.data(),
+                        classes.data(), orientations.data());
+    for (int r = 0; r < R; ++r) EXPECT_GT(massA[std::size_t(r)], 0u) << "region " << r;
+    u64 orientationMass = 0;
+    for (u64 v : orientationA) orientationMass += v;
+    EXPECT_GT(orientationMass, 0u);
+    EXPECT_EQ(mass, massA);
+    EXPECT_EQ(classes, classA);
+    EXPECT_EQ(orientations, orientationA) << "per class " << perClass;
+  }
 }
 
 }  // namespace

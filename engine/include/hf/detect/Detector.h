@@ -53,9 +53,14 @@ struct DetectorOptions {
   /// Box edge lengths (metres) per class for the detections; classes not listed get defaultBoxSize.
   std::map<int, Eigen::Vector3f> classBoxSizes;
   Eigen::Vector3f defaultBoxSize = Eigen::Vector3f::Constant(0.5f);
-  /// Orientation = vote-weighted mean of the 3x3x3 orientation bins around the modal bin
-  /// (finer than a bin); false: the modal bin's centre, as the thesis.
+  /// Orientation of a region: true = its votes in one histogram per object class, each
+  /// node weighted by its votes' mass × its share of the class × the purity of its
+  /// orientation histogram; of the region's class, the mode of a flat kernel density over
+  /// rotations (q and −q alike) refined by mean shift with signs aligned
+  /// (src/detect/OrientationEstimate.h); false = the modal bin of all votes (the thesis).
   bool refineOrientation = true;
+  /// Kernel of the refined estimate: rotations within this angle of each other (degrees).
+  float orientationKernelDegrees = 45.0f;
 };
 
 /// A region of the Hough space for the second pass: a cube of cells around a cell, or a
