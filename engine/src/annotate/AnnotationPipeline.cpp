@@ -10,6 +10,7 @@
 #include "hf/core/Error.h"
 #include "hf/fusion/KinectFusion.h"
 #include "hf/io/DepthConversion.h"
+#include "io/DatasetFileNames.h"
 
 namespace hf::annotate {
 
@@ -108,7 +109,14 @@ std::int64_t DatasetSink::write(io::DatasetFrame frame, const Pose& worldFromCam
 }
 
 void DatasetSink::writePoses() {
-  io::TumTrajectory sorted = poses_;
+  // Only the frames on disk: a frame's JSON is written last, so when writing failed the
+  // frames queued but never completed (absent) keep no pose either.
+  io::TumTrajectory sorted;
+  for (const io::TimedPose& p : poses_) {
+    std::error_code ec;
+    const std::string json = io::detail::frameStem(std::int64_t(p.timestamp)) + ".json";
+    if (std::filesystem::exists(writer_.folder() / json, ec)) sorted.push_back(p);
+  }
   std::sort(sorted.begin(), sorted.end(), [](const io::TimedPose& a, const io::TimedPose& b) { return a.timestamp < b.timestamp; });
   io::writeTumTrajectory(writer_.folder() / kCameraPosesFileName, sorted);
 }

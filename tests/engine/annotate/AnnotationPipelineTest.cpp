@@ -6,6 +6,13 @@
 #include "hf/annotate/BopExport.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <thread>
 
 #include "AnnotateTestScene.h"
 #include "TestSupport.h"
@@ -167,6 +174,80 @@ TEST(AnnotationPipeline, AFailingWriterStopsWithAClearErrorAndKeepsTheFramesWrit
   const io::DatasetReader reader(out);
   ASSERT_EQ(reader.frameCount(), 3);
   for (std::int64_t i = 0; i < 3; ++i) EXPECT_NO_THROW(reader.read(i));
+}
+
+// Makes the kernel refuse to grow any file of this process beyond `bytes` (RLIMIT_FSIZE,
+// with SIGXFSZ ignored so that write() fails with EFBIG instead of killing the process):
+// what a full disk does to the writer's files, without a real filesystem to fill.
+// Restores the limit and the signal's disposition when it goes out of scope.
+class FileSizeLimit {
+ public:
+  FileSizeLimit() {
+    ::getrlimit(RLIMIT_FSIZE, &saved_);
+    previousHandler_ = std::signal(SIGXFSZ, SIG_IGN);
+  }
+  ~FileSizeLimit() {
+    ::setrlimit(RLIMIT_FSIZE, &saved_);
+    std::signal(SIGXFSZ, previousHandler_);
+  }
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+  bool limitTo(rlim_t bytes) {
+    rlimit limit = saved_;
+    limit.rlim_cur = bytes;
+    return ::setrlimit(RLIMIT_FSIZE, &limit) == 0;
+  }
+
+ private:
+  rlimit saved_{};
+  void (*previousHandler_)(int) = SIG_DFL;
+};
+
+TEST(AnnotationPipeline, AFileSystemThatFillsUpMidRunStopsWithAClearErrorAndLeavesOnlyCompleteFrames) {
+  const fs::path out = hf::test::freshTempDir("fsize") / "out";
+  AnnotationProject project = projectFor("tiny-orbit", true);
+  const auto source = io::openFrameSource(project.source);
+  DatasetSink sink(out, io::DatasetInfo{source->intrinsics(), 0.001}, writerOptions());
+  FileSizeLimit limit;
+  AnnotationRun run;
+  run.maxFrames = kFrames;
+  int seen = 0;
+  bool limited = false;
+  run.onFrame = [&](const AnnotatedFrame&) {
+    if (++seen != 3) return;
+    // Once the first three frames are on disk, no file may grow past 4 KiB (a colour PNG
+    // of a frame is 57 KiB): the fourth frame's first file fails half-way.
+    for (int wait = 0; wait < 1000 && sink.framesWritten() < 3; ++wait)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    limited = limit.limitTo(4096);
+  };
+  std::string message;
+  try {
+    annotateSource(*source, project, sink, Device::cpu(), run);
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  ASSERT_TRUE(limited) << "could not lower RLIMIT_FSIZE";
+  ASSERT_FALSE(message.empty()) << "a write failure must stop the run";
+  EXPECT_NE(message.find("frame-000003.color.png"), std::string::npos) << message;
+  EXPECT_NE(message.find(std::strerror(EFBIG)), std::string::npos) << message;
+  EXPECT_NE(message.find("the 3 frames written to " + out.string() + " are complete"), std::string::npos) << message;
+  // Frames 0-2 are complete and readable; nothing of later frames, no temporary files.
+  const io::DatasetReader reader(out);
+  ASSERT_EQ(reader.frameCount(), 3);
+  for (std::int64_t i = 0; i < 3; ++i) {
+    const io::DatasetFrame frame = reader.read(i);
+    EXPECT_EQ(frame.color.width(), source->intrinsics().width);
+    EXPECT_EQ(frame.mask.width(), source->intrinsics().width);
+    EXPECT_FALSE(frame.objects.empty());
+  }
+  for (const fs::directory_entry& entry : fs::directory_iterator(out)) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_EQ(name.find(".tmp"), std::string::npos) << "a temporary file is left: " << name;
+    EXPECT_FALSE(name.starts_with("frame-000003") || name.starts_with("frame-000004") || name.starts_with("frame-000005"))
+        << "part of an incomplete frame is left: " << name;
+  }
+  EXPECT_EQ(io::readTumTrajectory(out / kCameraPosesFileName).size(), 3u) << "the complete frames keep their poses";
 }
 
 TEST(AnnotationPipeline, CancellingKeepsTheFramesWritten) {

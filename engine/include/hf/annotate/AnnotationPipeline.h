@@ -110,7 +110,8 @@ class FrameSink {
 };
 
 /// A dataset folder (io::DatasetWriter), plus camera-poses.txt (T_world_camera per
-/// frame index, TUM layout) written on close, so BOP export can give camera poses.
+/// frame index, TUM layout) written on close, so BOP export can give camera poses; only
+/// frames completely on disk get a line (after a failed write, the frames lost have none).
 class DatasetSink : public FrameSink {
  public:
   /// Refuses a folder holding another dataset unless options.append (io::DatasetWriter).
