@@ -73,7 +73,9 @@ void declareAnnotate(ArgParser& parser) {
       .option({"--every", "-k"}, "N", "annotate every N-th frame of the source", "1")
       .option({"--frames", "-n"}, "N", "read at most N source frames (required for a live sensor)")
       .option({"--depth-tolerance"}, "M", "metres: label only where the live depth agrees with the model (0: off)", "0")
-      .flag({"--live-points"}, "also label pixels whose live depth point lies inside a box (thin parts)")
+      .flag({"--no-live-points"}, "label from the model only, not also from live depth points inside a box")
+      .flag({"--live-points"}, "also label pixels whose live depth point lies inside a box (the default)")
+      .flag({"--no-fill-gaps"}, "leave pixels without model or live depth unlabelled (default: their neighbours' label)")
       .option({"--min-visible"}, "F", "leave out objects with a smaller visible fraction, 0..1", "0.1")
       .flag({"--append"}, "add the frames to an existing dataset with the same camera")
       .option({"--threads"}, "T", "writer threads (0: one per core)", "0")
@@ -109,7 +111,11 @@ int runAnnotate(const VerbContext& context) {
   if (args.given("--volumetric-size") || !projectPath)
     project.volume.voxels = int(args.integer("--volumetric-size", 16, 1024));
   if (args.flag("--use-gt-poses")) project.useGroundTruthPoses = true;
+  if (args.flag("--live-points") && args.flag("--no-live-points"))
+    throw UsageError("--live-points and --no-live-points contradict each other");
   if (args.flag("--live-points")) project.mask.labelLivePoints = true;
+  if (args.flag("--no-live-points")) project.mask.labelLivePoints = false;
+  if (args.flag("--no-fill-gaps")) project.mask.fillGaps = false;
   if (args.given("--every") || !projectPath) project.every = int(args.integer("--every", 1, 1000000));
   if (args.given("--depth-tolerance") || !projectPath)
     project.mask.depthTolerance = float(args.number("--depth-tolerance", 0.0, 10.0));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 
 #include "hf/annotate/ObjectPose.h"
@@ -16,10 +17,22 @@ namespace hf::annotate {
 
 // --- Annotator ---------------------------------------------------------------------
 
+namespace {
+
+fusion::FusionOptions fusionOptionsFor(const AnnotatorOptions& options) {
+  HF_REQUIRE(std::isfinite(options.truncationVoxels) && options.truncationVoxels > 0.0f,
+             "annotation: the truncation must be a positive number of voxels");
+  fusion::FusionOptions fusion = options.fusion;
+  if (fusion.truncation == 0.0f) fusion.truncation = std::max(0.01f, options.truncationVoxels * fusion.voxelSize());
+  return fusion;
+}
+
+}  // namespace
+
 Annotator::Annotator(const Intrinsics& intrinsics, const AnnotatorOptions& options, const Device& device)
     : intrinsics_(intrinsics),
       options_(options),
-      fusion_(std::make_unique<fusion::KinectFusion>(intrinsics, options.fusion, device)),
+      fusion_(std::make_unique<fusion::KinectFusion>(intrinsics, fusionOptionsFor(options), device)),
       masks_(device, options.mask) {
   HF_REQUIRE(options.minVisibleFraction >= 0.0f && options.minVisibleFraction <= 1.0f,
              "annotation: the minimum visible fraction must be in [0, 1]");
@@ -146,6 +159,7 @@ AnnotatorOptions annotatorOptionsFor(const AnnotationProject& project, const std
   options.mask.depthTolerance = project.mask.depthTolerance;
   options.mask.floorMargin = project.mask.floorMargin;
   options.mask.labelLivePoints = project.mask.labelLivePoints;
+  options.mask.fillGaps = project.mask.fillGaps;
   options.minVisibleFraction = project.mask.minVisibleFraction;
   if (firstGroundTruthPose) options.fusion.initialPose = *firstGroundTruthPose;
   if (project.volume.pose) {

@@ -78,11 +78,13 @@ Image<fusion::Float3> backProjectToWorld(const Image<float>& depth, const Intrin
 struct MaskRenderer::Buffers {
   std::vector<detail::MaskBox> boxes;
   std::vector<std::int32_t> chunkCounts;  // CPU scratch
+  std::vector<std::uint16_t> labels;      // CPU scratch: the first pass's labels
   std::vector<std::int64_t> totals;
 #if HF_HAVE_CUDA
   DeviceBuffer<detail::MaskBox> deviceBoxes;
   DeviceBuffer<fusion::Float3> deviceVertices;
   DeviceBuffer<float> deviceDepth;
+  DeviceBuffer<std::uint16_t> deviceLabels;
   DeviceBuffer<std::uint16_t> deviceMask;
   DeviceBuffer<std::int32_t> deviceChunkCounts;
   DeviceBuffer<std::int64_t> deviceTotals;
@@ -116,6 +118,7 @@ MaskResult MaskRenderer::render(const Image<fusion::Float3>& worldVertices, cons
   p.occlusionMargin = options_.occlusionMargin;
   p.fillFromLiveDepth = options_.fillFromLiveDepth;
   p.labelLivePoints = options_.labelLivePoints;
+  p.fillGaps = options_.fillGaps;
   p.boxCount = int(boxes.size());
   p.pixelCount = worldVertices.pixelCount();
   Buffers& b = *buffers_;
@@ -155,13 +158,15 @@ MaskResult MaskRenderer::render(const Image<fusion::Float3>& worldVertices, cons
   b.totals.assign(boxes.size() * detail::kMaskCounters, 0);
   MaskResult result;
   result.mask = Image<std::uint16_t>(intrinsics.width, intrinsics.height, 0);
-  const bool needsDepth = options_.depthTolerance > 0.0f || options_.fillFromLiveDepth || options_.labelLivePoints;
+  const bool needsDepth = options_.depthTolerance > 0.0f || options_.fillFromLiveDepth || options_.labelLivePoints ||
+                          options_.fillGaps;
   const float* depth = liveDepth.empty() || !needsDepth ? nullptr : liveDepth.data();
 
   if (device_.isCpu()) {
     b.chunkCounts.resize(std::max<std::size_t>(countSize, 1));
-    detail::maskCpu(p, b.boxes.data(), worldVertices.data(), depth, result.mask.data(), b.chunkCounts.data(),
-                    b.totals.data());
+    b.labels.resize(std::size_t(p.pixelCount));
+    detail::maskCpu(p, b.boxes.data(), worldVertices.data(), depth, b.labels.data(), result.mask.data(),
+                    b.chunkCounts.data(), b.totals.data());
   } else {
 #if HF_HAVE_CUDA
     const auto fit = [&](auto& buffer, std::size_t count) {
@@ -170,6 +175,7 @@ MaskResult MaskRenderer::render(const Image<fusion::Float3>& worldVertices, cons
     const std::size_t pixels = std::size_t(p.pixelCount);
     fit(b.deviceBoxes, std::max<std::size_t>(boxes.size(), 1));
     fit(b.deviceVertices, pixels);
+    fit(b.deviceLabels, pixels);
     fit(b.deviceMask, pixels);
     fit(b.deviceChunkCounts, std::max<std::size_t>(countSize, 1));
     fit(b.deviceTotals, std::max<std::size_t>(b.totals.size(), 1));
@@ -181,8 +187,8 @@ MaskResult MaskRenderer::render(const Image<fusion::Float3>& worldVertices, cons
       b.deviceDepth.upload(depth, pixels);
       deviceDepth = b.deviceDepth.data();
     }
-    detail::maskCuda(p, b.deviceBoxes.data(), b.deviceVertices.data(), deviceDepth, b.deviceMask.data(),
-                     b.deviceChunkCounts.data(), b.deviceTotals.data());
+    detail::maskCuda(p, b.deviceBoxes.data(), b.deviceVertices.data(), deviceDepth, b.deviceLabels.data(),
+                     b.deviceMask.data(), b.deviceChunkCounts.data(), b.deviceTotals.data());
     b.deviceMask.download(result.mask.data(), pixels);
     if (!boxes.empty()) b.deviceTotals.download(b.totals.data(), b.totals.size());
 #else

@@ -6,8 +6,8 @@
 namespace hf::annotate::detail {
 
 void maskCpu(const MaskParams& p, const MaskBox* boxes, const fusion::Float3* vertices, const float* liveDepth,
-             std::uint16_t* mask, std::int32_t* chunkCounts, std::int64_t* totals);
+             std::uint16_t* labels, std::uint16_t* mask, std::int32_t* chunkCounts, std::int64_t* totals);
 void maskCuda(const MaskParams& p, const MaskBox* boxes, const fusion::Float3* vertices, const float* liveDepth,
-              std::uint16_t* mask, std::int32_t* chunkCounts, std::int64_t* totals);
+              std::uint16_t* labels, std::uint16_t* mask, std::int32_t* chunkCounts, std::int64_t* totals);
 
 }  // namespace hf::annotate::detail

@@ -12,11 +12,15 @@ void maskImpl(const MaskParams& p,
               const MaskBox* boxes,            // [boxCount]
               const fusion::Float3* vertices,  // [H, W]
               const float* liveDepth,          // [H, W] or null
+              std::uint16_t* labels,           // [H, W] scratch: pass one's labels
               std::uint16_t* mask,             // [H, W] out
               std::int32_t* chunkCounts,       // [chunks, boxCount, kMaskCounters] scratch
               std::int64_t* totals) {          // [boxCount, kMaskCounters] out
   const std::int64_t chunks = maskChunkCount(p.pixelCount);
-  parallelFor<B>(chunks, [=] HF_HD(std::int64_t c) { maskChunk(c, p, boxes, vertices, liveDepth, mask, chunkCounts); });
+  // Pass two reads pass one's labels of neighbouring chunks: two loops (two launches).
+  parallelFor<B>(chunks, [=] HF_HD(std::int64_t c) { maskChunk(c, p, boxes, vertices, liveDepth, labels, chunkCounts); });
+  parallelFor<B>(chunks,
+                 [=] HF_HD(std::int64_t c) { gapChunk(c, p, boxes, vertices, liveDepth, labels, mask, chunkCounts); });
   const int boxCount = p.boxCount;
   parallelFor<B>(std::int64_t(boxCount) * kMaskCounters,
                  [=] HF_HD(std::int64_t k) { totals[k] = sumMaskCounter(int(k), chunks, boxCount, chunkCounts); });

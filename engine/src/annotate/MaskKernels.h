@@ -2,12 +2,17 @@
 // The per-pixel maths of the object mask (thesis §3.5, Listing 3.2), compiled once for
 // the CPU (MaskCPU.cpp) and once for CUDA (MaskCUDA.cu).
 //
-// Every pixel's ray (camera frame (xn, yn, 1), so a ray parameter t is camera z) is
-// clipped against each box (slab test in the object frame) and its model hit (the
-// raycast surface point) tested against the box's six faces (half-space tests). Per
-// box and chunk of pixels three integers are counted: pixels labelled with the box,
+// Two passes over chunks of pixels. Pass one (maskChunk): every pixel's ray (camera
+// frame (xn, yn, 1), so a ray parameter t is camera z) is clipped against each box (slab
+// test in the object frame) and its model hit (the raycast surface point) tested
+// against the box's six faces (half-space tests), as are its live point's where asked.
+// Pass two (gapChunk): a pixel with no evidence at all (no model hit and no live depth)
+// takes the id of a box its ray passes through when at least kGapNeighbours of its 8
+// neighbours carry it after pass one: the sensor drops depth at silhouettes and the
+// fused surface is eroded there by about a pixel (docs/annotate.md, "Masks"). Per box
+// and chunk three integers are counted: pixels labelled with the box (pass two),
 // pixels whose ray passes through the box (its silhouette inside the image), and of
-// those the pixels where a surface lies in front of the box (occluded).
+// those the pixels where a surface lies in front of the box (occluded) (pass one).
 
 #include <cmath>
 #include <cstdint>
@@ -36,6 +41,7 @@ struct MaskParams {
   float occlusionMargin = 0;  ///< metres: a surface this far in front of a box's entry hides it
   bool fillFromLiveDepth = false;  ///< pixels without a model hit use the live depth's point
   bool labelLivePoints = false;    ///< a live point inside a box labels its pixel too
+  bool fillGaps = false;           ///< pass two labels pixels without evidence from their neighbours
   int boxCount = 0;
   std::int64_t pixelCount = 0;
 };
@@ -45,6 +51,10 @@ inline constexpr int kCountMask = 0;        ///< pixels labelled with the box
 inline constexpr int kCountSilhouette = 1;  ///< pixels whose ray passes through the box
 inline constexpr int kCountOccluded = 2;    ///< silhouette pixels hidden by a surface in front of the box
 inline constexpr std::int64_t kMaskChunk = 64;  ///< pixels per counting chunk
+/// Labelled neighbours (of 8) that give a pixel without evidence their label: 3 measured
+/// best on the chairs-train benchmark (2 and 4 lose 0.4-0.7 points of IoU; iterating the
+/// fill loses 1.5).
+inline constexpr int kGapNeighbours = 3;
 
 HF_HD_INLINE std::int64_t maskChunkCount(std::int64_t pixels) { return (pixels + kMaskChunk - 1) / kMaskChunk; }
 
@@ -80,12 +90,28 @@ HF_HD_INLINE bool insideBox(const MaskBox& box, float x, float y, float z) {
          z <= box.height;
 }
 
-/// Labels the pixels of one chunk and counts them per box into `counts`.
+/// True when the live depth `z` (metres) is a measurement (0 = none).
+HF_HD_INLINE bool liveDepthSeen(float z) { return z > 0.0f && z < 1.0e30f; }
+
+/// Whether the ray of normalised image point (xn, yn) passes through the box, and where.
+HF_HD_INLINE bool rayThroughBox(const MaskBox& box, float xn, float yn, float& tIn, float& tOut) {
+  const float o[3] = {box.objectFromCamera.t[0], box.objectFromCamera.t[1], box.objectFromCamera.t[2]};
+  float d[3];
+  box.objectFromCamera.rotate(xn, yn, 1.0f, d[0], d[1], d[2]);
+  return rayBoxInterval(box, o, d, tIn, tOut);
+}
+
+HF_HD_INLINE bool inBoxRectangle(const MaskBox& box, int u, int v) {
+  return u >= box.u0 && u <= box.u1 && v >= box.v0 && v <= box.v1;
+}
+
+/// Pass one: labels the pixels of one chunk from their own evidence into `labels` and
+/// counts each box's silhouette and occluded pixels into `counts` (mask counts: 0).
 HF_HD_INLINE void maskChunk(std::int64_t chunk, const MaskParams& p,
                             const MaskBox* boxes,              // [boxCount]
                             const fusion::Float3* vertices,    // [H, W] world frame, x = NaN: no hit
                             const float* liveDepth,            // [H, W] metres, 0 = none; may be null
-                            std::uint16_t* mask,               // [H, W] out: box id, 0 = background
+                            std::uint16_t* labels,             // [H, W] out: box id, 0 = background
                             std::int32_t* counts) {            // [chunks, boxCount, kMaskCounters] out
   std::int32_t* chunkCounts = counts + chunk * p.boxCount * kMaskCounters;
   for (int b = 0; b < p.boxCount * kMaskCounters; ++b) chunkCounts[b] = 0;
@@ -98,7 +124,7 @@ HF_HD_INLINE void maskChunk(std::int64_t chunk, const MaskParams& p,
     const float yn = (float(v) - p.intrinsics.cy) / p.intrinsics.fy;
     const fusion::Float3 vertex = vertices[i];
     const float live = liveDepth ? liveDepth[i] : 0.0f;
-    const bool liveSeen = live > 0.0f && live < 1.0e30f;
+    const bool liveSeen = liveDepthSeen(live);
     bool hit = vertex.valid();
     float hx = 0, hy = 0, hz = 0;
     if (hit) {
@@ -115,12 +141,9 @@ HF_HD_INLINE void maskChunk(std::int64_t chunk, const MaskParams& p,
     std::uint16_t label = 0;
     for (int b = 0; b < p.boxCount; ++b) {
       const MaskBox& box = boxes[b];
-      if (u < box.u0 || u > box.u1 || v < box.v0 || v > box.v1) continue;
-      const float o[3] = {box.objectFromCamera.t[0], box.objectFromCamera.t[1], box.objectFromCamera.t[2]};
-      float d[3];
-      box.objectFromCamera.rotate(xn, yn, 1.0f, d[0], d[1], d[2]);
+      if (!inBoxRectangle(box, u, v)) continue;
       float tIn = 0, tOut = 0;
-      if (!rayBoxInterval(box, o, d, tIn, tOut)) continue;
+      if (!rayThroughBox(box, xn, yn, tIn, tOut)) continue;
       std::int32_t* c = chunkCounts + b * kMaskCounters;
       ++c[kCountSilhouette];
       const float entry = tIn > 0.0f ? tIn : 0.0f;
@@ -139,12 +162,54 @@ HF_HD_INLINE void maskChunk(std::int64_t chunk, const MaskParams& p,
         box.objectFromCamera.apply(xn * live, yn * live, live, lx, ly, lz);
         inside = insideBox(box, lx, ly, lz);
       }
-      if (inside) {
-        label = box.id;
-        ++c[kCountMask];
+      if (inside) label = box.id;
+    }
+    labels[i] = label;
+  }
+}
+
+/// Pass two: the final mask of one chunk from pass one's `labels` (gaps without evidence
+/// filled from their neighbours when asked), and each box's mask pixels into `counts`.
+HF_HD_INLINE void gapChunk(std::int64_t chunk, const MaskParams& p,
+                           const MaskBox* boxes,            // [boxCount]
+                           const fusion::Float3* vertices,  // [H, W] world frame, x = NaN: no hit
+                           const float* liveDepth,          // [H, W] metres, 0 = none; may be null
+                           const std::uint16_t* labels,     // [H, W] pass one's labels
+                           std::uint16_t* mask,             // [H, W] out: box id, 0 = background
+                           std::int32_t* counts) {          // [chunks, boxCount, kMaskCounters] in/out
+  std::int32_t* chunkCounts = counts + chunk * p.boxCount * kMaskCounters;
+  const std::int64_t begin = chunk * kMaskChunk;
+  const std::int64_t end = begin + kMaskChunk < p.pixelCount ? begin + kMaskChunk : p.pixelCount;
+  const int width = p.intrinsics.width, height = p.intrinsics.height;
+  for (std::int64_t i = begin; i < end; ++i) {
+    std::uint16_t label = labels[i];
+    const int u = int(i % width), v = int(i / width);
+    const bool evidence = vertices[i].valid() || (liveDepth && liveDepthSeen(liveDepth[i]));
+    if (label == 0 && p.fillGaps && !evidence) {
+      const float xn = (float(u) - p.intrinsics.cx) / p.intrinsics.fx;
+      const float yn = (float(v) - p.intrinsics.cy) / p.intrinsics.fy;
+      for (int b = 0; b < p.boxCount && label == 0; ++b) {  // the first box in list order wins
+        const MaskBox& box = boxes[b];
+        if (!inBoxRectangle(box, u, v)) continue;
+        int same = 0;
+        for (int dv = -1; dv <= 1; ++dv)
+          for (int du = -1; du <= 1; ++du) {
+            const int nu = u + du, nv = v + dv;
+            if ((du != 0 || dv != 0) && nu >= 0 && nv >= 0 && nu < width && nv < height &&
+                labels[std::int64_t(nv) * width + nu] == box.id)
+              ++same;
+          }
+        float tIn = 0, tOut = 0;
+        if (same >= kGapNeighbours && rayThroughBox(box, xn, yn, tIn, tOut)) label = box.id;
       }
     }
     mask[i] = label;
+    if (label != 0)
+      for (int b = 0; b < p.boxCount; ++b)
+        if (boxes[b].id == label) {
+          ++chunkCounts[b * kMaskCounters + kCountMask];
+          break;
+        }
   }
 }
 

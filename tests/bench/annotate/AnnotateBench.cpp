@@ -6,8 +6,14 @@
 //   centre_err_cm_med   median object-centre error, cm
 //   orient_err_deg_med  median orientation error, degrees
 //   lost                frames where tracking was lost (not written)
-//   frames_per_s        annotation frames/s (track + integrate + raycast + mask + write)
-// Arguments gt (0: tracked poses, 1: ground truth) and tol_mm (live-depth agreement).
+//   frames_per_s        annotation frames/s: track + integrate + raycast + mask + queue for
+//                       writing, and the wait for the writer at the end; the frames are
+//                       decoded into memory and the ground truth read before timing, and
+//                       the scoring is done after the run
+//   ms_<stage>          mean milliseconds per frame of each stage of the run
+// Arguments gt (0: tracked poses, 1: ground truth), tol_mm (live-depth agreement) and
+// live (--live-points). HF_BENCH_ANNOTATE_DEVICE picks the device (default auto: the
+// GPU when present).
 // HF_BENCH_ANNOTATE_FRAMES (default 40) and HF_BENCH_ANNOTATE_SEQUENCES (default 2) set
 // the size, HF_BENCH_ANNOTATE_VOLUME / _VOXELS the volume (default 2 m, 256); the
 // sequences are generated once into $TMPDIR/hf-bench-annotate-<frames>.
@@ -16,8 +22,11 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,18 +86,56 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// A sequence decoded into memory before the timed loop, so that the benchmark times the
+// annotation (track + integrate + raycast + mask + queue for writing), not PNG decoding.
+class MemorySource : public io::FrameSource {
+ public:
+  explicit MemorySource(io::FrameSource& source)
+      : intrinsics_(source.intrinsics()), groundTruth_(source.hasGroundTruth()), location_(source.location()) {
+    while (std::optional<io::Frame> frame = source.next()) frames_.push_back(std::move(*frame));
+  }
+  std::optional<io::Frame> next() override {
+    if (next_ >= frames_.size()) return std::nullopt;
+    return frames_[next_++];  // a copy, as a sensor hands over a fresh frame
+  }
+  std::optional<std::int64_t> frameCount() const override { return std::int64_t(frames_.size()); }
+  void seek(std::int64_t index) override { next_ = std::size_t(index); }
+  Intrinsics intrinsics() const override { return intrinsics_; }
+  bool hasGroundTruth() const override { return groundTruth_; }
+  io::SourceKind kind() const override { return io::SourceKind::Tum; }
+  std::string location() const override { return location_; }
+
+ private:
+  std::vector<io::Frame> frames_;
+  std::size_t next_ = 0;
+  Intrinsics intrinsics_;
+  bool groundTruth_ = false;
+  std::string location_;
+};
+
+// HF_BENCH_ANNOTATE_DEVICE: cpu, cuda, cuda:N or auto (default: the GPU when present).
+Device benchDevice() {
+  const char* text = std::getenv("HF_BENCH_ANNOTATE_DEVICE");
+  return Device::parse(text ? text : "auto");
+}
+
 void BM_AnnotateSynthetic(benchmark::State& state) {
   const bool groundTruth = state.range(0) == 1;
   const float tolerance = float(state.range(1)) / 1000.0f;
   const int frames = envInt("HF_BENCH_ANNOTATE_FRAMES", 40);
   const std::vector<fs::path> sequences = syntheticSequences(frames, envInt("HF_BENCH_ANNOTATE_SEQUENCES", 2));
+  const Device device = benchDevice();
   std::vector<double> ious, centreErrors, orientationErrors;
   std::int64_t lost = 0, processed = 0;
   double seconds = 0.0;
+  std::map<std::string, StageTiming> stages;
   for (auto _ : state) {
     for (const fs::path& tum : sequences) {
+      state.PauseTiming();
       const fs::path truthFolder = tum.parent_path().parent_path() / "dataset" / tum.filename();
-      const io::DatasetReader truth(truthFolder);
+      const io::DatasetReader truthReader(truthFolder);
+      std::vector<io::DatasetFrame> truth;  // read before timing
+      for (std::int64_t i = 0; i < truthReader.frameCount(); ++i) truth.push_back(truthReader.read(i));
       annotate::AnnotationProject project;
       project.source = tum.string();
       project.useGroundTruthPoses = groundTruth;
@@ -97,16 +144,43 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
       project.mask.depthTolerance = tolerance;
       project.mask.labelLivePoints = state.range(2) == 1;
       for (const annotate::WorldBox& box : annotate::readBoxesFile(tum / "boxes.json")) project.setBox(0, box);
-      const auto source = io::openFrameSource(project.source);
+      MemorySource source(*io::openFrameSource(project.source));
+      // What each frame gave, kept for scoring after the run (outside the timing).
+      struct Annotated {
+        std::int64_t index;
+        Image<std::uint16_t> mask;
+        std::vector<io::ObjectAnnotation> objects;
+      };
+      std::vector<Annotated> results;
+      results.reserve(truth.size());
+      double callbackSeconds = 0.0;
       annotate::AnnotationRun run;
       run.onFrame = [&](const annotate::AnnotatedFrame& frame) {
+        const auto start = std::chrono::steady_clock::now();
         ++processed;
-        if (!frame.annotated) return;
-        const io::DatasetFrame gt = truth.read(frame.sourceIndex);
+        if (frame.annotated) results.push_back({frame.sourceIndex, frame.mask.mask, frame.objects});
+        callbackSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      };
+      const fs::path out = tum.parent_path().parent_path() / "annotated" / (tum.filename().string() + (groundTruth ? "-gt" : "-tracked"));
+      fs::remove_all(out);
+      io::DatasetWriter::Options writerOptions;
+      annotate::DatasetSink sink(out, io::DatasetInfo{source.intrinsics(), 0.001}, writerOptions);
+      state.ResumeTiming();
+      const annotate::AnnotationSummary summary = annotate::annotateSource(source, project, sink, device, run);
+      state.PauseTiming();
+      lost += summary.framesLost;
+      seconds += summary.seconds - callbackSeconds;
+      for (const StageTiming& stage : summary.stages) {
+        StageTiming& sum = stages[stage.name];
+        sum.totalSeconds += stage.totalSeconds;
+        sum.calls += stage.calls;
+      }
+      for (const Annotated& frame : results) {
+        const io::DatasetFrame& gt = truth.at(std::size_t(frame.index));
         for (const io::ObjectAnnotation& object : gt.objects) {
           std::int64_t both = 0, either = 0, truePixels = 0;
           for (std::int64_t i = 0; i < gt.mask.pixelCount(); ++i) {
-            const bool a = frame.mask.mask.data()[i] == object.id, b = gt.mask.data()[i] == object.id;
+            const bool a = frame.mask.data()[i] == object.id, b = gt.mask.data()[i] == object.id;
             both += a && b;
             either += a || b;
             truePixels += b;
@@ -120,15 +194,8 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
                                                              Eigen::Quaternionf(object.cameraFromObject.linear()))));
           }
         }
-      };
-      const fs::path out = tum.parent_path().parent_path() / "annotated" / (tum.filename().string() + (groundTruth ? "-gt" : "-tracked"));
-      fs::remove_all(out);
-      io::DatasetWriter::Options writerOptions;
-      annotate::DatasetSink sink(out, io::DatasetInfo{source->intrinsics(), 0.001}, writerOptions);
-      const annotate::AnnotationSummary summary =
-          annotate::annotateSource(*source, project, sink, Device::cpu(), run);
-      lost += summary.framesLost;
-      seconds += summary.seconds;
+      }
+      state.ResumeTiming();
     }
   }
   double iouSum = 0;
@@ -139,9 +206,12 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
   state.counters["orient_err_deg_med"] = median(orientationErrors) * 180.0 / 3.14159265;
   state.counters["lost"] = double(lost);
   state.counters["frames_per_s"] = seconds > 0 ? double(processed) / seconds : 0.0;
+  // Mean milliseconds per call of each stage ("read" is the copy of a decoded frame;
+  // GPU stages overlap unless profiled, so their split is indicative only).
+  for (const auto& [name, stage] : stages) state.counters["ms_" + name] = stage.meanMilliseconds();
   state.SetLabel(std::string(groundTruth ? "ground-truth poses" : "tracked poses") + ", depth tolerance " +
-                 std::to_string(state.range(1)) + " mm" +
-                 (state.range(2) ? ", live points" : ""));
+                 std::to_string(state.range(1)) + " mm" + (state.range(2) ? ", live points" : "") + ", " +
+                 device.toString());
 }
 // Arguments: poses (0 tracked, 1 ground truth), live-depth tolerance in mm (0: off).
 BENCHMARK(BM_AnnotateSynthetic)

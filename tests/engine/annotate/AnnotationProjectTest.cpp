@@ -42,7 +42,8 @@ TEST(AnnotationProject, WriteThenReadGivesTheSameProject) {
   p.useGroundTruthPoses = true;
   p.mask.depthTolerance = 0.03f;
   p.mask.minVisibleFraction = 0.25f;
-  p.mask.labelLivePoints = true;
+  p.mask.labelLivePoints = false;  // both default to true
+  p.mask.fillGaps = false;
   p.every = 3;
   p.setBox(0, box(1, 0.0f));
   p.removeBox(7, 1);
@@ -58,7 +59,8 @@ TEST(AnnotationProject, WriteThenReadGivesTheSameProject) {
   EXPECT_TRUE(q.useGroundTruthPoses);
   EXPECT_EQ(q.mask.depthTolerance, 0.03f);
   EXPECT_EQ(q.mask.minVisibleFraction, 0.25f);
-  EXPECT_TRUE(q.mask.labelLivePoints);
+  EXPECT_FALSE(q.mask.labelLivePoints);
+  EXPECT_FALSE(q.mask.fillGaps);
   EXPECT_EQ(q.every, 3);
   ASSERT_EQ(q.edits.size(), 2u);
   EXPECT_EQ(q.edits[1].kind, BoxEdit::Kind::Remove);

@@ -127,11 +127,65 @@ TEST(Mask, LivePointsInsideABoxLabelWhereTheModelLostAThinPart) {
   live(32, 24) = 2.0f;  // a thin leg at 2 m that the model lost
   const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
   MaskOptions options;
+  options.labelLivePoints = false;
   EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(32, 24), 0);
-  options.labelLivePoints = true;
+  options.labelLivePoints = true;  // the default
   const MaskResult r = renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options);
   EXPECT_EQ(r.mask(32, 24), 1);
   EXPECT_EQ(r.objects[0].maskPixels, 1);
+}
+
+TEST(Mask, APixelWithoutModelOrLiveDepthTakesTheLabelOfItsNeighbours) {
+  const Intrinsics k = smallCamera();
+  auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());
+  Image<float> live = constantDepth(k, 2.0f);
+  // A gap at a silhouette: the sensor dropped the depth and the model lost the surface.
+  vertices(32, 24) = fusion::Float3::invalid();
+  live(32, 24) = 0.0f;
+  // Model lost, live depth present (behind the box): evidence, so no fill.
+  vertices(20, 24) = fusion::Float3::invalid();
+  live(20, 24) = 3.0f;
+  const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
+  MaskOptions options;
+  const MaskResult filled = renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options);
+  EXPECT_EQ(filled.mask(32, 24), 1);
+  EXPECT_EQ(filled.mask(20, 24), 0);
+  options.fillGaps = false;
+  const MaskResult unfilled = renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options);
+  EXPECT_EQ(unfilled.mask(32, 24), 0);
+  EXPECT_EQ(filled.objects[0].maskPixels, unfilled.objects[0].maskPixels + 1) << "the count includes the filled pixel";
+}
+
+TEST(Mask, GapsWithFewLabelledNeighboursOrOutsideTheBoxStayBackground) {
+  const Intrinsics k = smallCamera();
+  // The wall at 2 m, but the model and the sensor see nothing in the columns u >= 33.
+  Image<float> depth = constantDepth(k, 2.0f);
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 33; u < k.width; ++u) depth(u, v) = 0.0f;
+  const auto vertices = backProjectToWorld(depth, k, Pose::Identity());
+  // The box covers x in [-0.4, 0.4] at 2 m, pixels 22..41: its right part has no evidence.
+  const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
+  const MaskResult r = renderMask(Device::cpu(), vertices, depth, k, Pose::Identity(), {box});
+  EXPECT_EQ(r.mask(32, 24), 1);
+  EXPECT_EQ(r.mask(33, 24), 1) << "three labelled neighbours";
+  EXPECT_EQ(r.mask(34, 24), 0) << "one pass only: no labelled neighbour";
+  // A lone labelled pixel gives its gap neighbours too few votes.
+  auto lone = backProjectToWorld(Image<float>(k.width, k.height, 0.0f), k, Pose::Identity());
+  lone(32, 24) = fusion::Float3{0.0f, 0.0f, 2.0f};
+  const MaskResult single = renderMask(Device::cpu(), lone, {}, k, Pose::Identity(), {box});
+  EXPECT_EQ(single.objects[0].maskPixels, 1);
+  // Rays of column 42 pass through the box's front face, those of column 43 miss it: a gap
+  // there stays background even with three labelled neighbours in column 42.
+  auto edge = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());
+  Image<float> edgeLive = constantDepth(k, 2.0f);
+  for (int v = 22; v <= 26; ++v) {
+    edge(42, v) = fusion::Float3{0.39f, edge(42, v).y, 2.0f};  // hits inside the box
+    edge(43, v) = fusion::Float3::invalid();
+    edgeLive(43, v) = 0.0f;
+  }
+  const MaskResult cut = renderMask(Device::cpu(), edge, edgeLive, k, Pose::Identity(), {box});
+  EXPECT_EQ(cut.mask(42, 24), 1);
+  EXPECT_EQ(cut.mask(43, 24), 0);
 }
 
 TEST(Mask, FirstBoxInTheListWinsWhereBoxesOverlap) {

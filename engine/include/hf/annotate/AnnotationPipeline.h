@@ -43,6 +43,10 @@ namespace hf::annotate {
 
 struct AnnotatorOptions {
   fusion::FusionOptions fusion;      ///< volume, tracking (volume size and voxels: thesis -ms, -vs)
+  /// Where fusion.truncation is 0 (its default of 4 voxels): the truncation distance in
+  /// voxels (at least 1 cm). The projective TSDF fattens silhouettes by up to the band,
+  /// so masks want a narrow one (docs/annotate.md, "Measured").
+  float truncationVoxels = 2.5f;
   bool useGroundTruthPoses = false;  ///< integrate at the frame's ground-truth pose instead of tracking
   MaskOptions mask;
   float minVisibleFraction = 0.1f;   ///< objects seen less are left out of a frame

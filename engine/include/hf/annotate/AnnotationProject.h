@@ -8,7 +8,8 @@
 //    "intrinsics":{"fx":525,"fy":525,"cx":319.5,"cy":239.5,"width":640,"height":480},
 //    "volume":{"size":2,"voxels":256},            // optional "pose":[tx,ty,tz,qx,qy,qz,qw]
 //    "poses":"tracked",                            // or "ground_truth"
-//    "mask":{"depth_tolerance":0,"floor_margin":0.015,"min_visible_fraction":0.1,"live_points":false},
+//    "mask":{"depth_tolerance":0,"floor_margin":0.015,"min_visible_fraction":0.1,"live_points":true,
+//            "fill_gaps":true},
 //    "every":1,
 //    "edits":[{"first_frame":0,"box":{"id":1,"class":2,"pose":[...],"size":[...]}},
 //             {"first_frame":120,"remove":1}]}
@@ -50,7 +51,8 @@ struct ProjectMaskSettings {
   float depthTolerance = 0.0f;      ///< metres; 0: off
   float floorMargin = 0.015f;       ///< metres
   float minVisibleFraction = 0.1f;  ///< objects seen less are left out of a frame
-  bool labelLivePoints = false;     ///< live points inside a box label their pixels too (MaskOptions)
+  bool labelLivePoints = true;      ///< live points inside a box label their pixels too (MaskOptions)
+  bool fillGaps = true;             ///< pixels without evidence take their neighbours' label (MaskOptions)
 };
 
 struct AnnotationProject {

@@ -4,7 +4,9 @@
 // the first box (in list order) whose six faces contain the hit. Optionally the live
 // depth must agree with the model, so that moving clutter in front of an object is not
 // labelled. Where the model has no surface the live depth's point can stand in (on by
-// default: early frames of a reconstruction have holes). Also measures each object's visible fraction (docs/annotate.md):
+// default: early frames of a reconstruction have holes), and pixels with neither take
+// their neighbours' label (gaps at silhouettes). Also measures each object's visible
+// fraction (docs/annotate.md):
 //
 //   visible fraction = (box silhouette pixels inside the image not hidden by a surface
 //                       in front of the box) / (area of the whole projected box)
@@ -41,7 +43,11 @@ struct MaskOptions {
   bool fillFromLiveDepth = true;
   /// A pixel whose live depth point lies inside a box is labelled even where the model
   /// hit is not (the TSDF erodes thin parts and silhouette edges by about a pixel).
-  bool labelLivePoints = false;
+  bool labelLivePoints = true;
+  /// A pixel with no evidence (no model hit, no live depth) whose ray passes through a box
+  /// takes its id when at least 3 of its 8 neighbours have it: the sensor drops depth at
+  /// silhouettes, where the fused surface is eroded by about a pixel.
+  bool fillGaps = true;
 
   /// Throws hf::Error unless the values are finite and >= 0.
   void validate() const;
