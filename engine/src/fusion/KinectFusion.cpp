@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <type_traits>
 #include <unistd.h>
 
 #include "fusion/Buffer.h"
@@ -76,9 +77,15 @@ struct KinectFusion::State {
   std::array<Buffer<float>, kLevels> depthLevels;
   std::array<Buffer<Float3>, kLevels> liveVertices, liveNormals;
   std::array<Intrinsics, kLevels> levelIntrinsics;
+  // The model maps at modelPose (world frame; depth: camera z), raycast after each
+  // integrated frame: the next frame's ICP target and modelView()'s source.
   Buffer<Float3> modelVertices, modelNormals;
+  Buffer<float> modelDepth;
   Buffer<double> icpScratch;
   Pose modelPose = Pose::Identity();
+  bool hasModelView = false;           ///< the model maps hold a raycast of the current model
+  mutable RaycastImages view;          ///< host copies of the model maps, made on demand
+  mutable unsigned viewParts = 0;      ///< ModelViewPart bits of `view` that hold the current maps
 
   Pose pose = Pose::Identity();
   bool empty = true;
@@ -185,14 +192,39 @@ struct KinectFusion::State {
 
   void raycastModel(const Pose& T_world_camera) {
     timed("raycast", [&] {
-      // Model maps for tracking: rays start just before the frame's depth; pixels
-      // without depth are skipped (the next frame rarely has depth there either).
-      RaycastParams p = raycastParams(T_world_camera, intrinsics);
-      p.hintOnly = true;
-      detail::raycast(device, p, tsdf.data(), nullptr, cleanDepth.data(),
-                      modelVertices.data(), modelNormals.data(), nullptr, nullptr, nullptr);
+      // Every pixel, so that modelView() is a whole view; rays start just before the
+      // frame's depth where it has some (the surface is almost always there).
+      detail::raycast(device, raycastParams(T_world_camera, intrinsics), tsdf.data(), nullptr, cleanDepth.data(),
+                      modelVertices.data(), modelNormals.data(), modelDepth.data(), nullptr, nullptr);
     });
     modelPose = T_world_camera;
+    hasModelView = true;
+    viewParts = 0;
+  }
+
+  /// Brings the model-map parts asked for to the host (once per frame) and empties the
+  /// parts that are not current.
+  const RaycastImages& modelView(unsigned parts) const {
+    const int w = intrinsics.width, h = intrinsics.height;
+    view.pose = hasModelView ? modelPose : pose;
+    view.intrinsics = intrinsics;
+    view.shaded = Image<Rgb8>();
+    view.color = Image<Rgb8>();
+    auto refresh = [&](auto& image, const auto& buffer, unsigned part) {
+      if (!hasModelView || !(parts & part)) {
+        if (!(viewParts & part)) image = std::decay_t<decltype(image)>();
+        return;
+      }
+      if (viewParts & part) return;
+      if (!image.sameSize(w, h)) image.resize(w, h);
+      buffer.download(image.data());
+      viewParts |= part;
+    };
+    useDevice();
+    refresh(view.vertices, modelVertices, unsigned(ModelViewPart::Vertices));
+    refresh(view.normals, modelNormals, unsigned(ModelViewPart::Normals));
+    refresh(view.depth, modelDepth, unsigned(ModelViewPart::Depth));
+    return view;
   }
 
   /// ICP of the live pyramid against the model maps, from the last good pose.
@@ -339,6 +371,7 @@ KinectFusion::KinectFusion(const Intrinsics& intrinsics, const FusionOptions& op
   }
   s.modelVertices = Buffer<Float3>(device, pixels);
   s.modelNormals = Buffer<Float3>(device, pixels);
+  s.modelDepth = Buffer<float>(device, pixels);
   if (device.isCuda()) s.icpScratch = Buffer<double>(device, kIcpScratchDoubles);
 }
 
@@ -430,6 +463,8 @@ void KinectFusion::reset() {
   s.pose = s.initialPose;
   s.frames = 0;
   s.lostRun = 0;
+  s.hasModelView = false;
+  s.viewParts = 0;
 }
 
 Pose KinectFusion::pose() const { return state_->pose; }
@@ -442,6 +477,10 @@ const Device& KinectFusion::device() const { return state_->device; }
 const StageTimings& KinectFusion::timings() const { return state_->timings; }
 std::uint64_t KinectFusion::volumeBytes() const {
   return fusion::volumeBytes(state_->options.voxelsPerSide, state_->options.colorVolume);
+}
+
+const RaycastImages& KinectFusion::modelView(ModelViewPart parts) const {
+  return state_->modelView(unsigned(parts));
 }
 
 RaycastImages KinectFusion::raycast(const Pose& T_world_camera, const Intrinsics& intrinsics) const {

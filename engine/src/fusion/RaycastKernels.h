@@ -100,7 +100,6 @@ struct RaycastParams {
   int width, height;
   float minDepth;    ///< metres along z: nothing nearer is hit
   float stepFactor;  ///< free-space stride as a fraction of the truncation distance
-  bool hintOnly = false;  ///< rays without a depth hint hit nothing (the tracking raycast)
 };
 
 struct RayHit {
@@ -116,7 +115,6 @@ struct RayHit {
 HF_HD_INLINE RayHit raycastPixel(const RaycastParams& p, const TsdfVoxel* tsdf,  // [n, n, n]
                                  int u, int v, float hintDepth) {
   RayHit result;
-  if (p.hintOnly && !(hintDepth > 0.0f)) return result;
   const VolumeParams& vol = p.volume;
   const int n = vol.n;
   const float s = vol.voxelSize, invS = 1.0f / vol.voxelSize, trunc = vol.truncation;

@@ -10,7 +10,8 @@
 //     const fusion::TrackingResult result = fusion.processFrame(*frame);
 //     if (!result.good()) std::cerr << result.message << "\n";
 //   }
-//   fusion::RaycastImages view = fusion.raycast(fusion.pose(), source->intrinsics());
+//   const fusion::RaycastImages& model = fusion.modelView();  // the model at fusion.pose()
+//   fusion::RaycastImages view = fusion.raycast(anyPose, anyIntrinsics);
 //   fusion::writePlyBinary("mesh.ply", fusion.extractMesh());
 
 #include <cstdint>
@@ -28,6 +29,12 @@
 #include "hf/io/Frame.h"
 
 namespace hf::fusion {
+
+/// Images of KinectFusion::modelView() to bring to the host; combine with |.
+enum class ModelViewPart : unsigned { Vertices = 1u, Normals = 2u, Depth = 4u, All = 7u };
+constexpr ModelViewPart operator|(ModelViewPart a, ModelViewPart b) {
+  return ModelViewPart(unsigned(a) | unsigned(b));
+}
 
 class KinectFusion {
  public:
@@ -65,6 +72,17 @@ class KinectFusion {
   /// Renders the model from any camera (T_world_camera, any intrinsics): world-frame
   /// vertices and normals, depth, shaded and colour images (RaycastImages.h).
   RaycastImages raycast(const Pose& T_world_camera, const Intrinsics& intrinsics) const;
+
+  /// The model seen from pose(): the raycast made at the end of the last integrated
+  /// frame (processFrame or integrateAtPose, after fusing it), which is what the next
+  /// frame is tracked against. Vertices and normals in the world frame and depth, as
+  /// raycast() gives them at every pixel (shaded and colour stay empty); its pose and
+  /// intrinsics are that frame's (a lost frame leaves it unchanged). Only the parts asked
+  /// for are copied to the host, once per frame, so a GPU downloads nothing per frame
+  /// unless asked; parts not asked for since that frame are empty. All images are empty
+  /// before the first frame and after reset(). The reference stays valid for the life of
+  /// this object; its contents change when modelView() is next called after a frame.
+  const RaycastImages& modelView(ModelViewPart parts = ModelViewPart::All) const;
 
   /// Marching cubes over the whole volume; reports progress and honours cancel
   /// (throws hf::Cancelled) when given one.
