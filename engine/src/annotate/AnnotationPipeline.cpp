@@ -23,7 +23,7 @@ fusion::FusionOptions fusionOptionsFor(const AnnotatorOptions& options) {
   HF_REQUIRE(std::isfinite(options.truncationVoxels) && options.truncationVoxels > 0.0f,
              "annotation: the truncation must be a positive number of voxels");
   fusion::FusionOptions fusion = options.fusion;
-  if (fusion.truncation == 0.0f) fusion.truncation = std::max(0.01f, options.truncationVoxels * fusion.voxelSize());
+  if (fusion.truncation == 0.0f && options.useGroundTruthPoses) fusion.truncation = std::max(0.01f, options.truncationVoxels * fusion.voxelSize());
   return fusion;
 }
 
@@ -57,9 +57,11 @@ AnnotatedFrame Annotator::track(const io::Frame& frame) {
       out.worldFromCamera = out.tracking.pose;
     }
   }
-  if (out.tracking.good()) {
-    ScopedTimer timer(&timings_, "raycast");
-    out.model = fusion_->raycast(out.worldFromCamera, intrinsics_);
+  if (out.tracking.good() && out.tracking.integrated) {
+    // Fusion raycast the model from this pose after integrating the frame (its tracking
+    // target for the next frame): no second raycast, only the parts asked for are copied.
+    ScopedTimer timer(&timings_, "model");
+    out.model = fusion_->modelView(options_.modelParts | fusion::ModelViewPart::Depth);
   }
   return out;
 }
@@ -67,9 +69,9 @@ AnnotatedFrame Annotator::track(const io::Frame& frame) {
 void Annotator::annotate(AnnotatedFrame& frame, const Image<float>& liveDepth, const std::vector<WorldBox>& boxes) {
   frame.objects.clear();
   frame.annotated = false;
-  if (!frame.tracking.good() || frame.model.vertices.empty()) return;
+  if (!frame.tracking.good() || frame.model.depth.empty()) return;
   ScopedTimer timer(&timings_, "mask");
-  frame.mask = masks_.render(frame.model.vertices, liveDepth, intrinsics_, frame.worldFromCamera, boxes);
+  frame.mask = masks_.renderFromDepth(frame.model.depth, liveDepth, intrinsics_, frame.worldFromCamera, boxes);
   std::vector<char> dropped;
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const ObjectVisibility& seen = frame.mask.objects[i];
@@ -242,7 +244,9 @@ AnnotationSummary annotateSource(io::FrameSource& source, AnnotationProject& pro
       if (!result.tracking.good()) ++summary.framesLost;
       while (result.tracking.good() && nextClick < clicks.size() && clicks[nextClick].frame <= frame->index) {
         const ClickRequest& click = clicks[nextClick++];
-        const PlacementResult p = placeBoxAtClick(result.model.vertices, result.worldFromCamera, click.u, click.v,
+        const fusion::RaycastImages& view = annotator->fusion().modelView(fusion::ModelViewPart::Vertices |
+                                                                          fusion::ModelViewPart::Depth);
+        const PlacementResult p = placeBoxAtClick(view.vertices, result.worldFromCamera, click.u, click.v,
                                                   click.id > 0 ? click.id : nextFreeId(project), click.classId, click.size);
         project.setBox(frame->index, p.box);
       }

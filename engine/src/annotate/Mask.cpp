@@ -83,6 +83,7 @@ struct MaskRenderer::Buffers {
 #if HF_HAVE_CUDA
   DeviceBuffer<detail::MaskBox> deviceBoxes;
   DeviceBuffer<fusion::Float3> deviceVertices;
+  DeviceBuffer<float> deviceModelDepth;
   DeviceBuffer<float> deviceDepth;
   DeviceBuffer<std::uint16_t> deviceLabels;
   DeviceBuffer<std::uint16_t> deviceMask;
@@ -106,6 +107,19 @@ MaskResult MaskRenderer::render(const Image<fusion::Float3>& worldVertices, cons
                                 const Intrinsics& intrinsics, const Pose& worldFromCamera,
                                 const std::vector<WorldBox>& boxes) {
   checkSize(worldVertices.width(), worldVertices.height(), intrinsics, "the vertex map");
+  return render(worldVertices.data(), nullptr, liveDepth, intrinsics, worldFromCamera, boxes);
+}
+
+MaskResult MaskRenderer::renderFromDepth(const Image<float>& modelDepth, const Image<float>& liveDepth,
+                                         const Intrinsics& intrinsics, const Pose& worldFromCamera,
+                                         const std::vector<WorldBox>& boxes) {
+  checkSize(modelDepth.width(), modelDepth.height(), intrinsics, "the model depth");
+  return render(nullptr, modelDepth.data(), liveDepth, intrinsics, worldFromCamera, boxes);
+}
+
+MaskResult MaskRenderer::render(const fusion::Float3* worldVertices, const float* modelDepth,
+                                const Image<float>& liveDepth, const Intrinsics& intrinsics,
+                                const Pose& worldFromCamera, const std::vector<WorldBox>& boxes) {
   if (!liveDepth.empty()) checkSize(liveDepth.width(), liveDepth.height(), intrinsics, "the live depth");
   validateWorldBoxes(boxes, "object mask");
   HF_REQUIRE(isFinite(worldFromCamera), "object mask: the camera pose is not finite");
@@ -120,7 +134,7 @@ MaskResult MaskRenderer::render(const Image<fusion::Float3>& worldVertices, cons
   p.labelLivePoints = options_.labelLivePoints;
   p.fillGaps = options_.fillGaps;
   p.boxCount = int(boxes.size());
-  p.pixelCount = worldVertices.pixelCount();
+  p.pixelCount = std::int64_t(intrinsics.width) * intrinsics.height;
   Buffers& b = *buffers_;
   b.boxes.clear();
   for (const WorldBox& box : boxes) {
@@ -165,7 +179,7 @@ MaskResult MaskRenderer::render(const Image<fusion::Float3>& worldVertices, cons
   if (device_.isCpu()) {
     b.chunkCounts.resize(std::max<std::size_t>(countSize, 1));
     b.labels.resize(std::size_t(p.pixelCount));
-    detail::maskCpu(p, b.boxes.data(), worldVertices.data(), depth, b.labels.data(), result.mask.data(),
+    detail::maskCpu(p, b.boxes.data(), worldVertices, modelDepth, depth, b.labels.data(), result.mask.data(),
                     b.chunkCounts.data(), b.totals.data());
   } else {
 #if HF_HAVE_CUDA
@@ -174,20 +188,31 @@ MaskResult MaskRenderer::render(const Image<fusion::Float3>& worldVertices, cons
     };
     const std::size_t pixels = std::size_t(p.pixelCount);
     fit(b.deviceBoxes, std::max<std::size_t>(boxes.size(), 1));
-    fit(b.deviceVertices, pixels);
     fit(b.deviceLabels, pixels);
     fit(b.deviceMask, pixels);
     fit(b.deviceChunkCounts, std::max<std::size_t>(countSize, 1));
     fit(b.deviceTotals, std::max<std::size_t>(b.totals.size(), 1));
     if (!boxes.empty()) b.deviceBoxes.upload(b.boxes.data(), b.boxes.size());
-    b.deviceVertices.upload(worldVertices.data(), pixels);
+    // One upload of the model (vertices, or the 3x smaller depth) and of the live depth,
+    // one download of the mask and the counts; the buffers are kept between frames.
+    const fusion::Float3* deviceVertices = nullptr;
+    const float* deviceModelDepth = nullptr;
+    if (worldVertices) {
+      fit(b.deviceVertices, pixels);
+      b.deviceVertices.upload(worldVertices, pixels);
+      deviceVertices = b.deviceVertices.data();
+    } else {
+      fit(b.deviceModelDepth, pixels);
+      b.deviceModelDepth.upload(modelDepth, pixels);
+      deviceModelDepth = b.deviceModelDepth.data();
+    }
     const float* deviceDepth = nullptr;
     if (depth) {
       fit(b.deviceDepth, pixels);
       b.deviceDepth.upload(depth, pixels);
       deviceDepth = b.deviceDepth.data();
     }
-    detail::maskCuda(p, b.deviceBoxes.data(), b.deviceVertices.data(), deviceDepth, b.deviceLabels.data(),
+    detail::maskCuda(p, b.deviceBoxes.data(), deviceVertices, deviceModelDepth, deviceDepth, b.deviceLabels.data(),
                      b.deviceMask.data(), b.deviceChunkCounts.data(), b.deviceTotals.data());
     b.deviceMask.download(result.mask.data(), pixels);
     if (!boxes.empty()) b.deviceTotals.download(b.totals.data(), b.totals.size());

@@ -3,9 +3,10 @@
 
 namespace hf::annotate::detail {
 
-void maskCpu(const MaskParams& p, const MaskBox* boxes, const fusion::Float3* vertices, const float* liveDepth,
-             std::uint16_t* labels, std::uint16_t* mask, std::int32_t* chunkCounts, std::int64_t* totals) {
-  maskImpl<Backend::Cpu>(p, boxes, vertices, liveDepth, labels, mask, chunkCounts, totals);
+void maskCpu(const MaskParams& p, const MaskBox* boxes, const fusion::Float3* vertices, const float* modelDepth,
+             const float* liveDepth, std::uint16_t* labels, std::uint16_t* mask, std::int32_t* chunkCounts,
+             std::int64_t* totals) {
+  maskImpl<Backend::Cpu>(p, boxes, vertices, modelDepth, liveDepth, labels, mask, chunkCounts, totals);
 }
 
 }  // namespace hf::annotate::detail

@@ -10,7 +10,8 @@ namespace hf::annotate::detail {
 template <Backend B>
 void maskImpl(const MaskParams& p,
               const MaskBox* boxes,            // [boxCount]
-              const fusion::Float3* vertices,  // [H, W]
+              const fusion::Float3* vertices,  // [H, W] world frame, or null
+              const float* modelDepth,         // [H, W] camera z, or null (one of the two)
               const float* liveDepth,          // [H, W] or null
               std::uint16_t* labels,           // [H, W] scratch: pass one's labels
               std::uint16_t* mask,             // [H, W] out
@@ -18,9 +19,9 @@ void maskImpl(const MaskParams& p,
               std::int64_t* totals) {          // [boxCount, kMaskCounters] out
   const std::int64_t chunks = maskChunkCount(p.pixelCount);
   // Pass two reads pass one's labels of neighbouring chunks: two loops (two launches).
-  parallelFor<B>(chunks, [=] HF_HD(std::int64_t c) { maskChunk(c, p, boxes, vertices, liveDepth, labels, chunkCounts); });
+  parallelFor<B>(chunks, [=] HF_HD(std::int64_t c) { maskChunk(c, p, boxes, vertices, modelDepth, liveDepth, labels, chunkCounts); });
   parallelFor<B>(chunks,
-                 [=] HF_HD(std::int64_t c) { gapChunk(c, p, boxes, vertices, liveDepth, labels, mask, chunkCounts); });
+                 [=] HF_HD(std::int64_t c) { gapChunk(c, p, boxes, vertices, modelDepth, liveDepth, labels, mask, chunkCounts); });
   const int boxCount = p.boxCount;
   parallelFor<B>(std::int64_t(boxCount) * kMaskCounters,
                  [=] HF_HD(std::int64_t k) { totals[k] = sumMaskCounter(int(k), chunks, boxCount, chunkCounts); });

@@ -101,6 +101,24 @@ HF_HD_INLINE bool rayThroughBox(const MaskBox& box, float xn, float yn, float& t
   return rayBoxInterval(box, o, d, tIn, tOut);
 }
 
+/// The model's surface seen by pixel i, in the camera frame, from whichever map is given:
+/// the world-frame vertex map, or the model depth (camera z, its point on the pixel's ray).
+HF_HD_INLINE bool modelHit(const MaskParams& p,
+                           const fusion::Float3* vertices,  // [H, W] world frame, x = NaN: no hit; or null
+                           const float* modelDepth,         // [H, W] metres, 0 = no hit; or null
+                           std::int64_t i, float xn, float yn, float& hx, float& hy, float& hz) {
+  if (modelDepth) {
+    const float z = modelDepth[i];
+    if (!(z > 0.0f && z < 1.0e30f)) return false;
+    hx = xn * z, hy = yn * z, hz = z;
+    return true;
+  }
+  const fusion::Float3 vertex = vertices[i];
+  if (!vertex.valid()) return false;
+  p.cameraFromWorld.apply(vertex.x, vertex.y, vertex.z, hx, hy, hz);
+  return true;
+}
+
 HF_HD_INLINE bool inBoxRectangle(const MaskBox& box, int u, int v) {
   return u >= box.u0 && u <= box.u1 && v >= box.v0 && v <= box.v1;
 }
@@ -109,7 +127,8 @@ HF_HD_INLINE bool inBoxRectangle(const MaskBox& box, int u, int v) {
 /// counts each box's silhouette and occluded pixels into `counts` (mask counts: 0).
 HF_HD_INLINE void maskChunk(std::int64_t chunk, const MaskParams& p,
                             const MaskBox* boxes,              // [boxCount]
-                            const fusion::Float3* vertices,    // [H, W] world frame, x = NaN: no hit
+                            const fusion::Float3* vertices,    // [H, W] world frame, x = NaN: no hit; or null
+                            const float* modelDepth,           // [H, W] metres, 0 = no hit; or null (one of the two)
                             const float* liveDepth,            // [H, W] metres, 0 = none; may be null
                             std::uint16_t* labels,             // [H, W] out: box id, 0 = background
                             std::int32_t* counts) {            // [chunks, boxCount, kMaskCounters] out
@@ -122,14 +141,11 @@ HF_HD_INLINE void maskChunk(std::int64_t chunk, const MaskParams& p,
     const int u = int(i % width), v = int(i / width);
     const float xn = (float(u) - p.intrinsics.cx) / p.intrinsics.fx;
     const float yn = (float(v) - p.intrinsics.cy) / p.intrinsics.fy;
-    const fusion::Float3 vertex = vertices[i];
     const float live = liveDepth ? liveDepth[i] : 0.0f;
     const bool liveSeen = liveDepthSeen(live);
-    bool hit = vertex.valid();
     float hx = 0, hy = 0, hz = 0;
-    if (hit) {
-      p.cameraFromWorld.apply(vertex.x, vertex.y, vertex.z, hx, hy, hz);
-    } else if (p.fillFromLiveDepth && liveSeen) {  // no model surface: the live point stands in
+    bool hit = modelHit(p, vertices, modelDepth, i, xn, yn, hx, hy, hz);
+    if (!hit && p.fillFromLiveDepth && liveSeen) {  // no model surface: the live point stands in
       hit = true;
       hx = xn * live, hy = yn * live, hz = live;
     }
@@ -172,7 +188,8 @@ HF_HD_INLINE void maskChunk(std::int64_t chunk, const MaskParams& p,
 /// filled from their neighbours when asked), and each box's mask pixels into `counts`.
 HF_HD_INLINE void gapChunk(std::int64_t chunk, const MaskParams& p,
                            const MaskBox* boxes,            // [boxCount]
-                           const fusion::Float3* vertices,  // [H, W] world frame, x = NaN: no hit
+                           const fusion::Float3* vertices,  // [H, W] world frame, x = NaN: no hit; or null
+                           const float* modelDepth,         // [H, W] metres, 0 = no hit; or null
                            const float* liveDepth,          // [H, W] metres, 0 = none; may be null
                            const std::uint16_t* labels,     // [H, W] pass one's labels
                            std::uint16_t* mask,             // [H, W] out: box id, 0 = background
@@ -184,10 +201,11 @@ HF_HD_INLINE void gapChunk(std::int64_t chunk, const MaskParams& p,
   for (std::int64_t i = begin; i < end; ++i) {
     std::uint16_t label = labels[i];
     const int u = int(i % width), v = int(i / width);
-    const bool evidence = vertices[i].valid() || (liveDepth && liveDepthSeen(liveDepth[i]));
+    const float xn = (float(u) - p.intrinsics.cx) / p.intrinsics.fx;
+    const float yn = (float(v) - p.intrinsics.cy) / p.intrinsics.fy;
+    float hx, hy, hz;
+    const bool evidence = (liveDepth && liveDepthSeen(liveDepth[i])) || modelHit(p, vertices, modelDepth, i, xn, yn, hx, hy, hz);
     if (label == 0 && p.fillGaps && !evidence) {
-      const float xn = (float(u) - p.intrinsics.cx) / p.intrinsics.fx;
-      const float yn = (float(v) - p.intrinsics.cy) / p.intrinsics.fy;
       for (int b = 0; b < p.boxCount && label == 0; ++b) {  // the first box in list order wins
         const MaskBox& box = boxes[b];
         if (!inBoxRectangle(box, u, v)) continue;

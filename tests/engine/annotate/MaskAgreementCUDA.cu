@@ -1,7 +1,7 @@
 // CPU vs CUDA object masks: the same kernel on both backends gives bit-identical masks
 // and identical integer counts (so identical visible fractions), on the tiny synthetic
-// scene from several viewpoints, with and without live-depth agreement and live points. Skipped without
-// a GPU.
+// scene from several viewpoints, with and without live-depth agreement and live points,
+// from a vertex map and from a model depth with holes (the gap fill). Skipped without a GPU.
 
 #include <gtest/gtest.h>
 
@@ -26,15 +26,23 @@ TEST(MaskAgreementCuda, CudaMasksEqualCpuMasks) {
       Image<float> live = truth.depth;
       for (int v = 0; v < live.height(); v += 3)
         for (int u = 0; u < live.width(); u += 5) live(u, v) *= 0.9f;  // disagreeing live depth here and there
-      const MaskResult a = cpu.render(vertices, live, scene.camera(), pose, scene.boxes);
-      const MaskResult b = gpu.render(vertices, live, scene.camera(), pose, scene.boxes);
-      EXPECT_EQ(a.mask, b.mask) << "azimuth " << azimuth << " tolerance " << tolerance;
-      ASSERT_EQ(a.objects.size(), b.objects.size());
-      for (std::size_t i = 0; i < a.objects.size(); ++i) {
-        EXPECT_EQ(a.objects[i].maskPixels, b.objects[i].maskPixels);
-        EXPECT_EQ(a.objects[i].silhouettePixels, b.objects[i].silhouettePixels);
-        EXPECT_EQ(a.objects[i].occludedPixels, b.objects[i].occludedPixels);
-        EXPECT_EQ(a.objects[i].visibleFraction, b.objects[i].visibleFraction);
+      Image<float> model = truth.depth;  // the model as fusion's model view gives it, with holes
+      for (int v = 1; v < model.height(); v += 7)
+        for (int u = 2; u < model.width(); u += 11) model(u, v) = 0.0f;
+      const std::pair<MaskResult, MaskResult> pairs[] = {
+          {cpu.render(vertices, live, scene.camera(), pose, scene.boxes),
+           gpu.render(vertices, live, scene.camera(), pose, scene.boxes)},
+          {cpu.renderFromDepth(model, live, scene.camera(), pose, scene.boxes),
+           gpu.renderFromDepth(model, live, scene.camera(), pose, scene.boxes)}};
+      for (const auto& [a, b] : pairs) {
+        EXPECT_EQ(a.mask, b.mask) << "azimuth " << azimuth << " tolerance " << tolerance;
+        ASSERT_EQ(a.objects.size(), b.objects.size());
+        for (std::size_t i = 0; i < a.objects.size(); ++i) {
+          EXPECT_EQ(a.objects[i].maskPixels, b.objects[i].maskPixels);
+          EXPECT_EQ(a.objects[i].silhouettePixels, b.objects[i].silhouettePixels);
+          EXPECT_EQ(a.objects[i].occludedPixels, b.objects[i].occludedPixels);
+          EXPECT_EQ(a.objects[i].visibleFraction, b.objects[i].visibleFraction);
+        }
       }
     }
   }

@@ -244,15 +244,46 @@ TEST(Mask, MatchesTheGeneratorsInstanceMaskOnAPerfectModel) {
   EXPECT_GE(compared, 4);
 }
 
+TEST(Mask, TheModelGivenAsDepthGivesTheMaskOfItsVertexMap) {
+  const test::TinyScene scene;
+  MaskRenderer renderer(Device::cpu());
+  for (float azimuth : {-20.0f, 130.0f}) {
+    const Pose pose = test::TinyScene::viewFrom(azimuth);
+    const synth::RenderResult truth = scene.render(pose);
+    const auto vertices = backProjectToWorld(truth.depth, scene.camera(), pose);
+    const MaskResult a = renderer.render(vertices, truth.depth, scene.camera(), pose, scene.boxes);
+    const MaskResult b = renderer.renderFromDepth(truth.depth, truth.depth, scene.camera(), pose, scene.boxes);
+    // The same points, up to float rounding of the world-frame round trip at box faces.
+    std::int64_t differ = 0, labelled = 0;
+    for (std::int64_t i = 0; i < a.mask.pixelCount(); ++i) {
+      differ += a.mask.data()[i] != b.mask.data()[i];
+      labelled += a.mask.data()[i] != 0;
+    }
+    EXPECT_GT(labelled, 500);
+    EXPECT_LE(differ, 2) << "azimuth " << azimuth;
+    ASSERT_EQ(a.objects.size(), b.objects.size());
+    for (std::size_t i = 0; i < a.objects.size(); ++i)
+      EXPECT_EQ(a.objects[i].silhouettePixels, b.objects[i].silhouettePixels);
+  }
+  EXPECT_THROW(renderer.renderFromDepth(Image<float>(8, 8, 1.0f), {}, scene.camera(), Pose::Identity(), scene.boxes),
+               Error);
+}
+
 TEST(Mask, WorksOnEveryDevicePresent) {
   const test::TinyScene scene(80, 60);
   const Pose pose = test::TinyScene::viewFrom(40.0f);
   const synth::RenderResult truth = scene.render(pose);
   const auto vertices = backProjectToWorld(truth.depth, scene.camera(), pose);
   const MaskResult cpu = renderMask(Device::cpu(), vertices, truth.depth, scene.camera(), pose, scene.boxes);
+  const MaskResult cpuFromDepth = MaskRenderer(Device::cpu()).renderFromDepth(truth.depth, truth.depth, scene.camera(),
+                                                                              pose, scene.boxes);
   for (const Device& device : hf::test::devicesPresent()) {
     const MaskResult r = renderMask(device, vertices, truth.depth, scene.camera(), pose, scene.boxes);
     EXPECT_EQ(r.mask, cpu.mask) << device.toString();
+    MaskRenderer renderer(device);
+    EXPECT_EQ(renderer.renderFromDepth(truth.depth, truth.depth, scene.camera(), pose, scene.boxes).mask,
+              cpuFromDepth.mask)
+        << device.toString();
   }
   if (!cudaBuilt()) {
     EXPECT_THROW(MaskRenderer(Device::cuda()), Error);

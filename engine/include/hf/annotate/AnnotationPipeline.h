@@ -27,6 +27,7 @@
 #include "hf/core/Progress.h"
 #include "hf/core/Timing.h"
 #include "hf/fusion/FusionOptions.h"
+#include "hf/fusion/KinectFusion.h"
 #include "hf/fusion/RaycastImages.h"
 #include "hf/fusion/TrackingResult.h"
 #include "hf/io/DatasetFrame.h"
@@ -35,21 +36,22 @@
 #include "hf/io/FrameSource.h"
 #include "hf/io/TumTrajectory.h"
 
-namespace hf::fusion {
-class KinectFusion;
-}
-
 namespace hf::annotate {
 
 struct AnnotatorOptions {
   fusion::FusionOptions fusion;      ///< volume, tracking (volume size and voxels: thesis -ms, -vs)
-  /// Where fusion.truncation is 0 (its default of 4 voxels): the truncation distance in
-  /// voxels (at least 1 cm). The projective TSDF fattens silhouettes by up to the band,
-  /// so masks want a narrow one (docs/annotate.md, "Measured").
+  /// With ground-truth poses, where fusion.truncation is 0 (its default of 4 voxels): the
+  /// truncation distance in voxels (at least 1 cm). The projective TSDF fattens
+  /// silhouettes by up to the band, so masks want a narrow one (docs/annotate.md,
+  /// "Measured"); tracking keeps fusion's default, which its ICP was tuned with.
   float truncationVoxels = 2.5f;
   bool useGroundTruthPoses = false;  ///< integrate at the frame's ground-truth pose instead of tracking
   MaskOptions mask;
   float minVisibleFraction = 0.1f;   ///< objects seen less are left out of a frame
+  /// Parts of fusion's model view copied into AnnotatedFrame::model each frame. The masks
+  /// need the depth (always copied); a GUI preview may add the vertices or normals, at a
+  /// cost of 3.7 MB a part per 640x480 frame from a GPU.
+  fusion::ModelViewPart modelParts = fusion::ModelViewPart::Depth;
 };
 
 /// One annotated frame, as a plain value.
@@ -57,7 +59,9 @@ struct AnnotatedFrame {
   std::int64_t sourceIndex = 0;
   fusion::TrackingResult tracking;
   Pose worldFromCamera = Pose::Identity();  ///< the pose annotated with (tracked or ground truth)
-  fusion::RaycastImages model;              ///< the model seen from that pose
+  /// The model seen from that pose: fusion's end-of-frame raycast (its model view), with
+  /// the parts of AnnotatorOptions::modelParts (depth at least); empty when not integrated.
+  fusion::RaycastImages model;
   MaskResult mask;                          ///< mask (objects left out cleared) and visibility of every box
   std::vector<io::ObjectAnnotation> objects;  ///< the objects written for this frame
   /// True when the frame has a trustworthy pose and at least one box.
@@ -74,11 +78,12 @@ class Annotator {
   Annotator(const Annotator&) = delete;
   Annotator& operator=(const Annotator&) = delete;
 
-  /// Tracks (or places at its ground truth) and integrates the frame, raycasts the model
-  /// from its pose and annotates `boxes` (world frame). Throws hf::Error for a frame of
-  /// the wrong size, or without ground truth when ground-truth poses are asked for.
+  /// Tracks (or places at its ground truth) and integrates the frame, takes the model seen
+  /// from its pose (fusion's model view: the one raycast of the frame) and annotates
+  /// `boxes` (world frame). Throws hf::Error for a frame of the wrong size, or without
+  /// ground truth when ground-truth poses are asked for.
   AnnotatedFrame process(const io::Frame& frame, const std::vector<WorldBox>& boxes);
-  /// The first half of process(): tracking, integration and the raycast, no boxes.
+  /// The first half of process(): tracking, integration and the model view, no boxes.
   AnnotatedFrame track(const io::Frame& frame);
   /// The second half: masks and objects of `boxes` for a tracked frame (again after an
   /// edit of the boxes, without tracking again). `liveDepth` is the frame's depth.
@@ -87,7 +92,8 @@ class Annotator {
   /// The reconstruction (for renders from other viewpoints, meshes, reset).
   fusion::KinectFusion& fusion();
   const AnnotatorOptions& options() const { return options_; }
-  /// Stage times: "fusion", "raycast", "mask".
+  /// Stage times: "fusion" (track, integrate and raycast), "model" (the model view's copy
+  /// to the host), "mask".
   const StageTimings& timings() const { return timings_; }
 
  private:
@@ -155,7 +161,7 @@ struct AnnotationSummary {
   std::int64_t framesLost = 0;       ///< tracking lost: not written
   std::int64_t objectsWritten = 0;   ///< object entries over all written frames
   double seconds = 0.0;
-  std::vector<StageTiming> stages;   ///< "read", "fusion", "raycast", "mask", "queue", "close"
+  std::vector<StageTiming> stages;   ///< "read", "fusion", "model", "mask", "queue", "close"
   /// Frames read per second of the run (including waiting for the writer).
   double framesPerSecond() const { return seconds > 0.0 ? double(framesRead) / seconds : 0.0; }
 };

@@ -83,11 +83,20 @@ class MaskRenderer {
   /// images of another size than the intrinsics or an invalid box.
   MaskResult render(const Image<fusion::Float3>& worldVertices, const Image<float>& liveDepth,
                     const Intrinsics& intrinsics, const Pose& worldFromCamera, const std::vector<WorldBox>& boxes);
+  /// The same with the model given as its depth from that pose (camera z in metres, 0
+  /// where no hit: fusion's model view), a third of the bytes of a vertex map to move;
+  /// a pixel's hit is its depth's point on the pixel's ray.
+  MaskResult renderFromDepth(const Image<float>& modelDepth, const Image<float>& liveDepth,
+                             const Intrinsics& intrinsics, const Pose& worldFromCamera,
+                             const std::vector<WorldBox>& boxes);
 
   const Device& device() const { return device_; }
   const MaskOptions& options() const { return options_; }
 
  private:
+  // Host pointers, [H, W] of the intrinsics' size; exactly one of the first two non-null.
+  MaskResult render(const fusion::Float3* worldVertices, const float* modelDepth, const Image<float>& liveDepth,
+                    const Intrinsics& intrinsics, const Pose& worldFromCamera, const std::vector<WorldBox>& boxes);
   struct Buffers;
   Device device_;
   MaskOptions options_;
