@@ -12,12 +12,13 @@
 //                       the scoring is done after the run
 //   ms_<stage>          mean milliseconds per frame of each stage of the run
 // Arguments gt (0: tracked poses, 1: ground truth), tol_mm (live-depth agreement) and
-// live (--live-points). HF_BENCH_ANNOTATE_DEVICE picks the device (default auto: the
+// live (1: --live-points, the default; 0: --no-live-points). HF_BENCH_ANNOTATE_DEVICE picks the device (default auto: the
 // GPU when present).
 // HF_BENCH_ANNOTATE_FRAMES (default 40) and HF_BENCH_ANNOTATE_SEQUENCES (default 2) set
 // the size, HF_BENCH_ANNOTATE_VOLUME / _VOXELS the volume (default 2 m, 256); the
 // sequences are generated once into $TMPDIR/hf-bench-annotate-<frames>.
-// BM_MaskKernel times the mask alone (three boxes, 640x480) on each device present.
+// BM_MaskKernel times the mask alone (three boxes, 640x480, from a model depth: upload of
+// the model and live depth, both passes, download of the mask) on each device present.
 
 #include <benchmark/benchmark.h>
 
@@ -33,6 +34,7 @@
 #include "hf/annotate/AnnotationPipeline.h"
 #include "hf/annotate/Mask.h"
 #include "hf/annotate/ObjectPose.h"
+#include "hf/core/DeviceBuffer.h"
 #include "hf/io/DatasetReader.h"
 #include "hf/io/FrameSource.h"
 #include "hf/synth/Presets.h"
@@ -125,6 +127,7 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
   const int frames = envInt("HF_BENCH_ANNOTATE_FRAMES", 40);
   const std::vector<fs::path> sequences = syntheticSequences(frames, envInt("HF_BENCH_ANNOTATE_SEQUENCES", 2));
   const Device device = benchDevice();
+  if (device.isCuda()) DeviceBuffer<float> warm(1, device);  // the GPU context is made before timing
   std::vector<double> ious, centreErrors, orientationErrors;
   std::int64_t lost = 0, processed = 0;
   double seconds = 0.0;
@@ -234,9 +237,11 @@ void BM_MaskKernel(benchmark::State& state) {
   for (const synth::PlacedObject& o : built.objects) boxes.push_back({o.id, o.classId, o.model, o.worldFromObject, o.size});
   const Pose pose = synth::lookAt(Eigen::Vector3f(2.0f, 0.5f, 1.3f), Eigen::Vector3f(0.0f, 0.0f, 0.4f));
   const synth::RenderResult truth = synth::render(built.geometry, set.camera, pose);
-  const auto vertices = annotate::backProjectToWorld(truth.depth, set.camera, pose);
   annotate::MaskRenderer renderer(device);
-  for (auto _ : state) benchmark::DoNotOptimize(renderer.render(vertices, truth.depth, set.camera, pose, boxes));
+  // As the pipeline calls it: the model as a depth image (fusion's model view). The first
+  // call allocates the buffers (and on a GPU may create the context): not timed.
+  benchmark::DoNotOptimize(renderer.renderFromDepth(truth.depth, truth.depth, set.camera, pose, boxes));
+  for (auto _ : state) benchmark::DoNotOptimize(renderer.renderFromDepth(truth.depth, truth.depth, set.camera, pose, boxes));
   state.counters["boxes"] = double(boxes.size());
   state.counters["frames_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.SetLabel(device.toString());
