@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 
 #include "hf/annotate/ObjectPose.h"
@@ -10,15 +11,28 @@
 #include "hf/core/Error.h"
 #include "hf/fusion/KinectFusion.h"
 #include "hf/io/DepthConversion.h"
+#include "io/DatasetFileNames.h"
 
 namespace hf::annotate {
 
 // --- Annotator ---------------------------------------------------------------------
 
+namespace {
+
+fusion::FusionOptions fusionOptionsFor(const AnnotatorOptions& options) {
+  HF_REQUIRE(std::isfinite(options.truncationVoxels) && options.truncationVoxels > 0.0f,
+             "annotation: the truncation must be a positive number of voxels");
+  fusion::FusionOptions fusion = options.fusion;
+  if (fusion.truncation == 0.0f && options.useGroundTruthPoses) fusion.truncation = std::max(0.01f, options.truncationVoxels * fusion.voxelSize());
+  return fusion;
+}
+
+}  // namespace
+
 Annotator::Annotator(const Intrinsics& intrinsics, const AnnotatorOptions& options, const Device& device)
     : intrinsics_(intrinsics),
       options_(options),
-      fusion_(std::make_unique<fusion::KinectFusion>(intrinsics, options.fusion, device)),
+      fusion_(std::make_unique<fusion::KinectFusion>(intrinsics, fusionOptionsFor(options), device)),
       masks_(device, options.mask) {
   HF_REQUIRE(options.minVisibleFraction >= 0.0f && options.minVisibleFraction <= 1.0f,
              "annotation: the minimum visible fraction must be in [0, 1]");
@@ -43,9 +57,11 @@ AnnotatedFrame Annotator::track(const io::Frame& frame) {
       out.worldFromCamera = out.tracking.pose;
     }
   }
-  if (out.tracking.good()) {
-    ScopedTimer timer(&timings_, "raycast");
-    out.model = fusion_->raycast(out.worldFromCamera, intrinsics_);
+  if (out.tracking.good() && out.tracking.integrated) {
+    // Fusion raycast the model from this pose after integrating the frame (its tracking
+    // target for the next frame): no second raycast, only the parts asked for are copied.
+    ScopedTimer timer(&timings_, "model");
+    out.model = fusion_->modelView(options_.modelParts | fusion::ModelViewPart::Depth);
   }
   return out;
 }
@@ -53,9 +69,9 @@ AnnotatedFrame Annotator::track(const io::Frame& frame) {
 void Annotator::annotate(AnnotatedFrame& frame, const Image<float>& liveDepth, const std::vector<WorldBox>& boxes) {
   frame.objects.clear();
   frame.annotated = false;
-  if (!frame.tracking.good() || frame.model.vertices.empty()) return;
+  if (!frame.tracking.good() || frame.model.depth.empty()) return;
   ScopedTimer timer(&timings_, "mask");
-  frame.mask = masks_.render(frame.model.vertices, liveDepth, intrinsics_, frame.worldFromCamera, boxes);
+  frame.mask = masks_.renderFromDepth(frame.model.depth, liveDepth, intrinsics_, frame.worldFromCamera, boxes);
   std::vector<char> dropped;
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const ObjectVisibility& seen = frame.mask.objects[i];
@@ -108,7 +124,14 @@ std::int64_t DatasetSink::write(io::DatasetFrame frame, const Pose& worldFromCam
 }
 
 void DatasetSink::writePoses() {
-  io::TumTrajectory sorted = poses_;
+  // Only the frames on disk: a frame's JSON is written last, so when writing failed the
+  // frames queued but never completed (absent) keep no pose either.
+  io::TumTrajectory sorted;
+  for (const io::TimedPose& p : poses_) {
+    std::error_code ec;
+    const std::string json = io::detail::frameStem(std::int64_t(p.timestamp)) + ".json";
+    if (std::filesystem::exists(writer_.folder() / json, ec)) sorted.push_back(p);
+  }
   std::sort(sorted.begin(), sorted.end(), [](const io::TimedPose& a, const io::TimedPose& b) { return a.timestamp < b.timestamp; });
   io::writeTumTrajectory(writer_.folder() / kCameraPosesFileName, sorted);
 }
@@ -138,6 +161,7 @@ AnnotatorOptions annotatorOptionsFor(const AnnotationProject& project, const std
   options.mask.depthTolerance = project.mask.depthTolerance;
   options.mask.floorMargin = project.mask.floorMargin;
   options.mask.labelLivePoints = project.mask.labelLivePoints;
+  options.mask.fillGaps = project.mask.fillGaps;
   options.minVisibleFraction = project.mask.minVisibleFraction;
   if (firstGroundTruthPose) options.fusion.initialPose = *firstGroundTruthPose;
   if (project.volume.pose) {
@@ -220,7 +244,9 @@ AnnotationSummary annotateSource(io::FrameSource& source, AnnotationProject& pro
       if (!result.tracking.good()) ++summary.framesLost;
       while (result.tracking.good() && nextClick < clicks.size() && clicks[nextClick].frame <= frame->index) {
         const ClickRequest& click = clicks[nextClick++];
-        const PlacementResult p = placeBoxAtClick(result.model.vertices, result.worldFromCamera, click.u, click.v,
+        const fusion::RaycastImages& view = annotator->fusion().modelView(fusion::ModelViewPart::Vertices |
+                                                                          fusion::ModelViewPart::Depth);
+        const PlacementResult p = placeBoxAtClick(view.vertices, result.worldFromCamera, click.u, click.v,
                                                   click.id > 0 ? click.id : nextFreeId(project), click.classId, click.size);
         project.setBox(frame->index, p.box);
       }
