@@ -129,11 +129,7 @@ struct Detector::State {
   // CUDA buffers (empty on the CPU), likewise kept across frames.
   kernels::ForestView deviceForest;
   std::vector<forest::DeviceTree> deviceTrees;
-  std::vector<DeviceBuffer<float>> deviceScale;
-  std::vector<DeviceBuffer<std::uint32_t>> deviceClassTotal, deviceOrientationTotal;
-  std::vector<DeviceBuffer<kernels::VoteEntry>> deviceVotes;
-  std::vector<DeviceBuffer<kernels::WalkNode>> deviceWalk;
-  std::vector<DeviceBuffer<float>> deviceVoteBox;
+  std::vector<DeviceForestTables> deviceTables;
   DeviceBuffer<float> deviceLinear;  // the sRGB → linear table of the CIELab planes
   DeviceBuffer<Rgb8> deviceColor;
   DeviceBuffer<float> deviceDepth, deviceFilledDepth;
@@ -257,16 +253,9 @@ Detector::Detector(std::vector<forest::Tree> trees, DetectorOptions options, Dev
     s.deviceForest.treeCount = s.hostForest.treeCount;
     for (std::size_t t = 0; t < s.trees.size(); ++t) {
       s.deviceTrees.push_back(forest::DeviceTree::upload(s.trees[t], device_));
-      s.deviceScale.push_back(DeviceBuffer<float>::fromHost(s.totals[t].voteScale, device_));
-      s.deviceClassTotal.push_back(DeviceBuffer<std::uint32_t>::fromHost(s.totals[t].classTotal, device_));
-      s.deviceOrientationTotal.push_back(DeviceBuffer<std::uint32_t>::fromHost(s.totals[t].orientationTotal, device_));
-      s.deviceVotes.push_back(DeviceBuffer<kernels::VoteEntry>::fromHost(s.totals[t].votes, device_));
-      s.deviceWalk.push_back(DeviceBuffer<kernels::WalkNode>::fromHost(s.totals[t].walk, device_));
-      s.deviceVoteBox.push_back(DeviceBuffer<float>::fromHost(s.totals[t].voteBox, device_));
+      s.deviceTables.push_back(DeviceForestTables::upload(s.totals[t], device_));
       s.deviceForest.trees[t] = s.deviceTrees.back().view();
-      s.deviceForest.totals[t] = {s.deviceScale.back().data(), s.deviceClassTotal.back().data(),
-                                  s.deviceOrientationTotal.back().data(), s.deviceVotes.back().data(),
-                                  s.deviceWalk.back().data(), s.deviceVoteBox.back().data()};
+      s.deviceForest.totals[t] = s.deviceTables.back().view();
     }
     s.deviceLinear = DeviceBuffer<float>(256, device_);
     s.deviceLinear.upload(forest::detail::srgbLinearTable(), 256);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "detect/DetectKernels.h"
+#include "hf/core/DeviceBuffer.h"
 #include "hf/forest/TreeModel.h"
 
 namespace hf::detect {
@@ -22,6 +23,33 @@ struct ForestTables {
   std::vector<std::uint32_t> orientationWeight;  // [statisticsCount], 2^-16
 
   /// Host pointers for the CPU kernels.
+  kernels::NodeTotalsView view() const {
+    return {voteScale.data(), classTotal.data(), orientationTotal.data(), votes.data(),
+            walk.data(),      voteBox.data(),    orientationWeight.data()};
+  }
+};
+
+/// The same tables in GPU memory (move-only).
+struct DeviceForestTables {
+  DeviceBuffer<float> voteScale;
+  DeviceBuffer<std::uint32_t> classTotal, orientationTotal;
+  DeviceBuffer<kernels::VoteEntry> votes;
+  DeviceBuffer<kernels::WalkNode> walk;
+  DeviceBuffer<float> voteBox;
+  DeviceBuffer<std::uint32_t> orientationWeight;
+
+  static DeviceForestTables upload(const ForestTables& host, const Device& device) {
+    DeviceForestTables d;
+    d.voteScale = DeviceBuffer<float>::fromHost(host.voteScale, device);
+    d.classTotal = DeviceBuffer<std::uint32_t>::fromHost(host.classTotal, device);
+    d.orientationTotal = DeviceBuffer<std::uint32_t>::fromHost(host.orientationTotal, device);
+    d.votes = DeviceBuffer<kernels::VoteEntry>::fromHost(host.votes, device);
+    d.walk = DeviceBuffer<kernels::WalkNode>::fromHost(host.walk, device);
+    d.voteBox = DeviceBuffer<float>::fromHost(host.voteBox, device);
+    d.orientationWeight = DeviceBuffer<std::uint32_t>::fromHost(host.orientationWeight, device);
+    return d;
+  }
+  /// Device pointers for the CUDA kernels.
   kernels::NodeTotalsView view() const {
     return {voteScale.data(), classTotal.data(), orientationTotal.data(), votes.data(),
             walk.data(),      voteBox.data(),    orientationWeight.data()};

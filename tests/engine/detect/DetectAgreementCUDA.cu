@@ -83,6 +83,7 @@ TEST(DetectAgreementCuda, RandomDeepTreesOnASyntheticFrameGiveTheSameVotes) {
     DetectorOptions options;
     options.stride = stride;
     options.meanShift.threshold = 0.0f;
+    options.refineOrientation = stride == 1;  // both second-pass layouts: per class, and the thesis's
     Detector cpu(trees, options, Device::cpu());
     Detector cuda(trees, options, Device::cuda());
     const FrameDetections a = cpu.detect(frame.color, depth, camera);
