@@ -15,7 +15,7 @@ namespace {
 /// Up to this many threads vote into grids of their own, with plain adds instead of a
 /// locked add per vote; beyond it the memory of one grid per thread (32 MB each at the
 /// default size) outweighs that, and they share one grid with atomics.
-constexpr int kMaxPrivateGrids = 8;
+constexpr int kMaxPrivateGrids = 4;
 
 /// Elements per scheduling chunk of the second pass: two image rows.
 constexpr std::int64_t kVoteChunk = 1280;

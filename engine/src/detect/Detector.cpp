@@ -263,6 +263,18 @@ Detector::Detector(std::vector<forest::Tree> trees, DetectorOptions options, Dev
     noCuda(device_);
 #endif
   }
+  // The grid and its summed-area table depend on the options only: allocate (and zero
+  // the table's border corners) now rather than in the first frame.
+  const std::size_t satValues = std::size_t(kernels::satCornerCount(g)) * kernels::kSatChannels;
+  if (device_.isCpu()) {
+    s.grid.assign(std::size_t(g.cellCount()), 0);
+    ensureZeroedOnce(s.sat, satValues, device_);
+  } else {
+#if HF_HAVE_CUDA
+    ensureSize(s.deviceGrid, std::size_t(g.cellCount()), device_);
+    ensureZeroedOnce(s.deviceSat, satValues, device_);
+#endif
+  }
 }
 
 Detector::~Detector() = default;
