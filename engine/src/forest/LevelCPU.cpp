@@ -3,7 +3,10 @@
 // ordered by image and row (one image's planes stay in cache), then binning per node and
 // block of features (that node's thresholds and histograms stay in cache).
 
+#include <omp.h>
+
 #include <algorithm>
+#include <cstdlib>
 
 #include "forest/LevelBackend.h"
 #include "forest/LevelKernelsImpl.h"
@@ -59,7 +62,13 @@ class CpuLevelBackend final : public LevelBackend {
     permuteSamplesImpl<Backend::Cpu>(samples_.data(), source.data(), permuted_.data(), std::int64_t(samples_.size()));
     samples_.swap(permuted_);
   }
-  void setFeatures(const std::vector<Feature>& features) override { features_ = features; }
+  void setFeatures(const std::vector<Feature>& features) override {
+    features_ = features;
+    maxPixelMetres_ = 0;
+    for (const Feature& f : features)
+      for (const int v : {f.offset1x, f.offset1y, f.region1x, f.region1y, f.offset2x, f.offset2y, f.region2x, f.region2y})
+        maxPixelMetres_ = std::max(maxPixelMetres_, std::abs(v));
+  }
   void setImages(const std::vector<FeatureImagesView>& views, int firstImage) override {
     views_ = views;
     firstImage_ = firstImage;
@@ -148,22 +157,46 @@ class CpuLevelBackend final : public LevelBackend {
       float* responses = responses_.data();
       const OrderEntry* order = order_.data() + s0;
       const std::int64_t* rowOf = rowOf_.data();
-#pragma omp parallel for schedule(dynamic, 64)
-      for (std::int64_t k = 0; k < rows; ++k) {
-        const TrainingSample& s = samples[order[k].sample];
-        const FeatureImagesView& view = views[s.image - first];
-        const float inverseDepth = exact::div(1.0f, s.depth);  // as featureResponse computes it
-        float* out = responses + rowOf[k] * F;
-        for (int f = 0; f < F; ++f) out[f] = featureResponseInverseDepth(view, features[f], s.x, s.y, inverseDepth);
+      // Every feature field is an integer in [-M, M] (M = boxRadius, 60 for the thesis), so
+      // a table of scaleByDepth over [-M, M] per sample replaces 8 conversions per feature.
+      const int M = maxPixelMetres_;
+      const bool useTable = std::int64_t(2 * M + 1) <= std::int64_t(4) * F;
+#pragma omp parallel
+      {
+        std::vector<int> table(useTable ? std::size_t(2 * M + 1) : 0);
+        int* scaled = table.data() + M;  // scaled[v] = scaleByDepth(v, 1/d), v in [-M, M]
+#pragma omp for schedule(dynamic, 64)
+        for (std::int64_t k = 0; k < rows; ++k) {
+          const TrainingSample& s = samples[order[k].sample];
+          const FeatureImagesView& view = views[s.image - first];
+          const float inverseDepth = exact::div(1.0f, s.depth);  // as featureResponse computes it
+          float* out = responses + rowOf[k] * F;
+          if (!useTable) {
+            for (int f = 0; f < F; ++f) out[f] = featureResponseInverseDepth(view, features[f], s.x, s.y, inverseDepth);
+            continue;
+          }
+          for (int v = -M; v <= M; ++v) scaled[v] = scaleByDepth(v, inverseDepth);
+          for (int f = 0; f < F; ++f) {
+            const Feature& ft = features[f];
+            out[f] = featureResponsePixels(view, ft, s.x, s.y, scaled[ft.offset1x], scaled[ft.offset1y],
+                                           scaled[ft.region1x], scaled[ft.region1y], scaled[ft.offset2x],
+                                           scaled[ft.offset2y], scaled[ft.region2x], scaled[ft.region2y]);
+          }
+        }
       }
 
-      const int blocks = (F + kFeatureBlock - 1) / kFeatureBlock;
+      // Blocks of kFeatureBlock features, smaller when there are too few (node, block)
+      // tasks to keep every thread busy (the root level has one node).
+      const std::int64_t minTasks = 2 * std::int64_t(omp_get_max_threads());
+      int featureBlock = kFeatureBlock;
+      while (featureBlock > 8 && std::int64_t(A) * ((F + featureBlock - 1) / featureBlock) < minTasks) featureBlock /= 2;
+      const int blocks = (F + featureBlock - 1) / featureBlock;
       const std::int64_t* rowBegin = rowBegin_.data();
       const HistogramSample* rowSample = rowSample_.data();
 #pragma omp parallel for schedule(dynamic, 1)
       for (std::int64_t task = 0; task < std::int64_t(A) * blocks; ++task) {
         const int a = int(task / blocks), block = int(task % blocks);
-        const int f0 = block * kFeatureBlock, f1 = std::min(F, f0 + kFeatureBlock);
+        const int f0 = block * featureBlock, f1 = std::min(F, f0 + featureBlock);
         const std::int64_t pairBase = std::int64_t(a) * F;
         for (std::int64_t row = rowBegin[a]; row < rowBegin[a + 1]; ++row) {
           const float* r = responses + row * F;
@@ -218,6 +251,7 @@ class CpuLevelBackend final : public LevelBackend {
   std::vector<double> xlnx_;
   std::vector<TrainingSample> samples_, permuted_;
   std::vector<Feature> features_;
+  int maxPixelMetres_ = 0;  ///< largest |offset| or half-extent of any feature field
   std::vector<FeatureImagesView> views_;
   int firstImage_ = 0;
   std::vector<NodeSegment> nodes_;

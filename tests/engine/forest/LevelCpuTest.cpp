@@ -30,7 +30,7 @@ struct Level {
   std::vector<double> xlnx;
 };
 
-Level randomLevel(bool relaxed, unsigned seed) {
+Level randomLevel(bool relaxed, unsigned seed, bool wideOffsets = false) {
   std::mt19937 rng(seed);
   Level level;
   const int w = 48, h = 36, imageCount = 3, classes = 3;
@@ -80,6 +80,8 @@ Level randomLevel(bool relaxed, unsigned seed) {
     feature.offset2x = offset(), feature.offset2y = offset(), feature.region2x = extent(), feature.region2y = extent();
     level.features.push_back(feature);
   }
+  // One far offset makes the per-sample table of scaled offsets too large: the direct path.
+  if (wideOffsets) level.features[5].offset2y = 3000;
   LevelSettings& s = level.settings;
   s.featureCount = int(level.features.size());
   s.thresholds = 7;
@@ -177,6 +179,11 @@ void expectSameSplits(const std::vector<SplitCandidate>& expected, const std::ve
 
 TEST(LevelCpu, HistogramsEqualTheDefinition) {
   const Level level = randomLevel(false, 3);
+  expectSameSplits(definitionSplits(level), backendSplits(level, kCpuResponseBudgetBytes));
+}
+
+TEST(LevelCpu, HistogramsWithoutTheOffsetTableEqualTheDefinition) {
+  const Level level = randomLevel(false, 5, true);
   expectSameSplits(definitionSplits(level), backendSplits(level, kCpuResponseBudgetBytes));
 }
 

@@ -130,17 +130,14 @@ HF_HD_INLINE float regionMeanColour(const FeatureImagesView& images, int channel
   return exact::div(float(sum), float((x1 - x0) * (y1 - y0)));
 }
 
-/// θ(q) as featureResponse, given inv = exact::div(1, depth) (computed once per query
-/// pixel by callers that evaluate many features there; the same arithmetic, so the same bits).
-HF_HD_INLINE float featureResponseInverseDepth(const FeatureImagesView& images, const Feature& feature, int x, int y,
-                                               float inv) {
+/// θ(q) from the feature's offsets and half-extents in pixels, already divided by the
+/// depth (scaleByDepth of each field): the part of featureResponse after the scaling, for
+/// callers that scale many features at one pixel through a table of scaleByDepth values.
+HF_HD_INLINE float featureResponsePixels(const FeatureImagesView& images, const Feature& feature, int x, int y,
+                                         int o1x, int o1y, int r1x, int r1y, int o2x, int o2y, int r2x, int r2y) {
   int ax0, ay0, ax1, ay1, bx0, by0, bx1, by1;
-  const bool a = clippedRegion(x + scaleByDepth(feature.offset1x, inv), y + scaleByDepth(feature.offset1y, inv),
-                               scaleByDepth(feature.region1x, inv), scaleByDepth(feature.region1y, inv),
-                               images.width, images.height, ax0, ay0, ax1, ay1);
-  const bool b = clippedRegion(x + scaleByDepth(feature.offset2x, inv), y + scaleByDepth(feature.offset2y, inv),
-                               scaleByDepth(feature.region2x, inv), scaleByDepth(feature.region2y, inv),
-                               images.width, images.height, bx0, by0, bx1, by1);
+  const bool a = clippedRegion(x + o1x, y + o1y, r1x, r1y, images.width, images.height, ax0, ay0, ax1, ay1);
+  const bool b = clippedRegion(x + o2x, y + o2y, r2x, r2y, images.width, images.height, bx0, by0, bx1, by1);
   if (!a || !b) return invalidResponse();
   if (feature.type == FeatureType::Depth) {
     const float meanA = regionMeanDepthMm(images, ax0, ay0, ax1, ay1);
@@ -150,6 +147,17 @@ HF_HD_INLINE float featureResponseInverseDepth(const FeatureImagesView& images, 
   const float meanA = regionMeanColour(images, feature.channel1, ax0, ay0, ax1, ay1);
   const float meanB = regionMeanColour(images, feature.channel2, bx0, by0, bx1, by1);
   return exact::mul(exact::sub(meanA, meanB), images.colourScale);
+}
+
+/// θ(q) as featureResponse, given inv = exact::div(1, depth) (computed once per query
+/// pixel by callers that evaluate many features there; the same arithmetic, so the same bits).
+HF_HD_INLINE float featureResponseInverseDepth(const FeatureImagesView& images, const Feature& feature, int x, int y,
+                                               float inv) {
+  return featureResponsePixels(images, feature, x, y, scaleByDepth(feature.offset1x, inv),
+                               scaleByDepth(feature.offset1y, inv), scaleByDepth(feature.region1x, inv),
+                               scaleByDepth(feature.region1y, inv), scaleByDepth(feature.offset2x, inv),
+                               scaleByDepth(feature.offset2y, inv), scaleByDepth(feature.region2x, inv),
+                               scaleByDepth(feature.region2y, inv));
 }
 
 /// θ(q) of `feature` at pixel (x, y) whose depth is `depth` metres (> 0): metres for
