@@ -127,7 +127,8 @@ TEST(WalkKernels, SimdWalkReachesTheScalarWalksNodes) {
     options.useCIELab = lab;
     const forest::FeatureImages images = forest::computeFeatureImages(color.view(), depth.view(), options);
     // The SIMD walk reads 64 bits at a corner's plane: give the planes one more word.
-    std::vector<std::uint32_t> planes = images.planes();
+    const auto source = images.planes();
+    std::vector<std::uint32_t> planes(source.begin(), source.end());
     planes.push_back(0);
     forest::FeatureImagesView view = images.view();
     view.planes = planes.data();
@@ -193,7 +194,7 @@ struct RandomForestFrame {
   RandomForestFrame() {
     texturedFrame(color, depth);
     images = forest::computeFeatureImages(color.view(), depth.view(), {});
-    planes = images.planes();
+    planes.assign(images.planes().begin(), images.planes().end());
     planes.push_back(0);  // the SIMD walk's extra word
     view = images.view();
     view.planes = planes.data();
