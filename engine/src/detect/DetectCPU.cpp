@@ -153,7 +153,8 @@ void retrieveCpu(const kernels::ForestView& forest, const forest::FeatureImagesV
   // the rest of the pass), then the copies are added up: integers, so in any order.
   const std::int64_t n = p.pixelsPerTree() * forest.treeCount;
   const std::size_t R = std::size_t(regionCount), classValues = R * std::size_t(classCount),
-                    orientationValues = R * std::size_t(classOrientations ? classCount : 1) * std::size_t(orientationBins);
+                    orientationValues =
+                        R * std::size_t(classOrientations ? classCount : 1) * std::size_t(orientationBins);
 #pragma omp parallel
   {
     std::vector<u64> own(R + classValues + orientationValues, 0);

@@ -510,7 +510,8 @@ std::vector<RegionVotes> Detector::retrieve(const std::vector<HoughRegion>& regi
           for (int b = 0; b < M; ++b) histogram[std::size_t(b)] += layers[std::size_t(c) * M + b];
       }
       v.orientationVotes.resize(std::size_t(M));
-      for (int b = 0; b < M; ++b) v.orientationVotes[std::size_t(b)] = double(histogram[std::size_t(b)]) * kFixedToVotes;
+      for (int b = 0; b < M; ++b)
+        v.orientationVotes[std::size_t(b)] = double(histogram[std::size_t(b)]) * kFixedToVotes;
       v.hasOrientation = perClass ? refinedOrientation(orientation, histogram.data(), options_.orientationKernelDegrees,
                                                        v.orientation)
                                   : modalOrientation(orientation, histogram.data(), v.orientation);
