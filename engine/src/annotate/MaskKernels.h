@@ -204,8 +204,8 @@ HF_HD_INLINE void gapChunk(std::int64_t chunk, const MaskParams& p,
     const float xn = (float(u) - p.intrinsics.cx) / p.intrinsics.fx;
     const float yn = (float(v) - p.intrinsics.cy) / p.intrinsics.fy;
     float hx, hy, hz;
-    const bool evidence = (liveDepth && liveDepthSeen(liveDepth[i])) || modelHit(p, vertices, modelDepth, i, xn, yn, hx, hy, hz);
-    if (label == 0 && p.fillGaps && !evidence) {
+    if (label == 0 && p.fillGaps && !(liveDepth && liveDepthSeen(liveDepth[i])) &&
+        !modelHit(p, vertices, modelDepth, i, xn, yn, hx, hy, hz)) {  // no evidence at all
       for (int b = 0; b < p.boxCount && label == 0; ++b) {  // the first box in list order wins
         const MaskBox& box = boxes[b];
         if (!inBoxRectangle(box, u, v)) continue;

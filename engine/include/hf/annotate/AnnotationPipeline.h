@@ -43,8 +43,9 @@ struct AnnotatorOptions {
   /// With ground-truth poses, where fusion.truncation is 0 (its default of 4 voxels): the
   /// truncation distance in voxels (at least 1 cm). The projective TSDF fattens
   /// silhouettes by up to the band, so masks want a narrow one (docs/annotate.md,
-  /// "Measured"); tracking keeps fusion's default, which its ICP was tuned with.
-  float truncationVoxels = 2.5f;
+  /// "Measured": 2 voxels beat 1.5, 2.5 and 3); tracking keeps fusion's default, which its
+  /// ICP was tuned with.
+  float truncationVoxels = 2.0f;
   bool useGroundTruthPoses = false;  ///< integrate at the frame's ground-truth pose instead of tracking
   MaskOptions mask;
   float minVisibleFraction = 0.1f;   ///< objects seen less are left out of a frame
