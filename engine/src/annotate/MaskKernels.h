@@ -52,7 +52,7 @@ inline constexpr int kCountSilhouette = 1;  ///< pixels whose ray passes through
 inline constexpr int kCountOccluded = 2;    ///< silhouette pixels hidden by a surface in front of the box
 inline constexpr std::int64_t kMaskChunk = 64;  ///< pixels per counting chunk
 /// Labelled neighbours (of 8) that give a pixel without evidence their label: 3 measured
-/// best on the chairs-train benchmark (2 and 4 lose 0.4-0.7 points of IoU; iterating the
+/// best on the chairs-train benchmark (2 and 4 lose 0.2-0.7 points of IoU; iterating the
 /// fill loses 1.5).
 inline constexpr int kGapNeighbours = 3;
 
