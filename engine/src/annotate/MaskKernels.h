@@ -52,7 +52,7 @@ inline constexpr int kCountSilhouette = 1;  ///< pixels whose ray passes through
 inline constexpr int kCountOccluded = 2;    ///< silhouette pixels hidden by a surface in front of the box
 inline constexpr std::int64_t kMaskChunk = 64;  ///< pixels per counting chunk
 /// Labelled neighbours (of 8) that give a pixel without evidence their label: 3 measured
-/// best on the chairs-train benchmark (2 and 4 lose 0.4-0.7 points of IoU; iterating the
+/// best on the chairs-train benchmark (2 and 4 lose 0.2-0.7 points of IoU; iterating the
 /// fill loses 1.5).
 inline constexpr int kGapNeighbours = 3;
 
@@ -204,8 +204,8 @@ HF_HD_INLINE void gapChunk(std::int64_t chunk, const MaskParams& p,
     const float xn = (float(u) - p.intrinsics.cx) / p.intrinsics.fx;
     const float yn = (float(v) - p.intrinsics.cy) / p.intrinsics.fy;
     float hx, hy, hz;
-    const bool evidence = (liveDepth && liveDepthSeen(liveDepth[i])) || modelHit(p, vertices, modelDepth, i, xn, yn, hx, hy, hz);
-    if (label == 0 && p.fillGaps && !evidence) {
+    if (label == 0 && p.fillGaps && !(liveDepth && liveDepthSeen(liveDepth[i])) &&
+        !modelHit(p, vertices, modelDepth, i, xn, yn, hx, hy, hz)) {  // no evidence at all
       for (int b = 0; b < p.boxCount && label == 0; ++b) {  // the first box in list order wins
         const MaskBox& box = boxes[b];
         if (!inBoxRectangle(box, u, v)) continue;
