@@ -66,7 +66,8 @@ class CpuLevelBackend final : public LevelBackend {
     features_ = features;
     maxPixelMetres_ = 0;
     for (const Feature& f : features)
-      for (const int v : {f.offset1x, f.offset1y, f.region1x, f.region1y, f.offset2x, f.offset2y, f.region2x, f.region2y})
+      for (const int v :
+           {f.offset1x, f.offset1y, f.region1x, f.region1y, f.offset2x, f.offset2y, f.region2x, f.region2y})
         maxPixelMetres_ = std::max(maxPixelMetres_, std::abs(v));
   }
   void setImages(const std::vector<FeatureImagesView>& views, int firstImage) override {
@@ -189,7 +190,8 @@ class CpuLevelBackend final : public LevelBackend {
       // tasks to keep every thread busy (the root level has one node).
       const std::int64_t minTasks = 2 * std::int64_t(omp_get_max_threads());
       int featureBlock = kFeatureBlock;
-      while (featureBlock > 8 && std::int64_t(A) * ((F + featureBlock - 1) / featureBlock) < minTasks) featureBlock /= 2;
+      while (featureBlock > 8 && std::int64_t(A) * ((F + featureBlock - 1) / featureBlock) < minTasks)
+        featureBlock /= 2;
       const int blocks = (F + featureBlock - 1) / featureBlock;
       const std::int64_t* rowBegin = rowBegin_.data();
       const HistogramSample* rowSample = rowSample_.data();

@@ -155,9 +155,10 @@ std::vector<SplitCandidate> backendSplits(const Level& level, std::size_t respon
   backend->thresholdResponses();
   backend->sortThresholds();
   std::vector<HistogramPiece> pieces;
-  for (int a = 0; a < int(level.nodes.size()); ++a)
-    pieces.push_back(HistogramPiece{a, std::int32_t(level.nodes[std::size_t(a)].begin),
-                                    std::int32_t(level.nodes[std::size_t(a)].begin + level.nodes[std::size_t(a)].count)});
+  for (int a = 0; a < int(level.nodes.size()); ++a) {
+    const NodeSegment& node = level.nodes[std::size_t(a)];
+    pieces.push_back(HistogramPiece{a, std::int32_t(node.begin), std::int32_t(node.begin + node.count)});
+  }
   backend->accumulate(pieces);
   std::vector<SplitCandidate> out;
   backend->bestSplits(level.objective, kClassObjective, out);
@@ -193,6 +194,37 @@ TEST(LevelCpu, HistogramsInManySegmentsEqualTheDefinition) {
   const std::size_t rows = 5 * level.features.size() * sizeof(float);
   expectSameSplits(definitionSplits(level), backendSplits(level, rows));
   expectSameSplits(definitionSplits(level), backendSplits(level, 1));  // one row at a time
+}
+
+TEST(LevelCpu, SplitFlagsEqualTheDefinition) {
+  const Level level = randomLevel(false, 6);
+  const std::unique_ptr<LevelBackend> backend = makeCpuLevelBackend();
+  backend->setSamples(level.samples);
+  backend->setImages(level.views, 0);
+  // Node 1 is not split (its samples keep flag 2); the others test one feature each.
+  std::vector<std::int32_t> active(level.samples.size(), -1);
+  for (int a = 0; a < int(level.nodes.size()); ++a)
+    for (std::int64_t i = level.nodes[std::size_t(a)].begin;
+         i < level.nodes[std::size_t(a)].begin + level.nodes[std::size_t(a)].count; ++i)
+      active[std::size_t(i)] = a == 1 ? -1 : a;
+  const std::vector<Feature> nodeFeature = {level.features[0], level.features[1], level.features[2], level.features[4]};
+  const std::vector<float> nodeThreshold = {0.01f, 0.0f, -3.0f, 5.0f};
+  std::vector<std::uint8_t> flags(level.samples.size(), 2);
+  backend->splitFlags(active, nodeFeature, nodeThreshold, int(level.views.size()), flags);
+  int left = 0;
+  for (std::size_t i = 0; i < level.samples.size(); ++i) {
+    const TrainingSample& s = level.samples[i];
+    std::uint8_t expected = 2;
+    if (active[i] >= 0)
+      expected = goesLeft(featureResponse(level.views[std::size_t(s.image)], nodeFeature[std::size_t(active[i])], s.x,
+                                          s.y, s.depth),
+                          nodeThreshold[std::size_t(active[i])])
+                     ? 1
+                     : 0;
+    EXPECT_EQ(flags[i], expected) << "sample " << i;
+    left += expected == 1;
+  }
+  EXPECT_GT(left, 0);
 }
 
 }  // namespace
