@@ -175,12 +175,20 @@ class CudaLevelBackend final : public LevelBackend {
     out.resize(std::size_t(pairs));
     if (std::find(objective.begin(), objective.end(), which) == objective.end()) return;
     const std::uint8_t* obj = objective_.upload(objective);
-    SplitCandidate* cand = candidates_.upload(out);  // keeps the other objective's results
+    SplitCandidate* cand = candidates_.reserve(std::size_t(pairs));
     bestSplitsImpl<Backend::Cuda>(reinterpret_cast<const std::int64_t*>(hist_.data()), thresholds_.data(), obj, which,
                                   scratch_.reserve(std::size_t(pairs) * std::size_t(settings_.thresholds)), cand,
                                   pairs, settings_.featureCount, scoreSettings());
     HF_CUDA_CHECK(cudaDeviceSynchronize());
-    candidates_.download(out.data(), out.size());
+    // The kernel wrote the pairs of this objective's nodes only: copy those, and keep the
+    // other objective's results in `out` (no upload of `out` to preserve them on the device).
+    downloaded_.resize(std::size_t(pairs));
+    candidates_.download(downloaded_.data(), downloaded_.size());
+    const std::size_t F = std::size_t(settings_.featureCount);
+    for (std::size_t a = 0; a < objective.size(); ++a)
+      if (objective[a] == which)
+        std::copy(downloaded_.begin() + std::ptrdiff_t(a * F), downloaded_.begin() + std::ptrdiff_t((a + 1) * F),
+                  out.begin() + std::ptrdiff_t(a * F));
   }
 
   void splitFlags(const std::vector<std::int32_t>& activeNodeOfSample, const std::vector<Feature>& nodeFeature,
@@ -237,6 +245,7 @@ class CudaLevelBackend final : public LevelBackend {
   Scratch<unsigned long long> hist_;
   Scratch<double> scratch_;
   Scratch<SplitCandidate> candidates_;
+  std::vector<SplitCandidate> downloaded_;
   Scratch<std::uint8_t> objective_;
   Scratch<HistogramPiece> pieces_;
   Scratch<std::int32_t> activeNode_;
