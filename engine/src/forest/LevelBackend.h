@@ -98,7 +98,9 @@ class LevelBackend {
 /// samples runs in segments of this size; any size gives the same histograms).
 inline constexpr std::size_t kCpuResponseBudgetBytes = std::size_t(128) << 20;
 
-std::unique_ptr<LevelBackend> makeCpuLevelBackend(std::size_t responseBudgetBytes = kCpuResponseBudgetBytes);
+/// `simd`: phase 1 in AVX2 where the CPU has it (bit-identical; false forces the scalar kernel, for tests).
+std::unique_ptr<LevelBackend> makeCpuLevelBackend(std::size_t responseBudgetBytes = kCpuResponseBudgetBytes,
+                                                  bool simd = true);
 std::unique_ptr<LevelBackend> makeCudaLevelBackend(const Device& device);
 
 }  // namespace hf::forest::detail

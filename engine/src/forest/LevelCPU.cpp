@@ -9,7 +9,9 @@
 #include <cstdlib>
 
 #include "forest/LevelBackend.h"
+#include "forest/BinsSimd.h"
 #include "forest/LevelKernelsImpl.h"
+#include "forest/ResponsesSimd.h"
 
 namespace hf::forest::detail {
 
@@ -51,7 +53,8 @@ inline void addSample(const HistogramSample& s, std::int64_t* bin,  // [stride]
 
 class CpuLevelBackend final : public LevelBackend {
  public:
-  explicit CpuLevelBackend(std::size_t responseBudgetBytes) : responseBudgetBytes_(responseBudgetBytes) {}
+  CpuLevelBackend(std::size_t responseBudgetBytes, bool simd)
+      : responseBudgetBytes_(responseBudgetBytes), simd_(simd && cpuHasSimdResponses() && cpuHasSimdBins()) {}
   std::size_t histogramBudgetBytes() const override { return std::size_t(256) << 20; }
   std::int64_t maxPieceSamples() const override { return std::int64_t(1) << 40; }
   void setXlnxTable(const std::vector<double>& table) override { xlnx_ = table; }
@@ -64,6 +67,7 @@ class CpuLevelBackend final : public LevelBackend {
   }
   void setFeatures(const std::vector<Feature>& features) override {
     features_ = features;
+    if (simd_) lanes_ = makeFeatureLanes(features);
     maxPixelMetres_ = 0;
     for (const Feature& f : features)
       for (const int v :
@@ -136,7 +140,19 @@ class CpuLevelBackend final : public LevelBackend {
     // thresholds and histograms it touches stay in cache (image-major binning touched a
     // different node's histograms with nearly every sample at deep levels), and no two
     // threads write the same entry (no atomics, no merge: the same trees for any thread count).
-    const std::int64_t segment = std::max<std::int64_t>(1, std::int64_t(responseBudgetBytes_ / (sizeof(float) * F)));
+    //
+    // Blocks of kFeatureBlock features (phase 2's tasks), smaller when there are too few
+    // (node, block) tasks to keep every thread busy (the root level has one node). The
+    // responses are stored block-major — [block, row, featureBlock] — so a phase-2 task
+    // streams one contiguous array instead of 256 bytes of every 1 KB row.
+    const std::int64_t minTasks = 2 * std::int64_t(omp_get_max_threads());
+    int featureBlock = kFeatureBlock;
+    while (featureBlock > 8 && std::int64_t(A) * ((F + featureBlock - 1) / featureBlock) < minTasks)
+      featureBlock /= 2;
+    const int blocks = (F + featureBlock - 1) / featureBlock;
+    const std::int64_t rowWidth = std::int64_t(blocks) * featureBlock;  // floats per row, padded
+    const std::int64_t segment =
+        std::max<std::int64_t>(1, std::int64_t(responseBudgetBytes_ / (sizeof(float) * std::size_t(rowWidth))));
     for (std::int64_t s0 = 0; s0 < n; s0 += segment) {
       const std::int64_t s1 = std::min(n, s0 + segment), rows = s1 - s0;
       // Rows grouped by node: rowBegin_[a] .. rowBegin_[a + 1].
@@ -154,14 +170,17 @@ class CpuLevelBackend final : public LevelBackend {
           rowSample_[std::size_t(row)] = histogramSample(samples[e.sample], relaxed);
         }
       }
-      responses_.resize(std::size_t(rows) * std::size_t(F));
+      responses_.resize(std::size_t(rows) * std::size_t(rowWidth));
       float* responses = responses_.data();
+      const std::int64_t blockStride = rows * featureBlock;  // floats between blocks
       const OrderEntry* order = order_.data() + s0;
       const std::int64_t* rowOf = rowOf_.data();
       // Every feature field is an integer in [-M, M] (M = boxRadius, 60 for the thesis), so
       // a table of scaleByDepth over [-M, M] per sample replaces 8 conversions per feature.
       const int M = maxPixelMetres_;
       const bool useTable = std::int64_t(2 * M + 1) <= std::int64_t(4) * F;
+      const bool simd = simd_;
+      const FeatureLanes& lanes = lanes_;
 #pragma omp parallel
       {
         std::vector<int> table(useTable ? std::size_t(2 * M + 1) : 0);
@@ -171,42 +190,54 @@ class CpuLevelBackend final : public LevelBackend {
           const TrainingSample& s = samples[order[k].sample];
           const FeatureImagesView& view = views[s.image - first];
           const float inverseDepth = exact::div(1.0f, s.depth);  // as featureResponse computes it
-          float* out = responses + rowOf[k] * F;
-          if (!useTable) {
-            for (int f = 0; f < F; ++f) out[f] = featureResponseInverseDepth(view, features[f], s.x, s.y, inverseDepth);
+          float* out = responses + rowOf[k] * featureBlock;  // feature f at out[(f / fb) · blockStride + f % fb]
+          if (simd) {  // the same bits, 8 features at a time (ResponsesSimd.h)
+            sampleResponsesSimd(lanes, view, s.x, s.y, inverseDepth, out, featureBlock, blockStride);
             continue;
           }
-          for (int v = -M; v <= M; ++v) scaled[v] = scaleByDepth(v, inverseDepth);
+          if (useTable)
+            for (int v = -M; v <= M; ++v) scaled[v] = scaleByDepth(v, inverseDepth);
           for (int f = 0; f < F; ++f) {
             const Feature& ft = features[f];
-            out[f] = featureResponsePixels(view, ft, s.x, s.y, scaled[ft.offset1x], scaled[ft.offset1y],
-                                           scaled[ft.region1x], scaled[ft.region1y], scaled[ft.offset2x],
-                                           scaled[ft.offset2y], scaled[ft.region2x], scaled[ft.region2y]);
+            out[std::int64_t(f / featureBlock) * blockStride + f % featureBlock] =
+                useTable ? featureResponsePixels(view, ft, s.x, s.y, scaled[ft.offset1x], scaled[ft.offset1y],
+                                                 scaled[ft.region1x], scaled[ft.region1y], scaled[ft.offset2x],
+                                                 scaled[ft.offset2y], scaled[ft.region2x], scaled[ft.region2y])
+                         : featureResponseInverseDepth(view, ft, s.x, s.y, inverseDepth);
           }
         }
       }
 
-      // Blocks of kFeatureBlock features, smaller when there are too few (node, block)
-      // tasks to keep every thread busy (the root level has one node).
-      const std::int64_t minTasks = 2 * std::int64_t(omp_get_max_threads());
-      int featureBlock = kFeatureBlock;
-      while (featureBlock > 8 && std::int64_t(A) * ((F + featureBlock - 1) / featureBlock) < minTasks)
-        featureBlock /= 2;
-      const int blocks = (F + featureBlock - 1) / featureBlock;
       const std::int64_t* rowBegin = rowBegin_.data();
       const HistogramSample* rowSample = rowSample_.data();
-#pragma omp parallel for schedule(dynamic, 1)
-      for (std::int64_t task = 0; task < std::int64_t(A) * blocks; ++task) {
-        const int a = int(task / blocks), block = int(task % blocks);
-        const int f0 = block * featureBlock, f1 = std::min(F, f0 + featureBlock);
-        const std::int64_t pairBase = std::int64_t(a) * F;
-        for (std::int64_t row = rowBegin[a]; row < rowBegin[a + 1]; ++row) {
-          const float* r = responses + row * F;
-          const HistogramSample& hs = rowSample[row];
-          for (int f = f0; f < f1; ++f) {
-            const std::int64_t pair = pairBase + f;
-            const int bin = responseBin(r[f], thresholds + pair * T, T);
-            addSample(hs, hist + (pair * (T + 1) + bin) * stride, C);
+#pragma omp parallel
+      {
+        TransposedThresholds transposed;
+        std::vector<int> bins(simd ? std::size_t(featureBlock + 8) : 0);
+#pragma omp for schedule(dynamic, 1)
+        for (std::int64_t task = 0; task < std::int64_t(A) * blocks; ++task) {
+          const int a = int(task / blocks), block = int(task % blocks);
+          const int f0 = block * featureBlock, f1 = std::min(F, f0 + featureBlock);
+          const std::int64_t pairBase = std::int64_t(a) * F;
+          const float* blockResponses = responses + std::int64_t(block) * blockStride;
+          if (simd) {  // the same bins, 8 features at a time (BinsSimd.h)
+            transposed.assign(thresholds + (pairBase + f0) * T, f1 - f0, T);
+            for (std::int64_t row = rowBegin[a]; row < rowBegin[a + 1]; ++row) {
+              responseBinsSimd(transposed, blockResponses + row * featureBlock, bins.data());
+              const HistogramSample& hs = rowSample[row];
+              for (int f = f0; f < f1; ++f)
+                addSample(hs, hist + ((pairBase + f) * (T + 1) + bins[std::size_t(f - f0)]) * stride, C);
+            }
+            continue;
+          }
+          for (std::int64_t row = rowBegin[a]; row < rowBegin[a + 1]; ++row) {
+            const float* r = blockResponses + row * featureBlock - f0;  // r[f], f in [f0, f1)
+            const HistogramSample& hs = rowSample[row];
+            for (int f = f0; f < f1; ++f) {
+              const std::int64_t pair = pairBase + f;
+              const int bin = responseBin(r[f], thresholds + pair * T, T);
+              addSample(hs, hist + (pair * (T + 1) + bin) * stride, C);
+            }
           }
         }
       }
@@ -250,6 +281,8 @@ class CpuLevelBackend final : public LevelBackend {
   }
 
   std::size_t responseBudgetBytes_;
+  bool simd_;           ///< phases 1 and 2 in AVX2 (present and not turned off)
+  FeatureLanes lanes_;  ///< the features for it
   std::vector<double> xlnx_;
   std::vector<TrainingSample> samples_, permuted_;
   std::vector<Feature> features_;
@@ -276,8 +309,8 @@ class CpuLevelBackend final : public LevelBackend {
 
 }  // namespace
 
-std::unique_ptr<LevelBackend> makeCpuLevelBackend(std::size_t responseBudgetBytes) {
-  return std::make_unique<CpuLevelBackend>(responseBudgetBytes);
+std::unique_ptr<LevelBackend> makeCpuLevelBackend(std::size_t responseBudgetBytes, bool simd) {
+  return std::make_unique<CpuLevelBackend>(responseBudgetBytes, simd);
 }
 
 }  // namespace hf::forest::detail

@@ -145,8 +145,8 @@ std::vector<SplitCandidate> definitionSplits(const Level& level) {
   return out;
 }
 
-std::vector<SplitCandidate> backendSplits(const Level& level, std::size_t responseBudgetBytes) {
-  const std::unique_ptr<LevelBackend> backend = makeCpuLevelBackend(responseBudgetBytes);
+std::vector<SplitCandidate> backendSplits(const Level& level, std::size_t responseBudgetBytes, bool simd) {
+  const std::unique_ptr<LevelBackend> backend = makeCpuLevelBackend(responseBudgetBytes, simd);
   backend->setXlnxTable(level.xlnx);
   backend->setSamples(level.samples);
   backend->setFeatures(level.features);
@@ -180,20 +180,24 @@ void expectSameSplits(const std::vector<SplitCandidate>& expected, const std::ve
 
 TEST(LevelCpu, HistogramsEqualTheDefinition) {
   const Level level = randomLevel(false, 3);
-  expectSameSplits(definitionSplits(level), backendSplits(level, kCpuResponseBudgetBytes));
+  for (const bool simd : {true, false})
+    expectSameSplits(definitionSplits(level), backendSplits(level, kCpuResponseBudgetBytes, simd));
 }
 
 TEST(LevelCpu, HistogramsWithoutTheOffsetTableEqualTheDefinition) {
   const Level level = randomLevel(false, 5, true);
-  expectSameSplits(definitionSplits(level), backendSplits(level, kCpuResponseBudgetBytes));
+  for (const bool simd : {true, false})
+    expectSameSplits(definitionSplits(level), backendSplits(level, kCpuResponseBudgetBytes, simd));
 }
 
 TEST(LevelCpu, HistogramsInManySegmentsEqualTheDefinition) {
   // A budget of 5 response rows: the pass runs in ~50 segments, most nodes split across several.
   const Level level = randomLevel(true, 4);
   const std::size_t rows = 5 * level.features.size() * sizeof(float);
-  expectSameSplits(definitionSplits(level), backendSplits(level, rows));
-  expectSameSplits(definitionSplits(level), backendSplits(level, 1));  // one row at a time
+  for (const bool simd : {true, false}) {
+    expectSameSplits(definitionSplits(level), backendSplits(level, rows, simd));
+    expectSameSplits(definitionSplits(level), backendSplits(level, 1, simd));  // one row at a time
+  }
 }
 
 TEST(LevelCpu, SplitFlagsEqualTheDefinition) {

@@ -1,0 +1,30 @@
+#pragma once
+// The threshold bins of one response row for a block of features, 8 features at a time
+// in AVX2, for the CPU histogram pass (LevelCPU.cpp, phase 2): responseBin
+// (SplitKernels.h) lane by lane — the number of thresholds below θ, T for a NaN θ — from
+// the block's thresholds transposed so that threshold t of 8 consecutive features is one
+// load. Bins are integers from the same compares, so the histograms are those of the
+// scalar kernel (BinsSimdTest compares them); without AVX2 the caller uses responseBin.
+
+#include <vector>
+
+namespace hf::forest::detail {
+
+/// The thresholds of features [f0, f0 + n) of one node, transposed: [T, padded(n)],
+/// padded(n) = n rounded up to a multiple of 8 (padding lanes +inf, never stored).
+struct TransposedThresholds {
+  int n = 0, padded = 0, T = 0;
+  std::vector<float> values;
+  /// From sorted thresholds [n, T] (one row of T per feature).
+  void assign(const float* sorted, int n, int T);
+};
+
+/// True when this build and CPU can run responseBinsSimd.
+bool cpuHasSimdBins();
+
+/// bins[j] = responseBin(theta[j], thresholds of feature j, T) for j < t.n. Reads
+/// theta[0, t.n) only. Throws hf::Error in builds without AVX2 code.
+void responseBinsSimd(const TransposedThresholds& t, const float* theta,  // [t.n]
+                      int* bins);                                         // [t.padded]
+
+}  // namespace hf::forest::detail

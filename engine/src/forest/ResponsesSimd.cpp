@@ -1,0 +1,238 @@
+#include "forest/ResponsesSimd.h"
+
+#include <cstring>
+
+#include "hf/core/Error.h"
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define HF_RESPONSES_AVX2 1
+#else
+#define HF_RESPONSES_AVX2 0
+#endif
+
+namespace hf::forest::detail {
+
+FeatureLanes makeFeatureLanes(const std::vector<Feature>& features) {
+  FeatureLanes l;
+  l.count = int(features.size());
+  l.padded = (l.count + 7) / 8 * 8;
+  const std::size_t n = std::size_t(l.padded);
+  for (std::vector<float>* v : {&l.o1x, &l.o1y, &l.r1x, &l.r1y, &l.o2x, &l.o2y, &l.r2x, &l.r2y}) v->assign(n, 0.0f);
+  l.plane1.assign(n, kDepthPlane);
+  l.plane2.assign(n, kDepthPlane);
+  l.depth.assign(n, -1);
+  // Padding lanes repeat the last feature (computed, never stored), so they keep its group's kind.
+  for (int f = 0; f < l.padded && l.count > 0; ++f) {
+    const Feature& ft = features[std::size_t(f < l.count ? f : l.count - 1)];
+    l.o1x[f] = ft.offset1x, l.o1y[f] = ft.offset1y, l.r1x[f] = ft.region1x, l.r1y[f] = ft.region1y;
+    l.o2x[f] = ft.offset2x, l.o2y[f] = ft.offset2y, l.r2x[f] = ft.region2x, l.r2y[f] = ft.region2y;
+    const bool depth = ft.type == FeatureType::Depth;
+    l.plane1[f] = depth ? kDepthPlane : kColourPlane0 + ft.channel1;
+    l.plane2[f] = depth ? kDepthPlane : kColourPlane0 + ft.channel2;
+    l.depth[f] = depth ? -1 : 0;
+  }
+  l.groupKind.resize(n / 8);
+  for (std::size_t g = 0; g < n / 8; ++g) {
+    int depthLanes = 0;
+    for (std::size_t k = 0; k < 8; ++k) depthLanes += l.depth[g * 8 + k] != 0 ? 1 : 0;
+    l.groupKind[g] = std::uint8_t(depthLanes == 8 ? 0 : depthLanes == 0 ? 1 : 2);
+  }
+  return l;
+}
+
+#if HF_RESPONSES_AVX2
+
+namespace {
+
+#define HF_AVX2 __attribute__((target("avx2")))
+
+constexpr int kDepthGroup = 0, kColourGroup = 1, kMixedGroup = 2;
+
+// The sample and its image, broadcast to 8 lanes.
+struct Query {
+  const int* planes;
+  __m256i x, y, width, height, rowStride;
+  __m256 inv, colourScale;
+};
+
+// float(v) of unsigned 32-bit lanes, correctly rounded as the scalar conversion: both
+// 16-bit halves convert exactly, the high one scales exactly, and their sum is rounded once.
+HF_AVX2 inline __m256 unsignedToFloat(__m256i v) {
+  const __m256 high = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(v, 16)), _mm256_set1_ps(65536.0f));
+  const __m256 low = _mm256_cvtepi32_ps(_mm256_and_si256(v, _mm256_set1_epi32(0xffff)));
+  return _mm256_add_ps(high, low);
+}
+
+// scaleByDepth: int(float(v) · inv), truncated.
+HF_AVX2 inline __m256i scaled(const float* field, int f, __m256 inv) {
+  return _mm256_cvttps_epi32(_mm256_mul_ps(_mm256_loadu_ps(field + f), inv));
+}
+
+struct Region {
+  __m256i x0, y0, x1, y1, valid;
+};
+
+// clippedRegion of the region centred at q + o·inv with half-extents r·inv.
+HF_AVX2 inline Region clipped(const Query& q, const float* ox, const float* oy, const float* rx, const float* ry,
+                              int f) {
+  const __m256i cx = _mm256_add_epi32(q.x, scaled(ox, f, q.inv));
+  const __m256i cy = _mm256_add_epi32(q.y, scaled(oy, f, q.inv));
+  const __m256i hx = scaled(rx, f, q.inv), hy = scaled(ry, f, q.inv);
+  const __m256i zero = _mm256_setzero_si256(), one = _mm256_set1_epi32(1);
+  Region r;
+  r.x0 = _mm256_max_epi32(_mm256_sub_epi32(cx, hx), zero);
+  r.y0 = _mm256_max_epi32(_mm256_sub_epi32(cy, hy), zero);
+  r.x1 = _mm256_min_epi32(_mm256_add_epi32(_mm256_add_epi32(cx, hx), one), q.width);
+  r.y1 = _mm256_min_epi32(_mm256_add_epi32(_mm256_add_epi32(cy, hy), one), q.height);
+  r.valid = _mm256_and_si256(_mm256_cmpgt_epi32(r.x1, r.x0), _mm256_cmpgt_epi32(r.y1, r.y0));
+  return r;
+}
+
+// The four corners' element indices (plane 0) of a region: a (x0, y0), b (x1, y0), c (x0, y1), d (x1, y1).
+struct Corners {
+  __m256i a, b, c, d;
+};
+HF_AVX2 inline Corners corners(const Query& q, const Region& r) {
+  const __m256i row0 = _mm256_mullo_epi32(r.y0, q.rowStride), row1 = _mm256_mullo_epi32(r.y1, q.rowStride);
+  const __m256i col0 = _mm256_add_epi32(_mm256_slli_epi32(r.x0, 2), r.x0);  // x · kFeaturePlaneCount
+  const __m256i col1 = _mm256_add_epi32(_mm256_slli_epi32(r.x1, 2), r.x1);
+  return {_mm256_add_epi32(row0, col0), _mm256_add_epi32(row0, col1), _mm256_add_epi32(row1, col0),
+          _mm256_add_epi32(row1, col1)};
+}
+static_assert(kFeaturePlaneCount == 5, "corners() multiplies by 5 as a shift and an add");
+
+// regionSum (d − b − c + a, modulo 2^32) of the plane `plane` of every lane.
+HF_AVX2 inline __m256i regionSum(const int* planes, const Corners& k, __m256i plane) {
+  const __m256i a = _mm256_i32gather_epi32(planes, _mm256_add_epi32(k.a, plane), 4);
+  const __m256i b = _mm256_i32gather_epi32(planes, _mm256_add_epi32(k.b, plane), 4);
+  const __m256i c = _mm256_i32gather_epi32(planes, _mm256_add_epi32(k.c, plane), 4);
+  const __m256i d = _mm256_i32gather_epi32(planes, _mm256_add_epi32(k.d, plane), 4);
+  return _mm256_add_epi32(_mm256_sub_epi32(_mm256_sub_epi32(d, b), c), a);
+}
+
+// regionSum of planes 0 and 1 (depth and valid count) of every lane, from one 64-bit read
+// per corner: 8 gathers of 4 elements instead of 8 of 8 (the planes are interleaved).
+// (depth, count) of 4 corners (64-bit lanes) at the 4 indices of `index`.
+HF_AVX2 inline __m256i pairs(const int* planes, __m128i index) {
+  return _mm256_i32gather_epi64(reinterpret_cast<const long long*>(planes), index, 4);
+}
+
+// d − b − c + a of the (depth, count) pairs of 4 lanes: 32-bit arithmetic keeps the two apart.
+HF_AVX2 inline __m256i pairSums(const int* planes, __m128i a, __m128i b, __m128i c, __m128i d) {
+  return _mm256_add_epi32(_mm256_sub_epi32(_mm256_sub_epi32(pairs(planes, d), pairs(planes, b)), pairs(planes, c)),
+                          pairs(planes, a));
+}
+
+// regionSum of planes 0 and 1 (depth and valid count) of every lane, from one 64-bit read
+// per corner: 8 gathers of 4 elements instead of 8 of 8 (the planes are interleaved).
+HF_AVX2 inline void depthSums(const int* planes, const Corners& k, __m256i& sum, __m256i& count) {
+  const __m256 low = _mm256_castsi256_ps(pairSums(planes, _mm256_castsi256_si128(k.a), _mm256_castsi256_si128(k.b),
+                                                  _mm256_castsi256_si128(k.c), _mm256_castsi256_si128(k.d)));
+  const __m256 high =
+      _mm256_castsi256_ps(pairSums(planes, _mm256_extracti128_si256(k.a, 1), _mm256_extracti128_si256(k.b, 1),
+                                   _mm256_extracti128_si256(k.c, 1), _mm256_extracti128_si256(k.d, 1)));
+  // (depth, count) pairs of lanes 0-3 and 4-7 → the depth words of lanes 0-7, and the counts.
+  sum = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(low, high, _MM_SHUFFLE(2, 0, 2, 0))),
+                                 _MM_SHUFFLE(3, 1, 2, 0));
+  count = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(low, high, _MM_SHUFFLE(3, 1, 3, 1))),
+                                   _MM_SHUFFLE(3, 1, 2, 0));
+}
+static_assert(kDepthPlane == 0 && kValidPlane == 1, "depthSums reads the depth and count planes as one 64-bit pair");
+
+// The mean of one region per lane (regionMeanDepthMm or regionMeanColour, unscaled), and
+// for depth lanes whether the region has no valid pixel.
+template <int Kind>
+HF_AVX2 inline __m256 regionMean(const Query& q, const Region& r, __m256i plane, __m256 isDepth, __m256& empty) {
+  const Corners k = corners(q, r);
+  __m256i sum, count;
+  if (Kind == kDepthGroup) {
+    depthSums(q.planes, k, sum, count);
+  } else {
+    sum = regionSum(q.planes, k, plane);
+    if (Kind == kMixedGroup) count = regionSum(q.planes, k, _mm256_set1_epi32(kValidPlane));
+  }
+  __m256 depthMean = _mm256_setzero_ps(), colourMean = _mm256_setzero_ps();
+  if (Kind != kColourGroup) {
+    empty = _mm256_castsi256_ps(_mm256_cmpeq_epi32(count, _mm256_setzero_si256()));
+    depthMean = _mm256_div_ps(unsignedToFloat(sum), unsignedToFloat(count));
+  }
+  if (Kind != kDepthGroup) {
+    const __m256i area = _mm256_mullo_epi32(_mm256_sub_epi32(r.x1, r.x0), _mm256_sub_epi32(r.y1, r.y0));
+    colourMean = _mm256_div_ps(_mm256_cvtepi32_ps(sum), _mm256_cvtepi32_ps(area));
+  }
+  if (Kind == kDepthGroup) return depthMean;
+  if (Kind == kColourGroup) return colourMean;
+  empty = _mm256_and_ps(empty, isDepth);
+  return _mm256_blendv_ps(colourMean, depthMean, isDepth);
+}
+
+// The responses of features f..f+7.
+template <int Kind>
+HF_AVX2 inline __m256 responses(const FeatureLanes& l, int f, const Query& q) {
+  Region a = clipped(q, l.o1x.data(), l.o1y.data(), l.r1x.data(), l.r1y.data(), f);
+  Region b = clipped(q, l.o2x.data(), l.o2y.data(), l.r2x.data(), l.r2y.data(), f);
+  // Where a region is empty, read the origin; the response becomes NaN below.
+  const __m256i valid = _mm256_and_si256(a.valid, b.valid);
+  for (__m256i* v : {&a.x0, &a.y0, &a.x1, &a.y1, &b.x0, &b.y0, &b.x1, &b.y1}) *v = _mm256_and_si256(*v, valid);
+  const __m256 isDepth = _mm256_castsi256_ps(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(l.depth.data() + f)));
+  const __m256i plane1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(l.plane1.data() + f));
+  const __m256i plane2 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(l.plane2.data() + f));
+  __m256 emptyA = _mm256_setzero_ps(), emptyB = _mm256_setzero_ps();
+  const __m256 meanA = regionMean<Kind>(q, a, plane1, isDepth, emptyA);
+  const __m256 meanB = regionMean<Kind>(q, b, plane2, isDepth, emptyB);
+  const __m256 depthScale = _mm256_set1_ps(0.001f);
+  const __m256 scale = Kind == kDepthGroup    ? depthScale
+                       : Kind == kColourGroup ? q.colourScale
+                                              : _mm256_blendv_ps(q.colourScale, depthScale, isDepth);
+  const __m256 theta = _mm256_mul_ps(_mm256_sub_ps(meanA, meanB), scale);
+  // The scalar kernel's NaN (invalidResponse) for empty regions and depth regions without
+  // a valid pixel (0/0 here would give x86's negative default NaN).
+  const __m256 undefined =
+      _mm256_or_ps(_mm256_xor_ps(_mm256_castsi256_ps(valid), _mm256_castsi256_ps(_mm256_set1_epi32(-1))),
+                   _mm256_or_ps(emptyA, emptyB));
+  return _mm256_blendv_ps(theta, _mm256_set1_ps(invalidResponse()), undefined);
+}
+
+}  // namespace
+
+bool cpuHasSimdResponses() { return __builtin_cpu_supports("avx2"); }
+
+HF_AVX2 void sampleResponsesSimd(const FeatureLanes& l, const FeatureImagesView& images, int x, int y,
+                                 float inverseDepth, float* out, int blockWidth, std::int64_t blockStride) {
+  Query q;
+  q.planes = reinterpret_cast<const int*>(images.planes);
+  q.x = _mm256_set1_epi32(x);
+  q.y = _mm256_set1_epi32(y);
+  q.width = _mm256_set1_epi32(images.width);
+  q.height = _mm256_set1_epi32(images.height);
+  q.rowStride = _mm256_set1_epi32((images.width + 1) * kFeaturePlaneCount);
+  q.inv = _mm256_set1_ps(inverseDepth);
+  q.colourScale = _mm256_set1_ps(images.colourScale);
+  for (int f = 0; f < l.padded; f += 8) {
+    const int kind = l.groupKind[std::size_t(f / 8)];
+    const __m256 theta = kind == kDepthGroup    ? responses<kDepthGroup>(l, f, q)
+                         : kind == kColourGroup ? responses<kColourGroup>(l, f, q)
+                                                : responses<kMixedGroup>(l, f, q);
+    float* to = out + std::int64_t(f / blockWidth) * blockStride + f % blockWidth;  // 8 | blockWidth: one block
+    if (f + 8 <= l.count) {
+      _mm256_storeu_ps(to, theta);
+    } else {
+      alignas(32) float tail[8];
+      _mm256_store_ps(tail, theta);
+      std::memcpy(to, tail, sizeof(float) * std::size_t(l.count - f));
+    }
+  }
+}
+
+#else
+
+bool cpuHasSimdResponses() { return false; }
+
+void sampleResponsesSimd(const FeatureLanes&, const FeatureImagesView&, int, int, float, float*, int, std::int64_t) {
+  throw Error("sampleResponsesSimd: this build has no AVX2 responses");
+}
+
+#endif
+
+}  // namespace hf::forest::detail
