@@ -91,6 +91,25 @@ class CpuLevelBackend final : public LevelBackend {
   }
 
   void thresholdResponses() override {
+    if (simd_) {  // thresholdResponsesImpl's responses (the same bits), a picked sample's F features at once
+      const int F = settings_.featureCount, T = settings_.thresholds;
+      const std::int64_t picks = std::int64_t(nodes_.size()) * T;
+#pragma omp parallel
+      {
+        std::vector<float> row(static_cast<std::size_t>(F));
+#pragma omp for schedule(dynamic, 16)
+        for (std::int64_t at = 0; at < picks; ++at) {
+          const TrainingSample& s = samples_[std::size_t(picks_[std::size_t(at)])];
+          const int local = s.image - firstImage_;
+          if (local < 0 || local >= int(views_.size())) continue;
+          sampleResponsesSimd(lanes_, views_[std::size_t(local)], s.x, s.y, exact::div(1.0f, s.depth), row.data(),
+                              lanes_.padded, lanes_.padded);
+          const std::int64_t a = at / T, t = at % T;
+          for (int f = 0; f < F; ++f) thresholds_[std::size_t((a * F + f) * T + t)] = row[std::size_t(f)];
+        }
+      }
+      return;
+    }
     thresholdResponsesImpl<Backend::Cpu>(views_.data(), firstImage_, int(views_.size()), samples_.data(),
                                          features_.data(), picks_.data(), thresholds_.data(), int(nodes_.size()),
                                          settings_.featureCount, settings_.thresholds);
