@@ -131,8 +131,8 @@ class CpuLevelBackend final : public LevelBackend {
     const int first = firstImage_;
     const int A = int(nodes_.size());
 
-    // Every sample of every piece, image-major and by row within an image, so that one
-    // image's integral planes (and the rows around the current sample) stay in cache
+    // Every sample of every piece, image-major and by tile within an image, so that one
+    // image's integral planes (and the pixels around the current samples) stay in cache
     // while phase 1 walks the samples. The histograms are integer sums, so the order
     // changes no bit of the result.
     std::int64_t n = 0;
@@ -143,8 +143,11 @@ class CpuLevelBackend final : public LevelBackend {
       for (const HistogramPiece& p : pieces)
         for (std::int32_t i = p.begin; i < p.end; ++i) {
           const TrainingSample& s = samples[i];
-          const std::uint64_t key = (std::uint64_t(std::uint32_t(s.image - first)) << 32) |
-                                    (std::uint64_t(std::uint16_t(s.y)) << 16) | std::uint64_t(std::uint16_t(s.x));
+          // (image, 64×64 tile, row, column): a tile's plane neighbourhood (±60 pixels at 1 m)
+          // mostly stays in L2 while its samples are evaluated (a harness: ~10 % off phase 1).
+          const std::uint32_t x = std::uint16_t(s.x), y = std::uint16_t(s.y);
+          const std::uint32_t tile = ((y >> 6) << 21) | ((x >> 6) << 12) | ((y & 63) << 6) | (x & 63);
+          const std::uint64_t key = (std::uint64_t(std::uint32_t(s.image - first)) << 32) | tile;
           order_[k++] = OrderEntry{key, i, p.chunkNode};
         }
       std::sort(order_.begin(), order_.end(), [](const OrderEntry& a, const OrderEntry& b) {
@@ -274,9 +277,33 @@ class CpuLevelBackend final : public LevelBackend {
 
   void splitFlags(const std::vector<std::int32_t>& activeNodeOfSample, const std::vector<Feature>& nodeFeature,
                   const std::vector<float>& nodeThreshold, int imageCount, std::vector<std::uint8_t>& flags) override {
-    splitFlagsImpl<Backend::Cpu>(views_.data(), firstImage_, imageCount, samples_.data(), activeNodeOfSample.data(),
-                                 nodeFeature.data(), nodeThreshold.data(), flags.data(),
-                                 std::int64_t(samples_.size()));
+    // The shared kernel over the samples to split, image by image (a counting sort; in
+    // sample order every node's samples run through every image, so the planes of all
+    // images were fetched again for each node), then the flags back in sample order.
+    const std::int64_t n = std::int64_t(samples_.size());
+    std::vector<std::int64_t> start(std::size_t(imageCount) + 1, 0);
+    auto localImage = [&](std::int64_t i) {
+      const int local = samples_[std::size_t(i)].image - firstImage_;
+      return activeNodeOfSample[std::size_t(i)] >= 0 && local >= 0 && local < imageCount ? local : -1;
+    };
+    for (std::int64_t i = 0; i < n; ++i)
+      if (const int local = localImage(i); local >= 0) ++start[std::size_t(local) + 1];
+    for (int b = 0; b < imageCount; ++b) start[std::size_t(b) + 1] += start[std::size_t(b)];
+    const std::int64_t m = start[std::size_t(imageCount)];
+    std::vector<std::int64_t> index(static_cast<std::size_t>(m));
+    std::vector<TrainingSample> sorted(static_cast<std::size_t>(m));
+    std::vector<std::int32_t> node(static_cast<std::size_t>(m));
+    for (std::int64_t i = 0; i < n; ++i)
+      if (const int local = localImage(i); local >= 0) {
+        const std::int64_t k = start[std::size_t(local)]++;
+        index[std::size_t(k)] = i;
+        sorted[std::size_t(k)] = samples_[std::size_t(i)];
+        node[std::size_t(k)] = activeNodeOfSample[std::size_t(i)];
+      }
+    std::vector<std::uint8_t> sortedFlags(static_cast<std::size_t>(m));
+    splitFlagsImpl<Backend::Cpu>(views_.data(), firstImage_, imageCount, sorted.data(), node.data(), nodeFeature.data(),
+                                 nodeThreshold.data(), sortedFlags.data(), m);
+    for (std::int64_t k = 0; k < m; ++k) flags[std::size_t(index[std::size_t(k)])] = sortedFlags[std::size_t(k)];
   }
 
   void traverse(const Tree& tree, const std::vector<TrainingSample>& samples, int imageCount,
@@ -316,7 +343,7 @@ class CpuLevelBackend final : public LevelBackend {
   std::vector<double> scratch_;
 
   struct OrderEntry {
-    std::uint64_t key;    ///< (image, y, x)
+    std::uint64_t key;    ///< (image, tile, y, x)
     std::int32_t sample;  ///< index into the samples
     std::int32_t node;    ///< chunk node
   };
