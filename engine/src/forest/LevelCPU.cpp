@@ -1,15 +1,17 @@
 // The CPU level backend: the shared kernels over host memory, and a cache-friendly
 // histogram loop in two phases: responses of every feature per sample, the samples
-// ordered by image and row (one image's planes stay in cache), then binning per node and
-// block of features (that node's thresholds and histograms stay in cache).
+// ordered by image and 64×64 tile (one image's planes stay in cache), then binning per node and
+// block of features (that node's thresholds and histograms stay in cache). Both phases
+// and the threshold responses run 8 features at a time in AVX2 where the CPU has it
+// (ResponsesSimd.h, BinsSimd.h: the scalar kernels' bits), the scalar kernels otherwise.
 
 #include <omp.h>
 
 #include <algorithm>
 #include <cstdlib>
 
-#include "forest/LevelBackend.h"
 #include "forest/BinsSimd.h"
+#include "forest/LevelBackend.h"
 #include "forest/LevelKernelsImpl.h"
 #include "forest/ResponsesSimd.h"
 
