@@ -1,15 +1,19 @@
 // The CPU level backend: the shared kernels over host memory, and a cache-friendly
 // histogram loop in two phases: responses of every feature per sample, the samples
-// ordered by image and row (one image's planes stay in cache), then binning per node and
-// block of features (that node's thresholds and histograms stay in cache).
+// ordered by image and 64×64 tile (one image's planes stay in cache), then binning per node and
+// block of features (that node's thresholds and histograms stay in cache). Both phases
+// and the threshold responses run 8 features at a time in AVX2 where the CPU has it
+// (ResponsesSimd.h, BinsSimd.h: the scalar kernels' bits), the scalar kernels otherwise.
 
 #include <omp.h>
 
 #include <algorithm>
 #include <cstdlib>
 
+#include "forest/BinsSimd.h"
 #include "forest/LevelBackend.h"
 #include "forest/LevelKernelsImpl.h"
+#include "forest/ResponsesSimd.h"
 
 namespace hf::forest::detail {
 
@@ -51,7 +55,8 @@ inline void addSample(const HistogramSample& s, std::int64_t* bin,  // [stride]
 
 class CpuLevelBackend final : public LevelBackend {
  public:
-  explicit CpuLevelBackend(std::size_t responseBudgetBytes) : responseBudgetBytes_(responseBudgetBytes) {}
+  CpuLevelBackend(std::size_t responseBudgetBytes, bool simd)
+      : responseBudgetBytes_(responseBudgetBytes), simd_(simd && cpuHasSimdResponses() && cpuHasSimdBins()) {}
   std::size_t histogramBudgetBytes() const override { return std::size_t(256) << 20; }
   std::int64_t maxPieceSamples() const override { return std::int64_t(1) << 40; }
   void setXlnxTable(const std::vector<double>& table) override { xlnx_ = table; }
@@ -64,6 +69,7 @@ class CpuLevelBackend final : public LevelBackend {
   }
   void setFeatures(const std::vector<Feature>& features) override {
     features_ = features;
+    if (simd_) lanes_ = makeFeatureLanes(features);
     maxPixelMetres_ = 0;
     for (const Feature& f : features)
       for (const int v :
@@ -87,6 +93,25 @@ class CpuLevelBackend final : public LevelBackend {
   }
 
   void thresholdResponses() override {
+    if (simd_) {  // thresholdResponsesImpl's responses (the same bits), a picked sample's F features at once
+      const int F = settings_.featureCount, T = settings_.thresholds;
+      const std::int64_t picks = std::int64_t(nodes_.size()) * T;
+#pragma omp parallel
+      {
+        std::vector<float> row(static_cast<std::size_t>(F));
+#pragma omp for schedule(dynamic, 16)
+        for (std::int64_t at = 0; at < picks; ++at) {
+          const TrainingSample& s = samples_[std::size_t(picks_[std::size_t(at)])];
+          const int local = s.image - firstImage_;
+          if (local < 0 || local >= int(views_.size())) continue;
+          sampleResponsesSimd(lanes_, views_[std::size_t(local)], s.x, s.y, exact::div(1.0f, s.depth), row.data(),
+                              lanes_.padded, lanes_.padded);
+          const std::int64_t a = at / T, t = at % T;
+          for (int f = 0; f < F; ++f) thresholds_[std::size_t((a * F + f) * T + t)] = row[std::size_t(f)];
+        }
+      }
+      return;
+    }
     thresholdResponsesImpl<Backend::Cpu>(views_.data(), firstImage_, int(views_.size()), samples_.data(),
                                          features_.data(), picks_.data(), thresholds_.data(), int(nodes_.size()),
                                          settings_.featureCount, settings_.thresholds);
@@ -108,8 +133,8 @@ class CpuLevelBackend final : public LevelBackend {
     const int first = firstImage_;
     const int A = int(nodes_.size());
 
-    // Every sample of every piece, image-major and by row within an image, so that one
-    // image's integral planes (and the rows around the current sample) stay in cache
+    // Every sample of every piece, image-major and by tile within an image, so that one
+    // image's integral planes (and the pixels around the current samples) stay in cache
     // while phase 1 walks the samples. The histograms are integer sums, so the order
     // changes no bit of the result.
     std::int64_t n = 0;
@@ -120,8 +145,11 @@ class CpuLevelBackend final : public LevelBackend {
       for (const HistogramPiece& p : pieces)
         for (std::int32_t i = p.begin; i < p.end; ++i) {
           const TrainingSample& s = samples[i];
-          const std::uint64_t key = (std::uint64_t(std::uint32_t(s.image - first)) << 32) |
-                                    (std::uint64_t(std::uint16_t(s.y)) << 16) | std::uint64_t(std::uint16_t(s.x));
+          // (image, 64×64 tile, row, column): a tile's plane neighbourhood (±60 pixels at 1 m)
+          // mostly stays in L2 while its samples are evaluated (a harness: ~10 % off phase 1).
+          const std::uint32_t x = std::uint16_t(s.x), y = std::uint16_t(s.y);
+          const std::uint32_t tile = ((y >> 6) << 21) | ((x >> 6) << 12) | ((y & 63) << 6) | (x & 63);
+          const std::uint64_t key = (std::uint64_t(std::uint32_t(s.image - first)) << 32) | tile;
           order_[k++] = OrderEntry{key, i, p.chunkNode};
         }
       std::sort(order_.begin(), order_.end(), [](const OrderEntry& a, const OrderEntry& b) {
@@ -136,7 +164,19 @@ class CpuLevelBackend final : public LevelBackend {
     // thresholds and histograms it touches stay in cache (image-major binning touched a
     // different node's histograms with nearly every sample at deep levels), and no two
     // threads write the same entry (no atomics, no merge: the same trees for any thread count).
-    const std::int64_t segment = std::max<std::int64_t>(1, std::int64_t(responseBudgetBytes_ / (sizeof(float) * F)));
+    //
+    // Blocks of kFeatureBlock features (phase 2's tasks), smaller when there are too few
+    // (node, block) tasks to keep every thread busy (the root level has one node). The
+    // responses are stored block-major — [block, row, featureBlock] — so a phase-2 task
+    // streams one contiguous array instead of 256 bytes of every 1 KB row.
+    const std::int64_t minTasks = 2 * std::int64_t(omp_get_max_threads());
+    int featureBlock = kFeatureBlock;
+    while (featureBlock > 8 && std::int64_t(A) * ((F + featureBlock - 1) / featureBlock) < minTasks)
+      featureBlock /= 2;
+    const int blocks = (F + featureBlock - 1) / featureBlock;
+    const std::int64_t rowWidth = std::int64_t(blocks) * featureBlock;  // floats per row, padded
+    const std::int64_t segment =
+        std::max<std::int64_t>(1, std::int64_t(responseBudgetBytes_ / (sizeof(float) * std::size_t(rowWidth))));
     for (std::int64_t s0 = 0; s0 < n; s0 += segment) {
       const std::int64_t s1 = std::min(n, s0 + segment), rows = s1 - s0;
       // Rows grouped by node: rowBegin_[a] .. rowBegin_[a + 1].
@@ -154,14 +194,17 @@ class CpuLevelBackend final : public LevelBackend {
           rowSample_[std::size_t(row)] = histogramSample(samples[e.sample], relaxed);
         }
       }
-      responses_.resize(std::size_t(rows) * std::size_t(F));
+      responses_.resize(std::size_t(rows) * std::size_t(rowWidth));
       float* responses = responses_.data();
+      const std::int64_t blockStride = rows * featureBlock;  // floats between blocks
       const OrderEntry* order = order_.data() + s0;
       const std::int64_t* rowOf = rowOf_.data();
       // Every feature field is an integer in [-M, M] (M = boxRadius, 60 for the thesis), so
       // a table of scaleByDepth over [-M, M] per sample replaces 8 conversions per feature.
       const int M = maxPixelMetres_;
       const bool useTable = std::int64_t(2 * M + 1) <= std::int64_t(4) * F;
+      const bool simd = simd_;
+      const FeatureLanes& lanes = lanes_;
 #pragma omp parallel
       {
         std::vector<int> table(useTable ? std::size_t(2 * M + 1) : 0);
@@ -171,42 +214,54 @@ class CpuLevelBackend final : public LevelBackend {
           const TrainingSample& s = samples[order[k].sample];
           const FeatureImagesView& view = views[s.image - first];
           const float inverseDepth = exact::div(1.0f, s.depth);  // as featureResponse computes it
-          float* out = responses + rowOf[k] * F;
-          if (!useTable) {
-            for (int f = 0; f < F; ++f) out[f] = featureResponseInverseDepth(view, features[f], s.x, s.y, inverseDepth);
+          float* out = responses + rowOf[k] * featureBlock;  // feature f at out[(f / fb) · blockStride + f % fb]
+          if (simd) {  // the same bits, 8 features at a time (ResponsesSimd.h)
+            sampleResponsesSimd(lanes, view, s.x, s.y, inverseDepth, out, featureBlock, blockStride);
             continue;
           }
-          for (int v = -M; v <= M; ++v) scaled[v] = scaleByDepth(v, inverseDepth);
+          if (useTable)
+            for (int v = -M; v <= M; ++v) scaled[v] = scaleByDepth(v, inverseDepth);
           for (int f = 0; f < F; ++f) {
             const Feature& ft = features[f];
-            out[f] = featureResponsePixels(view, ft, s.x, s.y, scaled[ft.offset1x], scaled[ft.offset1y],
-                                           scaled[ft.region1x], scaled[ft.region1y], scaled[ft.offset2x],
-                                           scaled[ft.offset2y], scaled[ft.region2x], scaled[ft.region2y]);
+            out[std::int64_t(f / featureBlock) * blockStride + f % featureBlock] =
+                useTable ? featureResponsePixels(view, ft, s.x, s.y, scaled[ft.offset1x], scaled[ft.offset1y],
+                                                 scaled[ft.region1x], scaled[ft.region1y], scaled[ft.offset2x],
+                                                 scaled[ft.offset2y], scaled[ft.region2x], scaled[ft.region2y])
+                         : featureResponseInverseDepth(view, ft, s.x, s.y, inverseDepth);
           }
         }
       }
 
-      // Blocks of kFeatureBlock features, smaller when there are too few (node, block)
-      // tasks to keep every thread busy (the root level has one node).
-      const std::int64_t minTasks = 2 * std::int64_t(omp_get_max_threads());
-      int featureBlock = kFeatureBlock;
-      while (featureBlock > 8 && std::int64_t(A) * ((F + featureBlock - 1) / featureBlock) < minTasks)
-        featureBlock /= 2;
-      const int blocks = (F + featureBlock - 1) / featureBlock;
       const std::int64_t* rowBegin = rowBegin_.data();
       const HistogramSample* rowSample = rowSample_.data();
-#pragma omp parallel for schedule(dynamic, 1)
-      for (std::int64_t task = 0; task < std::int64_t(A) * blocks; ++task) {
-        const int a = int(task / blocks), block = int(task % blocks);
-        const int f0 = block * featureBlock, f1 = std::min(F, f0 + featureBlock);
-        const std::int64_t pairBase = std::int64_t(a) * F;
-        for (std::int64_t row = rowBegin[a]; row < rowBegin[a + 1]; ++row) {
-          const float* r = responses + row * F;
-          const HistogramSample& hs = rowSample[row];
-          for (int f = f0; f < f1; ++f) {
-            const std::int64_t pair = pairBase + f;
-            const int bin = responseBin(r[f], thresholds + pair * T, T);
-            addSample(hs, hist + (pair * (T + 1) + bin) * stride, C);
+#pragma omp parallel
+      {
+        TransposedThresholds transposed;
+        std::vector<int> bins(simd ? std::size_t(featureBlock + 8) : 0);
+#pragma omp for schedule(dynamic, 1)
+        for (std::int64_t task = 0; task < std::int64_t(A) * blocks; ++task) {
+          const int a = int(task / blocks), block = int(task % blocks);
+          const int f0 = block * featureBlock, f1 = std::min(F, f0 + featureBlock);
+          const std::int64_t pairBase = std::int64_t(a) * F;
+          const float* blockResponses = responses + std::int64_t(block) * blockStride;
+          if (simd) {  // the same bins, 8 features at a time (BinsSimd.h)
+            transposed.assign(thresholds + (pairBase + f0) * T, f1 - f0, T);
+            for (std::int64_t row = rowBegin[a]; row < rowBegin[a + 1]; ++row) {
+              responseBinsSimd(transposed, blockResponses + row * featureBlock, bins.data());
+              const HistogramSample& hs = rowSample[row];
+              for (int f = f0; f < f1; ++f)
+                addSample(hs, hist + ((pairBase + f) * (T + 1) + bins[std::size_t(f - f0)]) * stride, C);
+            }
+            continue;
+          }
+          for (std::int64_t row = rowBegin[a]; row < rowBegin[a + 1]; ++row) {
+            const float* r = blockResponses + row * featureBlock - f0;  // r[f], f in [f0, f1)
+            const HistogramSample& hs = rowSample[row];
+            for (int f = f0; f < f1; ++f) {
+              const std::int64_t pair = pairBase + f;
+              const int bin = responseBin(r[f], thresholds + pair * T, T);
+              addSample(hs, hist + (pair * (T + 1) + bin) * stride, C);
+            }
           }
         }
       }
@@ -224,9 +279,33 @@ class CpuLevelBackend final : public LevelBackend {
 
   void splitFlags(const std::vector<std::int32_t>& activeNodeOfSample, const std::vector<Feature>& nodeFeature,
                   const std::vector<float>& nodeThreshold, int imageCount, std::vector<std::uint8_t>& flags) override {
-    splitFlagsImpl<Backend::Cpu>(views_.data(), firstImage_, imageCount, samples_.data(), activeNodeOfSample.data(),
-                                 nodeFeature.data(), nodeThreshold.data(), flags.data(),
-                                 std::int64_t(samples_.size()));
+    // The shared kernel over the samples to split, image by image (a counting sort; in
+    // sample order every node's samples run through every image, so the planes of all
+    // images were fetched again for each node), then the flags back in sample order.
+    const std::int64_t n = std::int64_t(samples_.size());
+    std::vector<std::int64_t> start(std::size_t(imageCount) + 1, 0);
+    auto localImage = [&](std::int64_t i) {
+      const int local = samples_[std::size_t(i)].image - firstImage_;
+      return activeNodeOfSample[std::size_t(i)] >= 0 && local >= 0 && local < imageCount ? local : -1;
+    };
+    for (std::int64_t i = 0; i < n; ++i)
+      if (const int local = localImage(i); local >= 0) ++start[std::size_t(local) + 1];
+    for (int b = 0; b < imageCount; ++b) start[std::size_t(b) + 1] += start[std::size_t(b)];
+    const std::int64_t m = start[std::size_t(imageCount)];
+    std::vector<std::int64_t> index(static_cast<std::size_t>(m));
+    std::vector<TrainingSample> sorted(static_cast<std::size_t>(m));
+    std::vector<std::int32_t> node(static_cast<std::size_t>(m));
+    for (std::int64_t i = 0; i < n; ++i)
+      if (const int local = localImage(i); local >= 0) {
+        const std::int64_t k = start[std::size_t(local)]++;
+        index[std::size_t(k)] = i;
+        sorted[std::size_t(k)] = samples_[std::size_t(i)];
+        node[std::size_t(k)] = activeNodeOfSample[std::size_t(i)];
+      }
+    std::vector<std::uint8_t> sortedFlags(static_cast<std::size_t>(m));
+    splitFlagsImpl<Backend::Cpu>(views_.data(), firstImage_, imageCount, sorted.data(), node.data(), nodeFeature.data(),
+                                 nodeThreshold.data(), sortedFlags.data(), m);
+    for (std::int64_t k = 0; k < m; ++k) flags[std::size_t(index[std::size_t(k)])] = sortedFlags[std::size_t(k)];
   }
 
   void traverse(const Tree& tree, const std::vector<TrainingSample>& samples, int imageCount,
@@ -250,6 +329,8 @@ class CpuLevelBackend final : public LevelBackend {
   }
 
   std::size_t responseBudgetBytes_;
+  bool simd_;           ///< phases 1 and 2 in AVX2 (present and not turned off)
+  FeatureLanes lanes_;  ///< the features for it
   std::vector<double> xlnx_;
   std::vector<TrainingSample> samples_, permuted_;
   std::vector<Feature> features_;
@@ -264,7 +345,7 @@ class CpuLevelBackend final : public LevelBackend {
   std::vector<double> scratch_;
 
   struct OrderEntry {
-    std::uint64_t key;    ///< (image, y, x)
+    std::uint64_t key;    ///< (image, tile, y, x)
     std::int32_t sample;  ///< index into the samples
     std::int32_t node;    ///< chunk node
   };
@@ -276,8 +357,8 @@ class CpuLevelBackend final : public LevelBackend {
 
 }  // namespace
 
-std::unique_ptr<LevelBackend> makeCpuLevelBackend(std::size_t responseBudgetBytes) {
-  return std::make_unique<CpuLevelBackend>(responseBudgetBytes);
+std::unique_ptr<LevelBackend> makeCpuLevelBackend(std::size_t responseBudgetBytes, bool simd) {
+  return std::make_unique<CpuLevelBackend>(responseBudgetBytes, simd);
 }
 
 }  // namespace hf::forest::detail
