@@ -10,6 +10,7 @@
 #include "hf/detect/Evaluation.h"
 #include "hf/eval/OrientationError.h"
 #include "hf/eval/PrecisionRecall.h"
+#include "hf/eval/Report.h"
 #include "hf/io/DatasetReader.h"
 
 namespace hf::peer {
@@ -72,16 +73,7 @@ eval::DepthEvaluation scorePeerFrames(const std::vector<PeerFrame>& frames, floa
     seconds += frame.seconds;
     candidates.push_back(std::move(c));
   }
-  eval::PrecisionRecallOptions prAgnostic;
-  prAgnostic.match = agnostic;
-  eval::PrecisionRecallOptions prAware = prAgnostic;
-  prAware.match.classAware = true;
-  const eval::PrecisionRecallCurve agnosticCurve = eval::precisionRecall(candidates, prAgnostic);
-  const eval::PrecisionRecallCurve awareCurve = eval::precisionRecall(candidates, prAware);
-  result.averagePrecisionClassAgnostic = agnosticCurve.averagePrecision;
-  result.averagePrecisionClassAware = awareCurve.averagePrecision;
-  result.classAware = classes.size() > 1;
-  result.curve = result.classAware ? awareCurve : agnosticCurve;
+  eval::setPrecisionRecall(result, candidates, agnostic, classes.size() > 1);
   result.secondsPerFrame = frames.empty() ? 0.0 : seconds / double(frames.size());
   return result;
 }

@@ -13,17 +13,7 @@ namespace {
 double finite(double v) { return std::isfinite(v) ? v : 0.0; }
 
 void writeResult(io::JsonWriter& w, const eval::DepthEvaluation& r) {
-  w.field("frames", std::int64_t(r.frames));
-  w.field("objects", std::int64_t(r.objects));
-  w.field("class_aware", r.classAware);
-  w.field("average_precision", finite(r.curve.averagePrecision));
-  w.field("average_precision_class_agnostic", finite(r.averagePrecisionClassAgnostic));
-  w.field("average_precision_class_aware", finite(r.averagePrecisionClassAware));
-  w.field("classification_accuracy", finite(r.confusion.accuracy()));
-  w.field("orientation_error_deg", finite(r.orientation.meanDegrees()));
-  w.field("orientation_objects", std::int64_t(r.orientation.count()));
-  w.field("detections", std::int64_t(r.detections));
-  w.field("detections_correct", std::int64_t(r.detectionsCorrect));
+  eval::writeEvaluationSummary(w, r);
   w.field("ms_per_frame", finite(1e3 * r.secondsPerFrame));
 }
 

@@ -107,16 +107,7 @@ std::vector<eval::DepthEvaluation> evaluateForest(const std::vector<forest::Tree
       frameCandidates.truth = std::move(truth);
       part.update(double(i + 1) / double(frames));
     }
-    eval::PrecisionRecallOptions prAgnostic;
-    prAgnostic.match = agnostic;
-    eval::PrecisionRecallOptions prAware = prAgnostic;
-    prAware.match.classAware = true;
-    const eval::PrecisionRecallCurve agnosticCurve = eval::precisionRecall(candidates, prAgnostic);
-    const eval::PrecisionRecallCurve awareCurve = eval::precisionRecall(candidates, prAware);
-    result.averagePrecisionClassAgnostic = agnosticCurve.averagePrecision;
-    result.averagePrecisionClassAware = awareCurve.averagePrecision;
-    result.classAware = classes.size() > 1;
-    result.curve = result.classAware ? awareCurve : agnosticCurve;
+    eval::setPrecisionRecall(result, candidates, agnostic, classes.size() > 1);
     result.secondsPerFrame = seconds / double(frames);
     results.push_back(std::move(result));
   }

@@ -30,6 +30,35 @@ int classCountOf(const std::vector<DepthEvaluation>& results) {
 
 }  // namespace
 
+void setPrecisionRecall(DepthEvaluation& result, const std::vector<FrameCandidates>& candidates,
+                        const MatchOptions& match, bool classAware) {
+  PrecisionRecallOptions agnostic;
+  agnostic.match = match;
+  agnostic.match.classAware = false;
+  PrecisionRecallOptions aware = agnostic;
+  aware.match.classAware = true;
+  const PrecisionRecallCurve agnosticCurve = precisionRecall(candidates, agnostic);
+  const PrecisionRecallCurve awareCurve = precisionRecall(candidates, aware);
+  result.averagePrecisionClassAgnostic = agnosticCurve.averagePrecision;
+  result.averagePrecisionClassAware = awareCurve.averagePrecision;
+  result.classAware = classAware;
+  result.curve = classAware ? awareCurve : agnosticCurve;
+}
+
+void writeEvaluationSummary(io::JsonWriter& w, const DepthEvaluation& r) {
+  w.field("frames", std::int64_t(r.frames));
+  w.field("objects", std::int64_t(r.objects));
+  w.field("class_aware", r.classAware);
+  w.field("average_precision", finite(r.curve.averagePrecision));
+  w.field("average_precision_class_agnostic", finite(r.averagePrecisionClassAgnostic));
+  w.field("average_precision_class_aware", finite(r.averagePrecisionClassAware));
+  w.field("classification_accuracy", finite(r.confusion.accuracy()));
+  w.field("orientation_error_deg", finite(r.orientation.meanDegrees()));
+  w.field("orientation_objects", std::int64_t(r.orientation.count()));
+  w.field("detections", std::int64_t(r.detections));
+  w.field("detections_correct", std::int64_t(r.detectionsCorrect));
+}
+
 std::string formatPerformanceData(const std::vector<DepthEvaluation>& results) {
   std::string text = "# Avg_Precision Avg_Accuracy Avg_Orientation_Error(Degrees)\n";
   for (const DepthEvaluation& r : results)
@@ -88,17 +117,7 @@ std::string formatReportJson(const std::vector<DepthEvaluation>& results, const 
   for (const DepthEvaluation& r : results) {
     w.beginObject();
     w.field("depth", r.depth);
-    w.field("frames", std::int64_t(r.frames));
-    w.field("objects", std::int64_t(r.objects));
-    w.field("class_aware", r.classAware);
-    w.field("average_precision", finite(r.curve.averagePrecision));
-    w.field("average_precision_class_agnostic", finite(r.averagePrecisionClassAgnostic));
-    w.field("average_precision_class_aware", finite(r.averagePrecisionClassAware));
-    w.field("classification_accuracy", finite(r.confusion.accuracy()));
-    w.field("orientation_error_deg", finite(r.orientation.meanDegrees()));
-    w.field("orientation_objects", std::int64_t(r.orientation.count()));
-    w.field("detections", std::int64_t(r.detections));
-    w.field("detections_correct", std::int64_t(r.detectionsCorrect));
+    writeEvaluationSummary(w, r);
     w.field("seconds_per_frame", finite(r.secondsPerFrame));
     w.key("precision_recall");
     w.beginArray();

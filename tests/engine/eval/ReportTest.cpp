@@ -79,6 +79,44 @@ TEST(Report, WritesAllFilesAndAReadablePlot) {
   EXPECT_EQ(plot.height(), 480);
 }
 
+// One object of class 1, guessed right but as class 2: any class may take it
+// class-agnostically (AP 1), none class-aware (AP 0); the curve follows `classAware`.
+TEST(Report, PrecisionRecallIsSetBothWaysAndTheCurveFollowsClassAwareness) {
+  GroundTruthObject object;
+  object.classId = 1;
+  object.centre = {0.0f, 0.0f, 2.0f};
+  const std::vector<FrameCandidates> frames{{{object}, {ScoredPrediction{2, {0.05f, 0.0f, 2.0f}, 0.5f}}}};
+  MatchOptions match;
+  match.radius = 0.3f;
+  DepthEvaluation r;
+  setPrecisionRecall(r, frames, match, true);
+  EXPECT_DOUBLE_EQ(r.averagePrecisionClassAgnostic, 1.0);
+  EXPECT_DOUBLE_EQ(r.averagePrecisionClassAware, 0.0);
+  EXPECT_TRUE(r.classAware);
+  EXPECT_DOUBLE_EQ(r.curve.averagePrecision, 0.0);
+  setPrecisionRecall(r, frames, match, false);
+  EXPECT_FALSE(r.classAware);
+  EXPECT_DOUBLE_EQ(r.curve.averagePrecision, 1.0);
+  match.radius = 0.01f;  // the radius is the one passed
+  setPrecisionRecall(r, frames, match, false);
+  EXPECT_DOUBLE_EQ(r.averagePrecisionClassAgnostic, 0.0);
+}
+
+TEST(Report, SummaryFieldsAreTheReportJsonOnes) {
+  io::JsonWriter w;
+  w.beginObject();
+  writeEvaluationSummary(w, sample(15));
+  w.endObject();
+  const io::JsonDocument doc = io::JsonDocument::parse(w.text(), "summary");
+  const io::JsonValue root = doc.root();
+  root.requireOnlyKeys({"frames", "objects", "class_aware", "average_precision", "average_precision_class_agnostic",
+                        "average_precision_class_aware", "classification_accuracy", "orientation_error_deg",
+                        "orientation_objects", "detections", "detections_correct"});
+  EXPECT_EQ(root.field("objects").int32(), 4);
+  EXPECT_NEAR(root.field("average_precision").number(), 0.59824, 1e-9);
+  EXPECT_NEAR(root.field("orientation_error_deg").number(), 63.34, 1e-9);
+}
+
 TEST(Raster, PlotDrawsTheCurveInColour) {
   DepthEvaluation r;
   r.depth = 15;

@@ -18,6 +18,7 @@
 #include "hf/eval/ConfusionMatrix.h"
 #include "hf/eval/OrientationError.h"
 #include "hf/eval/PrecisionRecall.h"
+#include "hf/io/Json.h"
 
 namespace hf::eval {
 
@@ -37,6 +38,17 @@ struct DepthEvaluation {
   long detectionsCorrect = 0;
   double secondsPerFrame = 0.0;  ///< detection time per frame
 };
+
+/// Sets the precision-recall results of `result` from its frames' scored candidates
+/// (matching within match.radius): the class-agnostic and class-aware AP, and as its
+/// curve the class-aware one when `classAware` (the test set has several classes).
+void setPrecisionRecall(DepthEvaluation& result, const std::vector<FrameCandidates>& candidates,
+                        const MatchOptions& match, bool classAware);
+
+/// Writes the summary fields of one evaluation into the open JSON object `w` (frames,
+/// objects, class_aware, the three APs, classification_accuracy, orientation_error_deg,
+/// orientation_objects, detections, detections_correct), every number finite.
+void writeEvaluationSummary(io::JsonWriter& w, const DepthEvaluation& result);
 
 /// Extra facts for report.json.
 struct ReportContext {
