@@ -9,11 +9,9 @@
 
 #include "Cli.h"
 #include "TestSupport.h"
+#include "TinyWorld.h"
 #include "hf/forest/ForestFile.h"
-#include "hf/forest/Trainer.h"
 #include "hf/io/Json.h"
-#include "hf/synth/Presets.h"
-#include "hf/synth/SyntheticSequenceWriter.h"
 
 namespace hf::cli {
 namespace {
@@ -32,36 +30,21 @@ HfRun hf(const std::vector<std::string>& args) {
   return run;
 }
 
-struct World {
-  std::filesystem::path dataset, forest;
-};
+forest::TrainingParameters worldParameters() {
+  forest::TrainingParameters p;
+  p.trees = 2;
+  p.featureCount = 40;
+  p.numThresholds = 10;
+  p.samplesPerImage = 1000;
+  p.maxDepth = 8;
+  p.minSampleCount = 20;
+  p.boxRadius = 20;
+  p.trainAllDepths = true;
+  return p;
+}
 
-const World& world() {
-  static const World w = [] {
-    World result;
-    const std::filesystem::path root = hf::test::processTempDir("detect-predict-world");
-    std::filesystem::remove_all(root);
-    synth::PresetOptions preset;
-    preset.frames = 3;
-    preset.width = 160;
-    preset.height = 120;
-    synth::SynthOutputOptions output;
-    output.writerThreads = 1;
-    synth::writeSyntheticDataset(synth::makePreset("tiny", preset), root / "synth", output, Progress());
-    result.dataset = root / "synth" / "dataset";
-    forest::TrainingParameters p;
-    p.trees = 2;
-    p.featureCount = 40;
-    p.numThresholds = 10;
-    p.samplesPerImage = 1000;
-    p.maxDepth = 8;
-    p.minSampleCount = 20;
-    p.boxRadius = 20;
-    p.trainAllDepths = true;
-    result.forest = root / "forest";
-    forest::writeForest(result.forest, forest::trainForest(result.dataset, p, Device::cpu()));
-    return result;
-  }();
+const test::TinyWorld& world() {
+  static const test::TinyWorld w = test::makeTinyWorld("detect-predict-world", 3, worldParameters());
   return w;
 }
 

@@ -6,24 +6,19 @@
 #include <fstream>
 
 #include "TestSupport.h"
+#include "TinyWorld.h"
 #include "hf/detect/Detector.h"
 #include "hf/detect/Evaluation.h"
 #include "hf/detect/Overlay.h"
 #include "hf/forest/FeatureImages.h"
 #include "hf/forest/ForestFile.h"
-#include "hf/forest/Trainer.h"
 #include "hf/io/DatasetReader.h"
 #include "hf/io/DatasetWriter.h"
-#include "hf/synth/Presets.h"
-#include "hf/synth/SyntheticSequenceWriter.h"
 
 namespace hf::detect {
 namespace {
 
-struct TinyWorld {
-  std::filesystem::path dataset;
-  std::vector<forest::Tree> trees;
-};
+using test::TinyWorld;
 
 forest::TrainingParameters tinyParameters() {
   forest::TrainingParameters p;
@@ -43,21 +38,7 @@ forest::TrainingParameters tinyParameters() {
 }
 
 const TinyWorld& tinyWorld() {
-  static const TinyWorld world = [] {
-    TinyWorld w;
-    const std::filesystem::path out = hf::test::processTempDir("detect-tiny-world");
-    std::filesystem::remove_all(out);
-    synth::PresetOptions preset;
-    preset.frames = 4;
-    preset.width = 160;
-    preset.height = 120;
-    synth::SynthOutputOptions output;
-    output.writerThreads = 1;
-    synth::writeSyntheticDataset(synth::makePreset("tiny", preset), out, output, Progress());
-    w.dataset = out / "dataset";
-    w.trees = forest::trainForest(w.dataset, tinyParameters(), Device::cpu());
-    return w;
-  }();
+  static const TinyWorld world = test::makeTinyWorld("detect-tiny-world", 4, tinyParameters());
   return world;
 }
 
