@@ -6,11 +6,13 @@
 // HF_BENCH_FOREST (a folder of tree-*.json.gz) when set, otherwise three random full
 // trees of depth 15 whose nodes all carry statistics (48 voting bins each), which cost
 // the same to traverse and vote with as trained ones. Counters: ms per stage and frame,
-// frames/s, votes cast.
+// frames/s, votes cast, CPU time of all threads per frame.
 
 #include <benchmark/benchmark.h>
+#include <omp.h>
 
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 
@@ -67,12 +69,16 @@ void detectFrame(benchmark::State& state, Device device) {
   StageTimings timings;
   std::size_t detections = 0;
   detector.detect(f.colour, f.depth, f.camera);  // warm up (allocations)
+  const std::clock_t cpuStart = std::clock();  // the process's CPU time: all threads
   for (auto _ : state) {
     const detect::FrameDetections found = detector.detect(f.colour, f.depth, f.camera, &timings);
     detections = found.detections.size();
     benchmark::DoNotOptimize(detections);
   }
   const double frames = double(state.iterations());
+  // CPU time of all threads per frame: on a shared machine a thread count's wall time
+  // depends on the load, its CPU time shows what the threads cost beyond one.
+  state.counters["ms_cpu_all_threads"] = 1e3 * double(std::clock() - cpuStart) / CLOCKS_PER_SEC / frames;
   for (const StageTiming& stage : timings.stages()) {
     std::string name = stage.name;
     for (char& c : name)
@@ -88,6 +94,22 @@ void detectFrame(benchmark::State& state, Device device) {
 
 void BM_DetectCpu(benchmark::State& state) { detectFrame(state, Device::cpu()); }
 BENCHMARK(BM_DetectCpu)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The CPU at stride 1 on 1, 2 and 4 OpenMP threads in one run, so that the threads'
+// scaling is a ratio of runs made back to back (args: stride, threads).
+void BM_DetectCpuThreads(benchmark::State& state) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(int(state.range(1)));
+  detectFrame(state, Device::cpu());
+  state.counters["threads"] = double(state.range(1));
+  omp_set_num_threads(before);
+}
+BENCHMARK(BM_DetectCpuThreads)
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Args({1, 4})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_DetectCuda(benchmark::State& state) {
   if (cudaDeviceCount() == 0) {
