@@ -113,9 +113,8 @@ inline Eigen::Vector3f binCentreOf(const forest::VoteCubeGeometry& cube, const E
 }
 
 /// A full tree of `depth` levels with random features and thresholds whose nodes all
-/// carry statistics (up to `bins` voting bins, 24 orientation bins spread over the three
-/// object classes' histograms, as trained trees keep them): costs what a trained tree
-/// costs to traverse and vote with.
+/// carry statistics (up to `bins` voting bins, 24 orientation bins): costs what a trained
+/// tree costs to traverse and vote with.
 inline forest::Tree randomTree(int index, int depth, int bins = 48) {
   forest::Tree tree;
   tree.index = index;
@@ -158,16 +157,15 @@ inline forest::Tree randomTree(int index, int depth, int bins = 48) {
       tree.voteCount.push_back(1 + rng.below(50));
     }
     tree.voteBegin.push_back(std::uint32_t(tree.voteBin.size()));
-    std::uint32_t o = rng.below(60);
+    std::uint32_t o = rng.below(20);
     for (int k = 0; k < 24; ++k) {
-      o += 1 + rng.below(150);
-      if (o >= 3 * 1331) break;
+      o += 1 + rng.below(50);
+      if (o >= 1331) break;
       tree.orientationBin.push_back(o);
       tree.orientationCount.push_back(1 + rng.below(20));
     }
     tree.orientationBegin.push_back(std::uint32_t(tree.orientationBin.size()));
   }
-  tree.orientationPerClass = true;
   tree.validate("random tree");
   return tree;
 }
