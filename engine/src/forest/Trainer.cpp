@@ -536,9 +536,6 @@ class TreeTrainer {
 #pragma omp parallel
     {
       std::vector<std::uint32_t> votes(static_cast<std::size_t>(voteBins)), orientations(static_cast<std::size_t>(oriEntries));
-      // The orientation entries a node touches (few of the m³ per class), so that
-      // neither clearing nor reading the histogram grows with the number of classes.
-      std::vector<std::uint32_t> touched;
 #pragma omp for schedule(dynamic, 4)
       for (int node = 0; node < nodeCount; ++node) {
         const int s = statsIndex[std::size_t(node)];
@@ -546,14 +543,14 @@ class TreeTrainer {
         Sparse& out = sparse[std::size_t(s)];
         out.classes.assign(std::size_t(classCount_), 0);
         std::fill(votes.begin(), votes.end(), 0u);
+        std::fill(orientations.begin(), orientations.end(), 0u);
         auto add = [&](const TrainingSample& t, const Quaternion& q) {
           ++out.classes[std::size_t(t.label)];
           if (t.label == 0) return;
           const int v = voteBinOf(cube, float(t.offset[0] * detail::kOffsetUnit), float(t.offset[1] * detail::kOffsetUnit),
                                   float(t.offset[2] * detail::kOffsetUnit));
           if (v >= 0) ++votes[std::size_t(v)];
-          const std::uint32_t e = std::uint32_t(orientationBinOf(ori, q[0], q[1], q[2]) + oriBins * (t.label - 1));
-          if (orientations[e]++ == 0) touched.push_back(e);
+          ++orientations[std::size_t(orientationBinOf(ori, q[0], q[1], q[2]) + oriBins * (t.label - 1))];
         };
         const std::int64_t b = begin_[std::size_t(node)], n = count_[std::size_t(node)];
         for (std::int64_t i = b; i < b + n; ++i) add(samples_[std::size_t(i)], quats_[std::size_t(i)]);
@@ -563,13 +560,11 @@ class TreeTrainer {
             out.voteBin.push_back(std::uint32_t(v));
             out.voteCount.push_back(votes[std::size_t(v)]);
           }
-        std::sort(touched.begin(), touched.end());
-        for (std::uint32_t e : touched) {
-          out.oriBin.push_back(e);
-          out.oriCount.push_back(orientations[e]);
-          orientations[e] = 0;
-        }
-        touched.clear();
+        for (int v = 0; v < oriEntries; ++v)
+          if (orientations[std::size_t(v)]) {
+            out.oriBin.push_back(std::uint32_t(v));
+            out.oriCount.push_back(orientations[std::size_t(v)]);
+          }
       }
     }
     for (int i = 0; i < nodeCount; ++i) tree.nodes[std::size_t(i)].statistics = statsIndex[std::size_t(i)];
