@@ -33,17 +33,6 @@ struct VoteEntry {
   std::uint32_t count = 0;
 };
 
-/// One object class's orientation histogram within a node: the entries [begin, end) of
-/// the node's orientation range (bins modulo m³), their sample total, and how much the
-/// histogram counts, 2^-16 fixed point: its purity Σ p² over the bins (1 = every sample
-/// in one bin). A tree without per-class histograms gives every class the node's one.
-struct ClassOrientation {
-  std::uint32_t begin = 0, end = 0, total = 0, weight = 0;
-};
-
-/// Fixed-point scale of ClassOrientation::weight.
-inline constexpr int kOrientationWeightBits = 16;
-
 /// Per-statistics totals the detector derives from a tree once.
 struct NodeTotalsView {
   const float* voteScale = nullptr;              ///< [statisticsCount] object probability / votes in the cube
@@ -52,10 +41,13 @@ struct NodeTotalsView {
   const VoteEntry* votes = nullptr;  ///< [voteEntries] the tree's voteBin/voteCount, indexed like them
   const WalkNode* walk = nullptr;    ///< [nodeCount] the tree's nodes as walkNodesOf gives them
   const float* voteBox = nullptr;    ///< [statisticsCount, 6] min x, y, z then max x, y, z of the votes' offsets
-  /// [statisticsCount, classCount] each object class's orientation histogram in the node
-  /// (ClassOrientation; class 0 unused).
-  const ClassOrientation* classOrientation = nullptr;
+  /// [statisticsCount] how much the node's orientation histogram counts, 2^-16 fixed point:
+  /// its purity Σ p² over the bins (1 = every sample in one bin).
+  const std::uint32_t* orientationWeight = nullptr;
 };
+
+/// Fixed-point scale of NodeTotalsView::orientationWeight.
+inline constexpr int kOrientationWeightBits = 16;
 
 /// The entry of bin `bin` (forest::voteBinCentre) with count `count`.
 HF_HD_INLINE VoteEntry voteEntryOf(const forest::VoteCubeGeometry& cube, int bin, std::uint32_t count) {
@@ -281,40 +273,36 @@ HF_HD_INLINE void retrieveElement(const ForestView& forest, const forest::Featur
         const u64 v = mass[r] * u64(tree.classCounts[std::int64_t(s) * classCount + c]) / classTotal;
         if (v) add(regionClass + std::int64_t(r) * classCount + c, v);
       }
+    const u64 orientationTotal = forest.totals[t].orientationTotal[s];
+    const std::uint32_t ob = tree.orientationBegin[s], oe = tree.orientationBegin[s + 1];
+    const std::uint32_t n = oe - ob;
+    if (orientationTotal == 0 || n == 0) continue;
+    const std::uint32_t first = std::uint32_t(i % std::int64_t(n));
     if (!classOrientations) {
-      // The thesis: one histogram per region, each node's weighted by its votes' mass
-      // (a node's per-class histograms summed: their bins modulo m³).
-      const u64 orientationTotal = forest.totals[t].orientationTotal[s];
-      const std::uint32_t ob = tree.orientationBegin[s], n = tree.orientationBegin[s + 1] - ob;
-      if (orientationTotal == 0 || n == 0) continue;
-      const std::uint32_t first = std::uint32_t(i % std::int64_t(n));
+      // The thesis: one histogram per region, each node's weighted by its votes' mass.
       for (std::uint32_t j = 0; j < n; ++j) {
         std::uint32_t k = first + j;
         k = k >= n ? k - n : k;
         const u64 v = mass[r] * u64(tree.orientationCount[ob + k]) / orientationTotal;
-        if (v) add(regionOrientation + std::int64_t(r) * orientationBins + tree.orientationBin[ob + k] % orientationBins, v);
+        if (v) add(regionOrientation + std::int64_t(r) * orientationBins + tree.orientationBin[ob + k], v);
       }
       continue;
     }
-    // One histogram per region and object class: each node's histogram of that class
-    // weighted by its votes' mass × its share of the class × the histogram's purity, so
-    // the nodes of other objects, of the background and of no particular orientation
-    // count less.
+    // One histogram per region and object class: each node's weighted by its votes'
+    // mass × its share of that class × its purity, so the nodes of other objects, of the
+    // background and of no particular orientation count less.
     if (classTotal == 0) continue;
+    const u64 weight = forest.totals[t].orientationWeight[s];
     for (int c = 1; c < classCount; ++c) {
-      const ClassOrientation h = forest.totals[t].classOrientation[std::int64_t(s) * classCount + c];
-      const std::uint32_t n = h.end - h.begin;
-      if (h.total == 0 || n == 0) continue;
       const u64 classMass = mass[r] * u64(tree.classCounts[std::int64_t(s) * classCount + c]) / classTotal;
-      const u64 w = (classMass * h.weight) >> kOrientationWeightBits;
+      const u64 w = (classMass * weight) >> kOrientationWeightBits;
       if (w == 0) continue;
       u64* histogram = regionOrientation + (std::int64_t(r) * classCount + c) * orientationBins;
-      const std::uint32_t first = std::uint32_t(i % std::int64_t(n));
       for (std::uint32_t j = 0; j < n; ++j) {
         std::uint32_t k = first + j;
         k = k >= n ? k - n : k;
-        const u64 v = w * u64(tree.orientationCount[h.begin + k]) / h.total;
-        if (v) add(histogram + tree.orientationBin[h.begin + k] % orientationBins, v);
+        const u64 v = w * u64(tree.orientationCount[ob + k]) / orientationTotal;
+        if (v) add(histogram + tree.orientationBin[ob + k], v);
       }
     }
   }

@@ -6,38 +6,6 @@
 
 namespace hf::detect {
 
-namespace {
-
-/// Class c's orientation histogram in statistics node s: its entries (per-class trees:
-/// the bins in [m³·(c − 1), m³·c); otherwise all of them), total and purity Σ p², the
-/// purity in 2^-16 fixed point (rounded on the host once, so both backends weight alike).
-kernels::ClassOrientation classOrientationOf(const forest::Tree& tree, int s, int c) {
-  const std::uint32_t m = std::uint32_t(tree.parameters.orientation.bins);
-  const std::uint32_t bins = m * m * m;
-  kernels::ClassOrientation h;
-  h.begin = tree.orientationBegin[std::size_t(s)];
-  h.end = tree.orientationBegin[std::size_t(s) + 1];
-  if (tree.orientationPerClass) {
-    const std::uint32_t from = bins * std::uint32_t(c - 1), to = from + bins;
-    while (h.begin < h.end && tree.orientationBin[h.begin] < from) ++h.begin;
-    std::uint32_t end = h.begin;
-    while (end < h.end && tree.orientationBin[end] < to) ++end;
-    h.end = end;
-  }
-  std::uint64_t total = 0;
-  for (std::uint32_t k = h.begin; k < h.end; ++k) total += tree.orientationCount[k];
-  double purity = 0.0;
-  for (std::uint32_t k = h.begin; k < h.end; ++k) {
-    const double share = double(tree.orientationCount[k]) / double(total);
-    purity += share * share;
-  }
-  h.total = std::uint32_t(std::min<std::uint64_t>(total, 0xffffffffu));
-  h.weight = std::uint32_t(std::lround(std::min(1.0, purity) * double(1u << kernels::kOrientationWeightBits)));
-  return h;
-}
-
-}  // namespace
-
 ForestTables forestTablesOf(const forest::Tree& tree, int depth) {
   ForestTables totals;
   totals.walk = kernels::walkNodesOf(tree, depth);
@@ -45,8 +13,7 @@ ForestTables forestTablesOf(const forest::Tree& tree, int depth) {
   totals.voteScale.assign(std::size_t(n), 0.0f);
   totals.classTotal.assign(std::size_t(n), 0);
   totals.orientationTotal.assign(std::size_t(n), 0);
-  const int C = tree.classCount;
-  totals.classOrientation.assign(std::size_t(n) * std::size_t(C), {});
+  totals.orientationWeight.assign(std::size_t(n), 0);
   for (std::size_t k = 0; k < tree.voteBin.size(); ++k)
     totals.votes.push_back(kernels::voteEntryOf(tree.parameters.voteCube, int(tree.voteBin[k]), tree.voteCount[k]));
   totals.voteBox.assign(std::size_t(n) * 6, 0.0f);
@@ -77,8 +44,15 @@ ForestTables forestTablesOf(const forest::Tree& tree, int depth) {
       orientations += tree.orientationCount[k];
     totals.classTotal[s] = std::uint32_t(std::min<std::uint64_t>(all, 0xffffffffu));
     totals.orientationTotal[s] = std::uint32_t(std::min<std::uint64_t>(orientations, 0xffffffffu));
-    for (int c = 1; c < C; ++c)
-      totals.classOrientation[std::size_t(s) * C + c] = classOrientationOf(tree, s, c);
+    // Purity Σ p² of the orientation histogram, 2^-16 fixed point (rounded on the host
+    // once, so both backends weight alike).
+    double purity = 0.0;
+    for (std::uint32_t k = tree.orientationBegin[s]; k < tree.orientationBegin[s + 1]; ++k) {
+      const double share = double(tree.orientationCount[k]) / double(orientations);
+      purity += share * share;
+    }
+    totals.orientationWeight[s] =
+        std::uint32_t(std::lround(std::min(1.0, purity) * double(1u << kernels::kOrientationWeightBits)));
     if (all > 0 && votes > 0) {
       const double objectProbability = double(all - background) / double(all);
       totals.voteScale[s] = float(objectProbability / double(votes));

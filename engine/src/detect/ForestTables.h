@@ -1,9 +1,8 @@
 #pragma once
 // What the detector derives from each tree once (kernels::NodeTotalsView): per statistics
 // node the vote scale (object probability / votes in the cube), class and orientation
-// totals, the box of its votes' offsets and each object class's orientation histogram
-// (range, total, weight); per vote entry the bin's centre (kernels::VoteEntry); per node
-// the walk node (WalkKernels.h) at the chosen depth.
+// totals, the box of its votes' offsets and the weight of its orientation histogram; per vote entry the bin's centre
+// (kernels::VoteEntry); per node the walk node (WalkKernels.h) at the chosen depth.
 
 #include <cstdint>
 #include <vector>
@@ -21,12 +20,12 @@ struct ForestTables {
   std::vector<kernels::VoteEntry> votes;
   std::vector<kernels::WalkNode> walk;
   std::vector<float> voteBox;  // [statisticsCount, 6]
-  std::vector<kernels::ClassOrientation> classOrientation;  // [statisticsCount, classCount]
+  std::vector<std::uint32_t> orientationWeight;  // [statisticsCount], 2^-16
 
   /// Host pointers for the CPU kernels.
   kernels::NodeTotalsView view() const {
     return {voteScale.data(), classTotal.data(), orientationTotal.data(), votes.data(),
-            walk.data(),      voteBox.data(),    classOrientation.data()};
+            walk.data(),      voteBox.data(),    orientationWeight.data()};
   }
 };
 
@@ -37,7 +36,7 @@ struct DeviceForestTables {
   DeviceBuffer<kernels::VoteEntry> votes;
   DeviceBuffer<kernels::WalkNode> walk;
   DeviceBuffer<float> voteBox;
-  DeviceBuffer<kernels::ClassOrientation> classOrientation;
+  DeviceBuffer<std::uint32_t> orientationWeight;
 
   static DeviceForestTables upload(const ForestTables& host, const Device& device) {
     DeviceForestTables d;
@@ -47,13 +46,13 @@ struct DeviceForestTables {
     d.votes = DeviceBuffer<kernels::VoteEntry>::fromHost(host.votes, device);
     d.walk = DeviceBuffer<kernels::WalkNode>::fromHost(host.walk, device);
     d.voteBox = DeviceBuffer<float>::fromHost(host.voteBox, device);
-    d.classOrientation = DeviceBuffer<kernels::ClassOrientation>::fromHost(host.classOrientation, device);
+    d.orientationWeight = DeviceBuffer<std::uint32_t>::fromHost(host.orientationWeight, device);
     return d;
   }
   /// Device pointers for the CUDA kernels.
   kernels::NodeTotalsView view() const {
     return {voteScale.data(), classTotal.data(), orientationTotal.data(), votes.data(),
-            walk.data(),      voteBox.data(),    classOrientation.data()};
+            walk.data(),      voteBox.data(),    orientationWeight.data()};
   }
 };
 

@@ -168,7 +168,6 @@ std::string treeToJson(const Tree& tree) {
   w.key("orientation");
   w.beginObject();
   w.field("bins", tree.parameters.orientation.bins);
-  w.field("perClass", tree.orientationPerClass);
   w.endObject();
   w.key("nodes");
   w.beginArray();
@@ -227,11 +226,9 @@ Tree treeFromJson(std::string_view text, const std::string& name) {
       float(cube.field("size_m").number()) != tree.parameters.voteCube.size)
     cube.fail("disagrees with parameters.voteBins / voteCubeSize");
   const io::JsonValue orientation = root.field("orientation");
-  orientation.requireOnlyKeys({"bins", "perClass"});
+  orientation.requireOnlyKeys({"bins"});
   if (orientation.field("bins").int32() != tree.parameters.orientation.bins)
     orientation.fail("disagrees with parameters.orientationBins");
-  // Absent in files written before per-class histograms: one histogram of all objects.
-  if (orientation.has("perClass")) tree.orientationPerClass = orientation.field("perClass").boolean();
 
   const io::JsonValue nodes = root.field("nodes");
   nodes.requireArray();

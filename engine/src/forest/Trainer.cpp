@@ -529,13 +529,9 @@ class TreeTrainer {
     const VoteCubeGeometry cube = p_.voteCube;
     const OrientationGeometry ori = p_.orientation;
     const int voteBins = cube.bins * cube.bins * cube.bins, oriBins = ori.bins * ori.bins * ori.bins;
-    // One orientation histogram per object class (TreeModel.h): a node reached by
-    // several classes' samples must not give one class the others' rotations.
-    const int oriHistograms = std::max(1, classCount_ - 1), oriEntries = oriBins * oriHistograms;
-    tree.orientationPerClass = true;
 #pragma omp parallel
     {
-      std::vector<std::uint32_t> votes(static_cast<std::size_t>(voteBins)), orientations(static_cast<std::size_t>(oriEntries));
+      std::vector<std::uint32_t> votes(static_cast<std::size_t>(voteBins)), orientations(static_cast<std::size_t>(oriBins));
 #pragma omp for schedule(dynamic, 4)
       for (int node = 0; node < nodeCount; ++node) {
         const int s = statsIndex[std::size_t(node)];
@@ -550,7 +546,7 @@ class TreeTrainer {
           const int v = voteBinOf(cube, float(t.offset[0] * detail::kOffsetUnit), float(t.offset[1] * detail::kOffsetUnit),
                                   float(t.offset[2] * detail::kOffsetUnit));
           if (v >= 0) ++votes[std::size_t(v)];
-          ++orientations[std::size_t(orientationBinOf(ori, q[0], q[1], q[2]) + oriBins * (t.label - 1))];
+          ++orientations[std::size_t(orientationBinOf(ori, q[0], q[1], q[2]))];
         };
         const std::int64_t b = begin_[std::size_t(node)], n = count_[std::size_t(node)];
         for (std::int64_t i = b; i < b + n; ++i) add(samples_[std::size_t(i)], quats_[std::size_t(i)]);
@@ -560,7 +556,7 @@ class TreeTrainer {
             out.voteBin.push_back(std::uint32_t(v));
             out.voteCount.push_back(votes[std::size_t(v)]);
           }
-        for (int v = 0; v < oriEntries; ++v)
+        for (int v = 0; v < oriBins; ++v)
           if (orientations[std::size_t(v)]) {
             out.oriBin.push_back(std::uint32_t(v));
             out.oriCount.push_back(orientations[std::size_t(v)]);

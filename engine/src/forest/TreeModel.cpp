@@ -25,7 +25,6 @@ TreeView Tree::view() const {
   v.nodeCount = nodeCount();
   v.statisticsCount = statisticsCount();
   v.classCount = classCount;
-  v.orientationPerClass = orientationPerClass;
   v.voteCube = parameters.voteCube;
   v.orientation = parameters.orientation;
   return v;
@@ -84,8 +83,7 @@ void Tree::validate(const std::string& context) const {
   const std::uint32_t orientationBins =
       std::uint32_t(parameters.orientation.bins) * parameters.orientation.bins * parameters.orientation.bins;
   checkRanges(voteBegin, voteBin, voteCount, voteBins, "vote", context);
-  const std::uint32_t histograms = orientationPerClass ? std::uint32_t(std::max(1, classCount - 1)) : 1u;
-  checkRanges(orientationBegin, orientationBin, orientationCount, orientationBins * histograms, "orientation", context);
+  checkRanges(orientationBegin, orientationBin, orientationCount, orientationBins, "orientation", context);
 }
 
 DeviceTree DeviceTree::upload(const Tree& tree, const Device& device) {

@@ -125,58 +125,6 @@ TEST(Detector, RefinedOrientationLiesBetweenTheModalBinAndItsNeighbour) {
   EXPECT_NEAR(b.detections[0].orientation.norm(), 1.0f, 1e-5f);
 }
 
-// A node reached by samples of two classes: with per-class histograms the region's class
-// takes only its own samples' rotation, however many samples the other class has;
-// with one histogram of all objects (files from before) the other class's rotation wins.
-TEST(Detector, PerClassOrientationHistogramsKeepTheOtherClassesRotationsOut) {
-  const Patch patch{300, 200, 324, 224, 2.0f};
-  Image<Rgb8> color;
-  Image<float> depth;
-  test::patchFrame({patch}, color, depth);
-  LeafSpec leaf = objectLeaf(1);
-  leaf.classCounts = {10, 60, 30, 0};  // class 1 wins the region
-  forest::Tree tree = test::leafTree(leaf, 4);
-  const forest::OrientationGeometry& geometry = tree.parameters.orientation;
-  const std::uint32_t m3 = std::uint32_t(geometry.bins * geometry.bins * geometry.bins);
-  const std::uint32_t own = std::uint32_t(forest::orientationBinOf(geometry, 0.3f, -0.2f, 0.1f));
-  const std::uint32_t other = std::uint32_t(forest::orientationBinOf(geometry, -0.5f, 0.4f, 0.3f));
-  ASSERT_LT(own, other);
-  float ox, oy, oz, tx, ty, tz;
-  forest::orientationBinCentre(geometry, int(own), ox, oy, oz);
-  forest::orientationBinCentre(geometry, int(other), tx, ty, tz);
-
-  tree.orientationPerClass = true;  // class 1: 20 samples at `own`; class 2: 40 at `other`
-  tree.orientationBin = {own, other + m3};
-  tree.orientationCount = {20, 40};
-  tree.orientationBegin = {0, 2};
-  tree.validate("per-class tree");
-  Detector perClass({tree}, {}, Device::cpu());
-  const FrameDetections a = perClass.detect(color, depth, Intrinsics::kinectV1());
-  ASSERT_EQ(a.detections.size(), 1u);
-  EXPECT_EQ(a.detections[0].classId, 1);
-  EXPECT_NEAR(a.detections[0].orientation.x(), ox, 1e-5f);
-  EXPECT_NEAR(a.detections[0].orientation.y(), oy, 1e-5f);
-  EXPECT_NEAR(a.detections[0].orientation.z(), oz, 1e-5f);
-  // The thesis's modal bin sums a node's histograms: the other class's 40 samples win.
-  DetectorOptions modalOptions;
-  modalOptions.refineOrientation = false;
-  Detector modal({tree}, modalOptions, Device::cpu());
-  const FrameDetections b = modal.detect(color, depth, Intrinsics::kinectV1());
-  ASSERT_EQ(b.detections.size(), 1u);
-  EXPECT_NEAR(b.detections[0].orientation.x(), tx, 1e-5f);
-
-  tree.orientationPerClass = false;  // the same counts in one histogram of all objects
-  tree.orientationBin = {own, other};
-  Detector shared({tree}, {}, Device::cpu());
-  const FrameDetections c = shared.detect(color, depth, Intrinsics::kinectV1());
-  ASSERT_EQ(c.detections.size(), 1u);
-  EXPECT_NEAR(c.detections[0].orientation.x(), tx, 1e-5f);
-
-  tree.orientationPerClass = true;  // a bin beyond the last class's histogram
-  tree.orientationBin = {own, other + 3 * m3};
-  EXPECT_THROW(tree.validate("per-class tree"), Error);
-}
-
 TEST(Detector, TwoPatchesGiveTwoDetectionsStrongestFirst) {
   const Patch big{100, 100, 124, 124, 2.0f}, small{450, 300, 466, 316, 3.0f};
   Image<Rgb8> color;

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <map>
 
 #include "ForestTestData.h"
 #include "TestSupport.h"
@@ -83,40 +82,6 @@ TEST(ForestFile, ForeignJsonIsAClearError) {
   EXPECT_NE(errorOf(folder / "text.json").find("invalid JSON"), std::string::npos) << errorOf(folder / "text.json");
   io::writeFileAtomic(folder / "empty.json.gz", std::string());
   EXPECT_NE(errorOf(folder / "empty.json.gz").find("empty file"), std::string::npos);
-}
-
-// Files written before per-class orientation histograms have no "perClass": they read
-// as one histogram of all object samples, whose bins must lie within m³.
-TEST(ForestFile, FileWithoutPerClassOrientationsReadsAsOneHistogram) {
-  const Tree tree = trainedTree();
-  ASSERT_TRUE(tree.orientationPerClass);
-  const std::uint32_t m3 = std::uint32_t(tree.parameters.orientation.bins * tree.parameters.orientation.bins *
-                                         tree.parameters.orientation.bins);
-  // The same tree with each node's histograms summed into one.
-  Tree old = tree;
-  old.orientationPerClass = false;
-  old.orientationBegin = {0};
-  old.orientationBin.clear();
-  old.orientationCount.clear();
-  for (int s = 0; s < tree.statisticsCount(); ++s) {
-    std::map<std::uint32_t, std::uint32_t> merged;
-    for (std::uint32_t e = tree.orientationBegin[std::size_t(s)]; e < tree.orientationBegin[std::size_t(s) + 1]; ++e)
-      merged[tree.orientationBin[e] % m3] += tree.orientationCount[e];
-    for (const auto& [bin, count] : merged) {
-      old.orientationBin.push_back(bin);
-      old.orientationCount.push_back(count);
-    }
-    old.orientationBegin.push_back(std::uint32_t(old.orientationBin.size()));
-  }
-  const auto withoutField = [](std::string text) {
-    const std::size_t at = text.find(",\"perClass\":");
-    EXPECT_NE(at, std::string::npos);
-    text.erase(at, text.find('}', at) - at);
-    return text;
-  };
-  EXPECT_EQ(treeFromJson(withoutField(treeToJson(old)), "old.json"), old);
-  // The toy set has two object classes: class 2's bins are beyond m³, an error without the flag.
-  EXPECT_THROW(treeFromJson(withoutField(treeToJson(tree)), "new-without-flag.json"), Error);
 }
 
 TEST(ForestFile, OtherVersionIsAClearError) {

@@ -139,17 +139,6 @@ TEST(Trainer, AllDepthsKeepStatisticsInEveryNode) {
   long orientations = 0;
   for (std::uint32_t e = t.orientationBegin[0]; e < t.orientationBegin[1]; ++e) orientations += t.orientationCount[e];
   EXPECT_EQ(orientations, objects);
-  // One orientation histogram per object class (bin + m³·(class − 1)): each holds as many
-  // samples as the node has of that class, in every node.
-  ASSERT_TRUE(t.orientationPerClass);
-  const std::uint32_t m3 = std::uint32_t(p.orientation.bins * p.orientation.bins * p.orientation.bins);
-  for (const TreeNode& n : t.nodes) {
-    std::vector<long> perClass(std::size_t(t.classCount), 0);
-    for (std::uint32_t e = t.orientationBegin[std::size_t(n.statistics)]; e < t.orientationBegin[std::size_t(n.statistics) + 1]; ++e)
-      perClass[1 + t.orientationBin[e] / m3] += t.orientationCount[e];
-    for (int c = 1; c < t.classCount; ++c)
-      EXPECT_EQ(perClass[std::size_t(c)], long(t.classCounts[std::size_t(n.statistics * t.classCount + c)])) << c;
-  }
 }
 
 TEST(Trainer, AdditionalSamplesAreAddedToTheLeaves) {

@@ -4,7 +4,7 @@
 //
 //   {"format":"houghfusion-tree","version":1,"tree":n,"classCount":C,
 //    "parameters":{ every TrainingParameters field by its option name },
-//    "voteCube":{"bins":8,"size_m":1.0},"orientation":{"bins":11,"perClass":true},
+//    "voteCube":{"bins":8,"size_m":1.0},"orientation":{"bins":11},
 //    "nodes":[[depth,left,statistics,threshold,type,channel1,channel2,
 //              o1x,o1y,r1x,r1y,o2x,o2y,r2x,r2y], ...],        // breadth first, root first
 //    "statistics":[{"classes":[counts per class],
@@ -13,9 +13,7 @@
 //
 // Units: offsets and half-extents in pixel·metres, thresholds in metres (depth) or
 // channel units (colour), vote bins over the cube centred on the pixel (metres, camera
-// frame), orientation bins over qx, qy, qz of T_camera_object with qw >= 0, plus
-// m³·(class − 1) when "perClass" (one histogram per object class; absent = false, the
-// files written before it, with one histogram of all object samples).
+// frame), orientation bins over qx, qy, qz of T_camera_object with qw >= 0.
 // Thresholds are written in shortest round-trip form, so a round trip is exact.
 // Reading a truncated, corrupt, foreign or inconsistent file throws hf::Error naming
 // the file and the problem.

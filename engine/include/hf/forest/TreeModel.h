@@ -11,8 +11,7 @@
 //   voteBin          [voteEntries]                  linear bin ix + n·(iy + n·iz) of the voting cube
 //   voteCount        [voteEntries]                  object samples whose offset fell in that bin (> 0)
 //   orientationBegin [statisticsCount + 1]          as voteBegin, for the orientation histogram
-//   orientationBin   [orientationEntries]           linear bin ix + m·(iy + m·iz) of (qx, qy, qz),
-//                                                   + m³·(class − 1) when orientationPerClass
+//   orientationBin   [orientationEntries]           linear bin ix + m·(iy + m·iz) of (qx, qy, qz)
 //   orientationCount [orientationEntries]           object samples in that bin (> 0)
 //
 // The voting cube (thesis §5.1) has n×n×n bins (default 8) over an axis-aligned cube of
@@ -20,12 +19,8 @@
 // a sample votes with its offset = object centre − pixel point (metres). Offsets
 // outside the cube are not stored. The orientation histogram has m×m×m bins (default
 // 11) over qx, qy, qz ∈ [-1, 1] of the object's rotation T_camera_object as a unit
-// quaternion with qw >= 0 (qw = sqrt(1 − qx² − qy² − qz²)). With orientationPerClass
-// (trees trained since session 4) a node keeps one orientation histogram per object
-// class, so the votes for one class's rotation do not carry the rotations of the other
-// classes' samples that reached the node; older files have one histogram of all object
-// samples. Bins within each node's range are in ascending order (so per class, the
-// classes in order).
+// quaternion with qw >= 0 (qw = sqrt(1 − qx² − qy² − qz²)). Bins within each node's
+// range are in ascending order.
 
 #include <cstdint>
 #include <string>
@@ -100,7 +95,6 @@ struct TreeView {
   int nodeCount = 0;
   int statisticsCount = 0;
   int classCount = 0;
-  bool orientationPerClass = false;  ///< as Tree::orientationPerClass
   VoteCubeGeometry voteCube;
   OrientationGeometry orientation;
 };
@@ -127,8 +121,6 @@ struct Tree {
   std::vector<std::uint32_t> classCounts;
   std::vector<std::uint32_t> voteBegin{0}, voteBin, voteCount;
   std::vector<std::uint32_t> orientationBegin{0}, orientationBin, orientationCount;
-  /// Orientation histograms per object class (bin + m³·(class − 1)); false: one of all objects.
-  bool orientationPerClass = false;
 
   int nodeCount() const { return int(nodes.size()); }
   int statisticsCount() const { return int(voteBegin.size()) - 1; }
