@@ -13,7 +13,7 @@ void icpReduceCpu(const IcpParams& params, const Float3* liveVertices, const Flo
                   double sums[kIcpTerms]) {
   const int w = params.liveWidth, h = params.liveHeight;
   std::vector<double> rows(std::size_t(h) * kIcpTerms, 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 8)
   for (int y = 0; y < h; ++y) {
     double* row = rows.data() + std::size_t(y) * kIcpTerms;
     for (int x = 0; x < w; ++x)

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "fusion/KernelMath.h"
 #include "hf/core/HostDevice.h"
 #include "hf/fusion/Float3.h"
 
@@ -21,7 +22,7 @@ HF_HD_INLINE float cleanDepth(float d, float minDepth, float maxDepth) {
 /// exp(-x) for x >= 0 as (1 - x / 16)^16 (0 beyond x = 16): within 0.035 of it
 /// everywhere, smooth, and four multiplications on either backend (no division).
 HF_HD_INLINE float gaussianFalloff(float x) {
-  float a = fmaxf(0.0f, 1.0f - 0.0625f * x);
+  float a = maxf(0.0f, 1.0f - 0.0625f * x);
   a *= a;
   a *= a;
   a *= a;
