@@ -59,11 +59,16 @@ void declareFuse(ArgParser& parser) {
       .option({"--volume-near"}, "M", "distance of the volume's near face in front of the first camera (may be negative)",
               "0.2")
       .option({"--max-weight"}, "W", "running-average weight cap", "128")
+      .option({"--near-weight-depth"}, "M",
+              "pixels nearer than M add (M / depth)^2 to the voxel weights, others 1 (0: all 1)", "2.5")
       .flag({"--no-color"}, "keep no colour volume (saves half the memory)")
       .group("Tracking")
       .option({"--icp-iterations"}, "A,B,C", "ICP iterations at full, half and quarter resolution", "10,5,4")
       .option({"--icp-distance"}, "M", "reject point pairs further apart than this (metres)", "0.1")
       .option({"--icp-angle"}, "DEG", "reject point pairs whose normals differ by more than this (degrees)", "20")
+      .flag({"--icp-equal-weights"}, "weigh every point pair the same (default: by (1 m / depth)^3)")
+      .option({"--icp-huber"}, "M", "pairs with a residual beyond M weigh M / residual (0: off)", "0.01")
+      .option({"--normal-span"}, "N", "model normals by central differences over +-N voxels (1-4)", "2")
       .option({"--max-depth"}, "M", "ignore depth beyond this (metres)", "5")
       .option({"--reset-after"}, "K", "clear the model after K consecutive lost frames (0: never)", "0")
       .flag({"--start-at-ground-truth"}, "start at the source's first ground-truth pose (world = its world frame)")
@@ -83,6 +88,7 @@ int runFuse(const VerbContext& context) {
   options.truncation = float(args.number("--truncation", 0.0, 10.0));
   options.volumeNearDistance = float(args.number("--volume-near", -100.0, 100.0));
   options.maxWeight = float(args.number("--max-weight", 1.0, 65535.0));
+  options.nearWeightDepth = float(args.number("--near-weight-depth", 0.0, 100.0));
   options.colorVolume = !args.flag("--no-color");
   const std::vector<double> iterations = numberList("--icp-iterations", args.value("--icp-iterations"), 3);
   for (int i = 0; i < 3; ++i) {
@@ -93,6 +99,9 @@ int runFuse(const VerbContext& context) {
   }
   options.icpDistanceThreshold = float(args.number("--icp-distance", 1e-4, 10.0));
   options.icpAngleThreshold = float(args.number("--icp-angle", 0.1, 180.0) * M_PI / 180.0);
+  options.icpDepthWeights = !args.flag("--icp-equal-weights");
+  options.icpHuber = float(args.number("--icp-huber", 0.0, 1.0));
+  options.normalSpan = int(args.integer("--normal-span", 1, 4));
   options.maxDepth = float(args.number("--max-depth", 0.5, 100.0));
   options.resetAfterLostFrames = int(args.integer("--reset-after", 0, 1000000));
   options.profile = args.flag("--profile");

@@ -68,10 +68,10 @@ void integrate(const Device& device, const IntegrateParams& params, const float*
 }
 
 void raycast(const Device& device, const RaycastParams& params, const TsdfVoxel* tsdf, const ColorVoxel* colors,
-             const float* hintDepth, Float3* vertices, Float3* normals, float* depth, Rgb8* shaded, Rgb8* color) {
+             const float* hintDepth, const float* priorDepth, Float3* vertices, Float3* normals, float* depth, Rgb8* shaded, Rgb8* color) {
   HF_FUSION_DISPATCH("raycast",
-                     raycastCpu(params, tsdf, colors, hintDepth, vertices, normals, depth, shaded, color),
-                     raycastCuda(params, tsdf, colors, hintDepth, vertices, normals, depth, shaded, color));
+                     raycastCpu(params, tsdf, colors, hintDepth, priorDepth, vertices, normals, depth, shaded, color),
+                     raycastCuda(params, tsdf, colors, hintDepth, priorDepth, vertices, normals, depth, shaded, color));
 }
 
 void icpReduce(const Device& device, const IcpParams& params, const Float3* liveVertices, const Float3* liveNormals,

@@ -20,7 +20,8 @@ void vertexNormalMapCpu(const float* depth, Float3* vertices, Float3* normals, i
                        float cx, float cy, float depthJump);
 void integrateCpu(const IntegrateParams& params, const float* depth, const Rgb8* color, TsdfVoxel* tsdf,
                  ColorVoxel* colors);
-void raycastCpu(const RaycastParams& params, const TsdfVoxel* tsdf, const ColorVoxel* colors, const float* hintDepth,
+void raycastCpu(const RaycastParams& params, const TsdfVoxel* tsdf, const ColorVoxel* colors,
+                const float* hintDepth, const float* priorDepth,
                Float3* vertices, Float3* normals, float* depth, Rgb8* shaded, Rgb8* color);
 void icpReduceCpu(const IcpParams& params, const Float3* liveVertices, const Float3* liveNormals,
                  const Float3* modelVertices, const Float3* modelNormals, double* scratch, double sums[kIcpTerms]);
@@ -32,7 +33,8 @@ void vertexNormalMapCuda(const float* depth, Float3* vertices, Float3* normals, 
                        float cx, float cy, float depthJump);
 void integrateCuda(const IntegrateParams& params, const float* depth, const Rgb8* color, TsdfVoxel* tsdf,
                  ColorVoxel* colors);
-void raycastCuda(const RaycastParams& params, const TsdfVoxel* tsdf, const ColorVoxel* colors, const float* hintDepth,
+void raycastCuda(const RaycastParams& params, const TsdfVoxel* tsdf, const ColorVoxel* colors,
+                const float* hintDepth, const float* priorDepth,
                Float3* vertices, Float3* normals, float* depth, Rgb8* shaded, Rgb8* color);
 void icpReduceCuda(const IcpParams& params, const Float3* liveVertices, const Float3* liveNormals,
                  const Float3* modelVertices, const Float3* modelNormals, double* scratch, double sums[kIcpTerms]);
@@ -49,7 +51,7 @@ void vertexNormalMap(const Device& device, const float* depth, Float3* vertices,
 void integrate(const Device& device, const IntegrateParams& params, const float* depth, const Rgb8* color,
                TsdfVoxel* tsdf, ColorVoxel* colors);
 void raycast(const Device& device, const RaycastParams& params, const TsdfVoxel* tsdf, const ColorVoxel* colors,
-             const float* hintDepth, Float3* vertices, Float3* normals, float* depth, Rgb8* shaded, Rgb8* color);
+             const float* hintDepth, const float* priorDepth, Float3* vertices, Float3* normals, float* depth, Rgb8* shaded, Rgb8* color);
 /// The kIcpTerms sums over all live pixels, in a fixed order (deterministic per backend);
 /// scratch: kIcpScratchDoubles in the device's memory (unused on the CPU).
 void icpReduce(const Device& device, const IcpParams& params, const Float3* liveVertices, const Float3* liveNormals,

@@ -29,6 +29,8 @@ void FusionOptions::validate() const {
                                                     " m is smaller than one voxel (" + std::to_string(voxelSize()) + " m)");
   require(std::isfinite(maxWeight) && maxWeight >= 1.0f && maxWeight <= 65535.0f,
           "maxWeight must be in [1, 65535], got " + std::to_string(maxWeight));
+  require(std::isfinite(nearWeightDepth) && nearWeightDepth >= 0.0f,
+          "nearWeightDepth must be >= 0 metres (0: off), got " + std::to_string(nearWeightDepth));
   require(std::isfinite(volumeNearDistance), "volumeNearDistance must be finite");
   if (volumePose) require(isFinite(*volumePose), "volumePose has non-finite entries");
   if (initialPose) require(isFinite(*initialPose), "initialPose has non-finite entries");
@@ -41,12 +43,14 @@ void FusionOptions::validate() const {
             "icpIterations[" + std::to_string(i) + "] must be in [0, 100], got " + std::to_string(icpIterations[i]));
   require(icpIterations[0] + icpIterations[1] + icpIterations[2] > 0, "icpIterations must not all be 0");
   require(icpDistanceThreshold > 0.0f, "icpDistanceThreshold must be positive");
+  require(std::isfinite(icpHuber) && icpHuber >= 0.0f, "icpHuber must be >= 0 metres (0: off)");
   require(icpAngleThreshold > 0.0f && icpAngleThreshold <= 3.1416f, "icpAngleThreshold must be in (0, pi]");
   require(minInlierFraction >= 0.0f && minInlierFraction <= 1.0f, "minInlierFraction must be in [0, 1]");
   require(minInliers >= 6, "minInliers must be at least 6 (six unknowns)");
   require(maxResidual > 0.0f && maxTranslation > 0.0f && maxRotation > 0.0f, "failure limits must be positive");
   require(resetAfterLostFrames >= 0, "resetAfterLostFrames must be >= 0");
   require(raycastStepFactor > 0.0f && raycastStepFactor <= 1.0f, "raycastStepFactor must be in (0, 1]");
+  require(normalSpan >= 1 && normalSpan <= 4, "normalSpan must be 1 to 4 voxels, got " + std::to_string(normalSpan));
 }
 
 std::string toString(TrackingState state) {

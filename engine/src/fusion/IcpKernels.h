@@ -6,8 +6,13 @@
 // normal n there. Pairs further apart than the distance threshold or whose normals
 // differ by more than the angle threshold are rejected. The residual is
 // r = n . (T v - m); for the update T <- exp(xi) T with xi = (omega, t) the Jacobian
-// row is J = [(T v) x n, n]. A pixel contributes J^T J (21 upper-triangular terms),
-// -J^T r (6), a count and r^2: kIcpTerms doubles, summed in a fixed order.
+// row is J = [(T v) x n, n]. A pixel contributes w J^T J (21 upper-triangular terms),
+// -w J^T r (6), a count and r^2 (unweighted, for the failure checks): kIcpTerms
+// doubles, summed in a fixed order. The weight w is 1, or (1 m / z)^3 with depth
+// weights: Kinect depth noise grows with z^2 and, with the model's own error added, a
+// pair's residual spread grows faster than z over 1-3 m, so near pairs count more; and
+// a Huber factor min(1, k / |r|), so the pairs that pass the gates but do not fit (edges,
+// moved things, a noisy far wall) pull with a bounded force.
 
 #include <cmath>
 #include <cstdint>
@@ -30,6 +35,9 @@ struct IcpParams {
   int liveWidth, liveHeight;
   float distanceThreshold;   ///< metres
   float cosAngleThreshold;   ///< cos of the largest normal angle
+  /// Weight each pair by (1 m / z)^2, z the live point's depth (metres); false: weight 1.
+  bool depthWeights = false;
+  float huber = 0.0f;  ///< metres: |r| beyond it is down-weighted by huber / |r|; 0: off
 };
 
 /// The Jacobian row and residual of live pixel i; false when it has no valid pair.
@@ -72,10 +80,14 @@ HF_HD_INLINE void icpAccumulate(const IcpParams& p, std::int64_t i, const Float3
                                 const Float3* modelNormals, double sums[kIcpTerms]) {
   float J[6], r;
   if (!icpPair(p, i, liveVertices, liveNormals, modelVertices, modelNormals, J, r)) return;
+  const double z = liveVertices[i].z;
+  double wgt = p.depthWeights ? 1.0 / (z * z * z) : 1.0;
+  const double absR = fabs(double(r));
+  if (p.huber > 0.0f && absR > double(p.huber)) wgt *= double(p.huber) / absR;
   int k = 0;
   for (int a = 0; a < 6; ++a)
-    for (int b = a; b < 6; ++b) sums[k++] += double(J[a]) * double(J[b]);
-  for (int a = 0; a < 6; ++a) sums[21 + a] -= double(J[a]) * double(r);
+    for (int b = a; b < 6; ++b) sums[k++] += wgt * double(J[a]) * double(J[b]);
+  for (int a = 0; a < 6; ++a) sums[21 + a] -= wgt * double(J[a]) * double(r);
   sums[27] += 1.0;
   sums[28] += double(r) * double(r);
 }

@@ -71,6 +71,7 @@ struct KinectFusion::State {
 
   Buffer<TsdfVoxel> tsdf;
   Buffer<ColorVoxel> colors;
+  Buffer<std::uint8_t> bricks;  ///< 1 per 8^3 brick that may hold a surface (markBricks)
 
   Buffer<float> rawDepth, cleanDepth;
   Buffer<Rgb8> colorImage;
@@ -169,6 +170,8 @@ struct KinectFusion::State {
       p.height = intrinsics.height;
       p.minDepth = options.minDepth;
       p.maxDepth = std::min(options.maxDepth, frameMaxDepth);  // nothing to update beyond the deepest pixel
+      p.bricks = bricks.data();
+      p.nearWeightDepth = options.nearWeightDepth;
       detail::integrate(device, p, cleanDepth.data(), withColor ? colorImage.data() : nullptr, tsdf.data(),
                         withColor ? colors.data() : nullptr);
     });
@@ -187,15 +190,19 @@ struct KinectFusion::State {
     p.height = k.height;
     p.minDepth = options.minDepth;
     p.stepFactor = options.raycastStepFactor;
+    p.normalSpan = options.normalSpan;
+    p.bricks = bricks.data();
     return p;
   }
 
   void raycastModel(const Pose& T_world_camera) {
     timed("raycast", [&] {
       // Every pixel, so that modelView() is a whole view; rays start just before the
-      // frame's depth where it has some (the surface is almost always there).
+      // frame's depth where it has some (the surface is almost always there), elsewhere
+      // before the previous view's depth at that pixel (holes in the depth stay put).
       detail::raycast(device, raycastParams(T_world_camera, intrinsics), tsdf.data(), nullptr, cleanDepth.data(),
-                      modelVertices.data(), modelNormals.data(), modelDepth.data(), nullptr, nullptr);
+                      hasModelView ? modelDepth.data() : nullptr, modelVertices.data(), modelNormals.data(),
+                      modelDepth.data(), nullptr, nullptr);
     });
     modelPose = T_world_camera;
     hasModelView = true;
@@ -251,6 +258,8 @@ struct KinectFusion::State {
         p.liveHeight = k.height;
         p.distanceThreshold = options.icpDistanceThreshold;
         p.cosAngleThreshold = std::cos(options.icpAngleThreshold);
+        p.depthWeights = options.icpDepthWeights;
+        p.huber = options.icpHuber;
         double sums[kIcpTerms];
         icpReduce(device, p, liveVertices[level].data(), liveNormals[level].data(), modelVertices.data(),
                   modelNormals.data(), icpScratch.data(), sums);
@@ -316,6 +325,7 @@ struct KinectFusion::State {
   void clearVolume() {
     tsdf.zero();
     colors.zero();
+    bricks.zero();
   }
 };
 
@@ -357,6 +367,7 @@ KinectFusion::KinectFusion(const Intrinsics& intrinsics, const FusionOptions& op
   const std::string volumeName = "fusion volume (" + std::to_string(options.voxelsPerSide) + "^3 voxels)";
   s.tsdf = Buffer<TsdfVoxel>(device, voxels, volumeName + " TSDF");
   if (options.colorVolume) s.colors = Buffer<ColorVoxel>(device, voxels, volumeName + " colour");
+  s.bricks = Buffer<std::uint8_t>(device, std::size_t(s.volume.brickCount()), volumeName + " bricks");
 
   const std::size_t pixels = std::size_t(intrinsics.width) * intrinsics.height;
   s.rawDepth = Buffer<float>(device, pixels);
@@ -494,7 +505,7 @@ RaycastImages KinectFusion::raycast(const Pose& T_world_camera, const Intrinsics
   Buffer<Rgb8> shaded(s.device, pixels), color;
   if (s.options.colorVolume) color = Buffer<Rgb8>(s.device, pixels);
   detail::raycast(s.device, s.raycastParams(T_world_camera, intrinsics), s.tsdf.data(),
-                  s.options.colorVolume ? s.colors.data() : nullptr, nullptr, vertices.data(), normals.data(),
+                  s.options.colorVolume ? s.colors.data() : nullptr, nullptr, nullptr, vertices.data(), normals.data(),
                   depth.data(), shaded.data(), s.options.colorVolume ? color.data() : nullptr);
   RaycastImages images;
   images.pose = T_world_camera;

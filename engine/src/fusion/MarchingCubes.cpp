@@ -128,7 +128,7 @@ SurfaceMesh marchingCubes(const VolumeParams& vol, const TsdfVoxel* tsdf, const 
     vol.worldFromVolume.apply((g.x + 0.5f) * vol.voxelSize, (g.y + 0.5f) * vol.voxelSize, (g.z + 0.5f) * vol.voxelSize,
                               wx, wy, wz);
     mesh.positions[std::size_t(i)] = Float3{wx, wy, wz};
-    Float3 normal = tsdfGradient(tsdf, n, g.x, g.y, g.z);
+    Float3 normal = tsdfGradient(tsdf, n, g.x, g.y, g.z, 1);  // the sharpest normals for display
     if (normal.valid()) {
       float nx, ny, nz;
       vol.worldFromVolume.rotate(normal.x, normal.y, normal.z, nx, ny, nz);

@@ -3,11 +3,12 @@
 // trilinear TSDF lookups that mesh extraction also uses. Grid coordinates g put voxel
 // centres at integers (g = p / voxelSize - 0.5, p in the volume frame, metres).
 //
-// A ray starts where it enters the volume (or, with a depth hint, two truncation
-// distances before the hinted depth, falling back to the entry when that finds
-// nothing), strides through unknown and free space by the nearest voxel's value (at
+// A ray starts where it enters the volume (or, with a depth hint, searches from two
+// truncation distances before to two after the hinted depth, falling back to the entry
+// when that finds nothing), strides through unknown and free space by the nearest voxel's value (at
 // most 0.8 truncation), walks the truncation band with
-// trilinear samples, and stops at the first + to - zero crossing, refined linearly.
+// trilinear samples (from the observed voxels of each cell, interpolateObserved), and
+// stops at the first + to - zero crossing, refined linearly.
 // A - to + crossing (a back face) or leaving the volume is no hit. The normal is the
 // normalised central-difference gradient of the trilinear TSDF (tsdfGradient), or
 // next to unobserved voxels the gradient of the hit's cell (trilinearTsdfGradient).
@@ -16,58 +17,111 @@
 #include <cstdint>
 
 #include "fusion/VolumeTypes.h"
+#include "fusion/KernelMath.h"
 #include "hf/core/HostDevice.h"
 #include "hf/core/PixelTypes.h"
 #include "hf/fusion/Float3.h"
 
 namespace hf::fusion::detail {
 
-/// The TSDF at grid point g by trilinear interpolation; false outside [0, n-1)^3 or
-/// when any of the 8 voxels was never observed.
-HF_HD_INLINE bool trilinearTsdf(const TsdfVoxel* tsdf,  // [n, n, n]
-                                int n, float gx, float gy, float gz, float& f) {
+/// The cell of grid point g: its eight voxels' stored TSDF values (units of
+/// 1 / kTsdfScale) as v[4 dz + 2 dy + dx] for the voxel at (x + dx, y + dy, z + dz),
+/// (x, y, z) = floor(g), and g's position (ax, ay, az) in [0, 1)^3 within the cell.
+struct TsdfCell {
+  float v[8];
+  float ax, ay, az;
+  unsigned observed = 0;  ///< bit i: v[i]'s voxel was observed
+};
+
+/// The eight voxels of the cell whose lowest corner is `corner` into v (layout of
+/// TsdfCell::v); returns the mask of those observed (bit i for v[i]; 0xff: all of them).
+/// No bounds checks.
+HF_HD_INLINE unsigned loadCellVoxels(const TsdfVoxel* corner, std::int64_t dy, std::int64_t dz, float v[8]) {
+  const std::int64_t offsets[8] = {0, 1, dy, dy + 1, dz, dz + 1, dz + dy, dz + dy + 1};
+  unsigned observed = 0;
+  for (int i = 0; i < 8; ++i) {
+    const TsdfVoxel voxel = corner[offsets[i]];
+    observed |= voxel.weight != 0 ? 1u << i : 0u;
+    v[i] = float(voxel.tsdf);
+  }
+  return observed;
+}
+
+/// Loads the cell of g (the one loader of both trilinear lookups); false outside
+/// [0, n-1)^3 or when any of the 8 voxels was never observed.
+HF_HD_INLINE bool loadTsdfCell(const TsdfVoxel* tsdf,  // [n, n, n]
+                               int n, float gx, float gy, float gz, TsdfCell& cell) {
   if (!(gx >= 0.0f && gy >= 0.0f && gz >= 0.0f)) return false;
   const int x = int(gx), y = int(gy), z = int(gz);
   if (x >= n - 1 || y >= n - 1 || z >= n - 1) return false;
-  const float ax = gx - float(x), ay = gy - float(y), az = gz - float(z);
-  const std::int64_t i000 = (std::int64_t(z) * n + y) * n + x;
-  const std::int64_t dy = n, dz = std::int64_t(n) * n;
-  const TsdfVoxel v000 = tsdf[i000], v100 = tsdf[i000 + 1], v010 = tsdf[i000 + dy], v110 = tsdf[i000 + dy + 1];
-  const TsdfVoxel v001 = tsdf[i000 + dz], v101 = tsdf[i000 + dz + 1], v011 = tsdf[i000 + dz + dy],
-                  v111 = tsdf[i000 + dz + dy + 1];
-  if (v000.weight == 0 || v100.weight == 0 || v010.weight == 0 || v110.weight == 0 || v001.weight == 0 ||
-      v101.weight == 0 || v011.weight == 0 || v111.weight == 0)
-    return false;
-  const float c00 = float(v000.tsdf) + ax * float(v100.tsdf - v000.tsdf);
-  const float c10 = float(v010.tsdf) + ax * float(v110.tsdf - v010.tsdf);
-  const float c01 = float(v001.tsdf) + ax * float(v101.tsdf - v001.tsdf);
-  const float c11 = float(v011.tsdf) + ax * float(v111.tsdf - v011.tsdf);
+  cell.ax = gx - float(x);
+  cell.ay = gy - float(y);
+  cell.az = gz - float(z);
+  cell.observed = loadCellVoxels(tsdf + (std::int64_t(z) * n + y) * n + x, n, std::int64_t(n) * n, cell.v);
+  return cell.observed == 0xffu;
+}
+
+/// Trilinear interpolation of a cell's values at (ax, ay, az), in TSDF units.
+HF_HD_INLINE float interpolateCell(const float v[8], float ax, float ay, float az) {
+  const float c00 = v[0] + ax * (v[1] - v[0]);
+  const float c10 = v[2] + ax * (v[3] - v[2]);
+  const float c01 = v[4] + ax * (v[5] - v[4]);
+  const float c11 = v[6] + ax * (v[7] - v[6]);
   const float c0 = c00 + ay * (c10 - c00), c1 = c01 + ay * (c11 - c01);
-  f = (c0 + az * (c1 - c0)) * (1.0f / kTsdfScale);
+  return (c0 + az * (c1 - c0)) * (1.0f / kTsdfScale);
+}
+
+/// The TSDF at (ax, ay, az) from a cell's observed voxels: trilinear interpolation
+/// when all are observed, else the trilinear weights renormalised over the observed
+/// ones, so a surface is found up to the edge of what was seen (at image borders, next
+/// to depth holes, along thin parts) instead of a voxel short of it. False when the
+/// observed voxels carry less than half the weight (g lies nearer unobserved space).
+HF_HD_INLINE bool interpolateObserved(const float v[8], unsigned observed, float ax, float ay, float az, float& f) {
+  if (observed == 0xffu) {
+    f = interpolateCell(v, ax, ay, az);
+    return true;
+  }
+  float sum = 0.0f, weight = 0.0f;
+  for (int i = 0; i < 8; ++i) {
+    if (!(observed & (1u << i))) continue;
+    const float w = ((i & 1) ? ax : 1.0f - ax) * ((i & 2) ? ay : 1.0f - ay) * ((i & 4) ? az : 1.0f - az);
+    sum += w * v[i];
+    weight += w;
+  }
+  if (!(weight >= 0.5f)) return false;
+  f = sum / weight * (1.0f / kTsdfScale);
+  return true;
+}
+
+/// The TSDF at g from the observed voxels of its cell (interpolateObserved); false
+/// outside [0, n-1)^3 or where too little of the cell was observed.
+HF_HD_INLINE bool observedTsdf(const TsdfVoxel* tsdf,  // [n, n, n]
+                               int n, float gx, float gy, float gz, float& f) {
+  TsdfCell c;
+  loadTsdfCell(tsdf, n, gx, gy, gz, c);
+  return c.observed != 0u && interpolateObserved(c.v, c.observed, c.ax, c.ay, c.az, f);
+}
+
+/// The TSDF at grid point g by trilinear interpolation; false as loadTsdfCell.
+HF_HD_INLINE bool trilinearTsdf(const TsdfVoxel* tsdf,  // [n, n, n]
+                                int n, float gx, float gy, float gz, float& f) {
+  TsdfCell c;
+  if (!loadTsdfCell(tsdf, n, gx, gy, gz, c)) return false;
+  f = interpolateCell(c.v, c.ax, c.ay, c.az);
   return true;
 }
 
 /// The TSDF at g and its gradient there: the analytic gradient of the trilinear
 /// interpolant of g's cell (exact for a planar TSDF; needs no more voxels than the
-/// value), in TSDF units per voxel. False as trilinearTsdf.
+/// value), in TSDF units per voxel. False as loadTsdfCell.
 HF_HD_INLINE bool trilinearTsdfGradient(const TsdfVoxel* tsdf,  // [n, n, n]
                                         int n, float gx, float gy, float gz, float& f, Float3& gradient) {
-  if (!(gx >= 0.0f && gy >= 0.0f && gz >= 0.0f)) return false;
-  const int x = int(gx), y = int(gy), z = int(gz);
-  if (x >= n - 1 || y >= n - 1 || z >= n - 1) return false;
-  const float ax = gx - float(x), ay = gy - float(y), az = gz - float(z);
-  const std::int64_t i000 = (std::int64_t(z) * n + y) * n + x;
-  const std::int64_t dy = n, dz = std::int64_t(n) * n;
-  const TsdfVoxel v000 = tsdf[i000], v100 = tsdf[i000 + 1], v010 = tsdf[i000 + dy], v110 = tsdf[i000 + dy + 1];
-  const TsdfVoxel v001 = tsdf[i000 + dz], v101 = tsdf[i000 + dz + 1], v011 = tsdf[i000 + dz + dy],
-                  v111 = tsdf[i000 + dz + dy + 1];
-  if (v000.weight == 0 || v100.weight == 0 || v010.weight == 0 || v110.weight == 0 || v001.weight == 0 ||
-      v101.weight == 0 || v011.weight == 0 || v111.weight == 0)
-    return false;
+  TsdfCell c;
+  if (!loadTsdfCell(tsdf, n, gx, gy, gz, c)) return false;
   const float s = 1.0f / kTsdfScale;
-  const float f000 = float(v000.tsdf) * s, f100 = float(v100.tsdf) * s, f010 = float(v010.tsdf) * s,
-              f110 = float(v110.tsdf) * s, f001 = float(v001.tsdf) * s, f101 = float(v101.tsdf) * s,
-              f011 = float(v011.tsdf) * s, f111 = float(v111.tsdf) * s;
+  const float f000 = c.v[0] * s, f100 = c.v[1] * s, f010 = c.v[2] * s, f110 = c.v[3] * s, f001 = c.v[4] * s,
+              f101 = c.v[5] * s, f011 = c.v[6] * s, f111 = c.v[7] * s;
+  const float ax = c.ax, ay = c.ay, az = c.az;
   const float bx = 1.0f - ax, by = 1.0f - ay, bz = 1.0f - az;
   // Differences along x, y, z, each bilinearly weighted over the other two axes.
   gradient.x = bz * (by * (f100 - f000) + ay * (f110 - f010)) + az * (by * (f101 - f001) + ay * (f111 - f011));
@@ -79,14 +133,30 @@ HF_HD_INLINE bool trilinearTsdfGradient(const TsdfVoxel* tsdf,  // [n, n, n]
   return true;
 }
 
-/// The unit TSDF gradient at g (volume frame), or invalid where a sample is missing.
-HF_HD_INLINE Float3 tsdfGradient(const TsdfVoxel* tsdf, int n, float gx, float gy, float gz) {
-  float xp, xm, yp, ym, zp, zm;
-  if (!trilinearTsdf(tsdf, n, gx + 1.0f, gy, gz, xp) || !trilinearTsdf(tsdf, n, gx - 1.0f, gy, gz, xm) ||
-      !trilinearTsdf(tsdf, n, gx, gy + 1.0f, gz, yp) || !trilinearTsdf(tsdf, n, gx, gy - 1.0f, gz, ym) ||
-      !trilinearTsdf(tsdf, n, gx, gy, gz + 1.0f, zp) || !trilinearTsdf(tsdf, n, gx, gy, gz - 1.0f, zm))
-    return Float3::invalid();
-  Float3 g{xp - xm, yp - ym, zp - zm};
+/// The unit central-difference gradient of the trilinear TSDF at g (volume frame):
+/// T(g + e_a) - T(g - e_a) along each axis a (samples from observed voxels,
+/// interpolateObserved), normalised; invalid where a sample's cell leaves the volume or
+/// holds too few observed voxels. The six samples sit at
+/// g's position within their cells, so one bounds check and one base address serve all.
+HF_HD_INLINE Float3 tsdfGradient(const TsdfVoxel* tsdf,  // [n, n, n]
+                                 int n, float gx, float gy, float gz, int span) {
+  if (!(gx >= float(span) && gy >= float(span) && gz >= float(span))) return Float3::invalid();
+  const int x = int(gx), y = int(gy), z = int(gz);
+  if (x > n - 2 - span || y > n - 2 - span || z > n - 2 - span) return Float3::invalid();
+  const float ax = gx - float(x), ay = gy - float(y), az = gz - float(z);
+  const std::int64_t dy = n, dz = std::int64_t(n) * n;
+  const TsdfVoxel* corner = tsdf + (std::int64_t(z) * n + y) * n + x;
+  float v[8];
+  float d[3];
+  const std::int64_t step[3] = {span, span * dy, span * dz};
+  for (int axis = 0; axis < 3; ++axis) {
+    float plus, minus;
+    if (!interpolateObserved(v, loadCellVoxels(corner + step[axis], dy, dz, v), ax, ay, az, plus) ||
+        !interpolateObserved(v, loadCellVoxels(corner - step[axis], dy, dz, v), ax, ay, az, minus))
+      return Float3::invalid();
+    d[axis] = plus - minus;
+  }
+  const Float3 g{d[0], d[1], d[2]};
   const float len = norm(g);
   if (!(len > 0.0f)) return Float3::invalid();
   return (1.0f / len) * g;
@@ -100,6 +170,10 @@ struct RaycastParams {
   int width, height;
   float minDepth;    ///< metres along z: nothing nearer is hit
   float stepFactor;  ///< free-space stride as a fraction of the truncation distance
+  /// Brick flags of the volume (TsdfIntegrateKernels.h, markBricks), or null: rays skip
+  /// unmarked bricks in one step.
+  const std::uint8_t* bricks = nullptr;
+  int normalSpan = 2;  ///< normals: central differences over +-normalSpan voxels (tsdfGradient)
 };
 
 struct RayHit {
@@ -109,11 +183,11 @@ struct RayHit {
   float depth = 0.0f;  ///< camera z, metres
 };
 
-/// Casts the ray of pixel (u, v). hintDepth > 0 (metres, camera z) starts the march
-/// shortly before that depth; a ray that starts inside a surface then restarts at the
-/// volume's entry.
+/// Casts the ray of pixel (u, v). hintDepth > 0 (metres, camera z) is where the surface
+/// probably is: the search starts shortly before it. `carved`: the hint is the depth of
+/// the frame just integrated, so the space in front of it was just observed free.
 HF_HD_INLINE RayHit raycastPixel(const RaycastParams& p, const TsdfVoxel* tsdf,  // [n, n, n]
-                                 int u, int v, float hintDepth) {
+                                 int u, int v, float hintDepth, bool carved = true) {
   RayHit result;
   const VolumeParams& vol = p.volume;
   const int n = vol.n;
@@ -145,44 +219,75 @@ HF_HD_INLINE RayHit raycastPixel(const RaycastParams& p, const TsdfVoxel* tsdf, 
       t0 = t1;
       t1 = tmp;
     }
-    tNear = fmaxf(tNear, t0);
-    tFar = fminf(tFar, t1);
+    tNear = maxf(tNear, t0);
+    tFar = minf(tFar, t1);
   }
   if (!(tNear < tFar)) return result;
+  const float invD[3] = {d[0] != 0.0f ? 1.0f / d[0] : 0.0f, d[1] != 0.0f ? 1.0f / d[1] : 0.0f,
+                         d[2] != 0.0f ? 1.0f / d[2] : 0.0f};
 
   const float freeStep = trunc * p.stepFactor, halfVoxel = 0.5f * s;
   const int maxSteps = 8 * n;
   bool found = false;
   float t = tNear;
-  // With a hint, first march from just before the hinted depth; when that finds no
-  // surface (or starts behind one), march again from the volume's entry.
+  // With a hint, first search from two truncation distances before the hinted depth to
+  // two after it; when that finds nothing, search from the volume's entry. After a
+  // carved hint that second search can stop where the first began (beyond, the frame's
+  // own surface occludes the model), and is skipped when the first started in observed
+  // free space: this frame has just carved it, so there is no surface in front.
+  const float tHinted = maxf(tNear, (hintDepth - 1.25f * trunc) / rz);
+  bool startedFree = false;
   for (int attempt = hintDepth > 0.0f ? 0 : 1; attempt < 2 && !found; ++attempt) {
+    if (attempt == 1 && carved && startedFree) break;
     bool hinted = attempt == 0;
-    t = hinted ? fmaxf(tNear, (hintDepth - 2.0f * trunc) / rz) : tNear;
+    t = hinted ? tHinted : tNear;
+    const float tEnd = hinted ? minf(tFar, (hintDepth + 2.0f * trunc) / rz)
+                              : (hintDepth > 0.0f && carved ? minf(tFar, tHinted + trunc) : tFar);
     // prevKind: 0 none, 1 a nearest-voxel sample >= 0.5, 2 a trilinear sample.
     int prevKind = 0;
     float tPrev = 0.0f, fPrev = 0.0f;
-    for (int step = 0; step < maxSteps && t <= tFar; ++step) {
+    for (int step = 0; step < maxSteps && t <= tEnd; ++step) {
       const float gx = ox + t * gdx, gy = oy + t * gdy, gz = oz + t * gdz;
       const int ix = int(gx + 0.5f), iy = int(gy + 0.5f), iz = int(gz + 0.5f);
       const TsdfVoxel nearest = tsdf[(std::int64_t(iz) * n + iy) * n + ix];
+      const float fn = float(nearest.tsdf) * (1.0f / kTsdfScale);
+      if (step == 0 && hinted) startedFree = nearest.weight != 0 && fn >= 0.5f;
+      if ((nearest.weight == 0 || fn >= 0.5f) && p.bricks &&
+          !p.bricks[vol.brickIndex(ix >> kBrickShift, iy >> kBrickShift, iz >> kBrickShift)]) {
+        // An unmarked brick holds no surface, nor do the cells reaching one voxel out of
+        // it: continue just past its exit, as from free space.
+        const float lo[3] = {float((ix >> kBrickShift) << kBrickShift) - 0.5f,
+                             float((iy >> kBrickShift) << kBrickShift) - 0.5f,
+                             float((iz >> kBrickShift) << kBrickShift) - 0.5f};
+        float tExit = tFar;
+        for (int a = 0; a < 3; ++a) {
+          if (d[a] == 0.0f) continue;
+          const float face = d[a] > 0.0f ? lo[a] + float(1 << kBrickShift) : lo[a];
+          tExit = minf(tExit, (face - o[a]) * invD[a]);
+        }
+        prevKind = 1;
+        hinted = false;
+        tPrev = maxf(t, tExit);
+        fPrev = 1.0f;
+        t = tPrev + 0.01f * s;
+        continue;
+      }
       if (nearest.weight == 0) {
         prevKind = 0;
         hinted = false;
         t += freeStep;
         continue;
       }
-      const float fn = float(nearest.tsdf) * (1.0f / kTsdfScale);
       if (fn >= 0.5f) {
         prevKind = 1;
         hinted = false;
         tPrev = t;
         fPrev = fn;
-        t += fmaxf(s, fminf(freeStep, (fn - 0.25f) * trunc));
+        t += maxf(s, minf(freeStep, (fn - 0.25f) * trunc));
         continue;
       }
       float f;
-      if (!trilinearTsdf(tsdf, n, gx, gy, gz, f)) {
+      if (!observedTsdf(tsdf, n, gx, gy, gz, f)) {
         prevKind = 0;
         t += halfVoxel;
         continue;
@@ -190,7 +295,7 @@ HF_HD_INLINE RayHit raycastPixel(const RaycastParams& p, const TsdfVoxel* tsdf, 
       if (f <= 0.0f && prevKind == 1) {
         // Stepped from free space into or past the surface: back up and walk finely.
         float fBack;
-        if (trilinearTsdf(tsdf, n, ox + tPrev * gdx, oy + tPrev * gdy, oz + tPrev * gdz, fBack) && fBack > 0.0f) {
+        if (observedTsdf(tsdf, n, ox + tPrev * gdx, oy + tPrev * gdy, oz + tPrev * gdz, fBack) && fBack > 0.0f) {
           prevKind = 2;
           fPrev = fBack;
           t = tPrev + halfVoxel;
@@ -208,13 +313,13 @@ HF_HD_INLINE RayHit raycastPixel(const RaycastParams& p, const TsdfVoxel* tsdf, 
       prevKind = 2;
       tPrev = t;
       fPrev = f;
-      t += fmaxf(halfVoxel, 0.5f * f * trunc);
+      t += maxf(halfVoxel, 0.8f * f * trunc);
     }
   }
   if (!found) return result;
 
   const float gx = ox + t * gdx, gy = oy + t * gdy, gz = oz + t * gdz;
-  Float3 gradient = tsdfGradient(tsdf, n, gx, gy, gz);
+  Float3 gradient = tsdfGradient(tsdf, n, gx, gy, gz, p.normalSpan);
   if (!gradient.valid()) {  // next to unobserved voxels: the gradient of the hit's own cell
     float fHit;
     if (!trilinearTsdfGradient(tsdf, n, gx, gy, gz, fHit, gradient)) return result;
@@ -239,8 +344,8 @@ HF_HD_INLINE Rgb8 shadePixel(const RayHit& hit, const Rigid3f& cameraFromWorld) 
   cameraFromWorld.rotate(hit.normal.x, hit.normal.y, hit.normal.z, nx, ny, nz);
   cameraFromWorld.apply(hit.vertex.x, hit.vertex.y, hit.vertex.z, px, py, pz);
   const float len = sqrtf(px * px + py * py + pz * pz);
-  const float lambert = fmaxf(0.0f, -(nx * px + ny * py + nz * pz) / len);
-  const std::uint8_t g = std::uint8_t(fminf(255.0f, 255.0f * (0.15f + 0.85f * lambert)));
+  const float lambert = maxf(0.0f, -(nx * px + ny * py + nz * pz) / len);
+  const std::uint8_t g = std::uint8_t(minf(255.0f, 255.0f * (0.15f + 0.85f * lambert)));
   return Rgb8{g, g, g};
 }
 

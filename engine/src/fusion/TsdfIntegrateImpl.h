@@ -1,6 +1,8 @@
 #pragma once
-// TSDF integration written once against parallelFor<B>: one thread per (x, y) voxel
-// column walking z (TsdfIntegrateCPU.cpp, TsdfIntegrateCUDA.cu).
+// TSDF integration written once: integrateColumn (TsdfIntegrateKernels.h) walks the z
+// column of one (x, y). CUDA runs one thread per column through parallelFor
+// (TsdfIntegrateCUDA.cu); the CPU hands out rows of columns dynamically
+// (TsdfIntegrateCPU.cpp), because only the columns inside the camera's frustum work.
 
 #include "fusion/TsdfIntegrateKernels.h"
 #include "hf/core/ParallelFor.h"

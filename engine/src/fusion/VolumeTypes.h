@@ -27,6 +27,10 @@ static_assert(sizeof(ColorVoxel) == 4, "ColorVoxel must pack into one 32-bit wor
 
 inline constexpr float kTsdfScale = 32767.0f;
 
+/// Bricks of 8^3 voxels summarise the volume for empty-space skipping: brick (bx, by, bz)
+/// holds voxels [8 bx, 8 bx + 7] x ... (the last bricks of a side may be partial).
+inline constexpr int kBrickShift = 3;
+
 struct VolumeParams {
   int n = 256;               ///< voxels per side
   float voxelSize = 2.0f / 256.0f;  ///< metres
@@ -39,6 +43,16 @@ struct VolumeParams {
     return (std::int64_t(z) * n + y) * n + x;
   }
   HF_HD_INLINE std::int64_t voxelCount() const { return std::int64_t(n) * n * n; }
+  /// Bricks per side, and the index of brick (bx, by, bz) (x fastest).
+  HF_HD_INLINE int bricksPerSide() const { return (n + (1 << kBrickShift) - 1) >> kBrickShift; }
+  HF_HD_INLINE std::int64_t brickIndex(int bx, int by, int bz) const {
+    const std::int64_t b = bricksPerSide();
+    return (std::int64_t(bz) * b + by) * b + bx;
+  }
+  HF_HD_INLINE std::int64_t brickCount() const {
+    const std::int64_t b = bricksPerSide();
+    return b * b * b;
+  }
 };
 
 /// Pinhole camera plus its pose, as kernels take them.

@@ -124,8 +124,8 @@ TEST(FusionAgreementCuda, RaycastsOfOneVolumeAgree) {
   std::vector<float> cd(pixels);
   const Pose view = f.poses[1] * Pose(Eigen::AngleAxisf(0.05f, Eigen::Vector3f::UnitY()));
   const RaycastParams p = raycastParams(f.volume, view);
-  raycast(Device::cpu(), p, f.cpu.data(), nullptr, nullptr, cv.data(), cn.data(), cd.data(), nullptr, nullptr);
-  raycast(Device::cuda(), p, volume.data(), nullptr, nullptr, gv.data(), gn.data(), gd.data(), nullptr, nullptr);
+  raycast(Device::cpu(), p, f.cpu.data(), nullptr, nullptr, nullptr, cv.data(), cn.data(), cd.data(), nullptr, nullptr);
+  raycast(Device::cuda(), p, volume.data(), nullptr, nullptr, nullptr, gv.data(), gn.data(), gd.data(), nullptr, nullptr);
   const std::vector<float> depth = gd.toHost();
   const std::vector<Float3> normals = gn.toHost();
   std::size_t hits = 0, agree = 0;

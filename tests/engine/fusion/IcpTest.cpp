@@ -68,10 +68,14 @@ Maps makeMaps(const Pose& liveFromWorld) {
   return m;
 }
 
-TEST(Icp, ReductionEqualsNormalEquationsBuiltDirectly) {
+// The reduction against normal equations built directly, each pair weighted by
+// (1 m / z)^3 (z its live depth) when depthWeights and by min(1, huber / |r|) when huber > 0.
+void expectReductionMatchesDirect(bool depthWeights, float huber) {
   Pose liveFromWorld = Pose::Identity();
   liveFromWorld.translation() = Eigen::Vector3f(0.01f, -0.005f, 0.02f);
   Maps m = makeMaps(liveFromWorld);
+  m.params.depthWeights = depthWeights;
+  m.params.huber = huber;
   const Pose estimate = Pose::Identity();  // T_world_live guess: off by the offset
   m.params.worldFromLive = Rigid3f::fromPose(estimate);
   double sums[kIcpTerms];
@@ -93,8 +97,11 @@ TEST(Icp, ReductionEqualsNormalEquationsBuiltDirectly) {
     const double r = n.dot(p - q);
     Eigen::Matrix<double, 6, 1> J;
     J << p.cross(n), n;
-    A += J * J.transpose();
-    b -= J * r;
+    const double z = m.liveV[i].z;
+    double w = depthWeights ? 1.0 / (z * z * z) : 1.0;
+    if (huber > 0.0f && std::abs(r) > huber) w *= huber / std::abs(r);
+    A += w * J * J.transpose();
+    b -= w * J * r;
     count += 1;
     r2 += r * r;
   }
@@ -105,6 +112,13 @@ TEST(Icp, ReductionEqualsNormalEquationsBuiltDirectly) {
   for (int i = 0; i < 6; ++i)
     for (int j = i; j < 6; ++j, ++k) EXPECT_NEAR(sums[k], A(i, j), 1e-5 * (std::abs(A(i, j)) + 1.0)) << i << j;
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(sums[21 + i], b(i), 1e-5 * (std::abs(b(i)) + 1e-3)) << i;
+}
+
+TEST(Icp, ReductionEqualsNormalEquationsBuiltDirectly) { expectReductionMatchesDirect(false, 0.0f); }
+
+TEST(Icp, DepthAndHuberWeightsScaleEachPairsNormalEquations) {
+  expectReductionMatchesDirect(true, 0.0f);
+  expectReductionMatchesDirect(true, 0.004f);  // below most of the residuals here
 }
 
 TEST(Icp, ReductionIsBitIdenticalForAnyThreadCount) {

@@ -107,9 +107,9 @@ struct Outputs {
   std::vector<Rgb8> shaded = std::vector<Rgb8>(kW * kH);
 };
 
-Outputs cast(const World& w, const Pose& worldFromCamera, const float* hint = nullptr) {
+Outputs cast(const World& w, const Pose& worldFromCamera, const float* hint = nullptr, const float* prior = nullptr) {
   Outputs out;
-  raycast(Device::cpu(), paramsFor(w, worldFromCamera), w.tsdf.data(), nullptr, hint, out.vertices.data(),
+  raycast(Device::cpu(), paramsFor(w, worldFromCamera), w.tsdf.data(), nullptr, hint, prior, out.vertices.data(),
           out.normals.data(), out.depth.data(), out.shaded.data(), nullptr);
   return out;
 }
@@ -147,7 +147,11 @@ TEST(Raycast, VerticesLieOnThePlaneWithGradientNormalsFacingTheCamera) {
     ASSERT_TRUE(out.vertices[i].valid());
     EXPECT_NEAR(out.vertices[i].z, 1.2f, 2e-3f);
     EXPECT_NEAR(out.depth[i], 1.2f, 2e-3f);
-    EXPECT_NEAR(out.normals[i].z, -1.0f, 1e-3f);  // the TSDF grows towards the camera
+    // The TSDF grows towards the camera. Rows next to the edge of what the three views
+    // saw take some of their normal's samples from the observed part of a cell only.
+    const int row = i / kW;
+    const bool edge = row < 3 || row >= kH - 3;
+    EXPECT_NEAR(out.normals[i].z, -1.0f, edge ? 5e-3f : 1e-3f) << "pixel " << i % kW << "," << row;
     EXPECT_GT(out.shaded[i].r, 100);
   }
   EXPECT_GT(hits, kW * kH * 9 / 10);
@@ -158,10 +162,28 @@ TEST(Raycast, ADepthHintGivesTheSameSurfaceFaster) {
   const Outputs free = cast(w, Pose::Identity());
   std::vector<float> hint(kW * kH, 1.2f);
   hint[5] = 0.0f;     // no hint: full march
-  hint[77] = 0.5f;    // far too near: marches on to the surface
-  hint[300] = 3.0f;   // behind the surface: restarts from the volume's entry
+  hint[300] = 3.0f;   // behind the surface: searches again from the volume's entry
+  hint[77] = 0.5f;    // in free space far in front of it: the frame's depth says nothing is there
   const Outputs hinted = cast(w, Pose::Identity(), hint.data());
-  for (int i = 0; i < kW * kH; ++i) ASSERT_NEAR(hinted.depth[i], free.depth[i], 1e-3f) << i;
+  for (int i = 0; i < kW * kH; ++i) {
+    if (i == 77) continue;
+    ASSERT_NEAR(hinted.depth[i], free.depth[i], 1e-3f) << i;
+  }
+  EXPECT_GT(free.depth[77], 0.0f);
+  EXPECT_EQ(hinted.depth[77], 0.0f);
+}
+
+TEST(Raycast, APriorDepthIsOnlyWhereToStartLooking) {
+  // Pixels without the frame's depth start near a recent view's depth, which may be
+  // wrong by any amount without changing the hit.
+  const World w = planeWorld();
+  const Outputs free = cast(w, Pose::Identity());
+  std::vector<float> noDepth(kW * kH, 0.0f), prior(kW * kH, 1.2f);
+  prior[5] = 0.0f;
+  prior[77] = 0.5f;
+  prior[300] = 3.0f;
+  const Outputs primed = cast(w, Pose::Identity(), noDepth.data(), prior.data());
+  for (int i = 0; i < kW * kH; ++i) ASSERT_NEAR(primed.depth[i], free.depth[i], 1e-3f) << i;
 }
 
 TEST(Raycast, RaysThatMissTheVolumeOrLookAwayHitNothing) {

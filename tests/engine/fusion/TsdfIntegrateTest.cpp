@@ -117,6 +117,29 @@ TEST(TsdfIntegrate, WeightsAreCappedAndTheAverageOfEqualObservationsIsStable) {
   }
 }
 
+TEST(TsdfIntegrate, NearPixelsAddMoreWeightThanFarOnes) {
+  EXPECT_EQ(observationWeight(0.0f, 0.7f), 1.0f);  // off
+  EXPECT_EQ(observationWeight(2.0f, 1.0f), 4.0f);
+  EXPECT_EQ(observationWeight(2.0f, 0.8f), 6.0f);  // 6.25 rounds to 6
+  EXPECT_EQ(observationWeight(2.0f, 1.5f), 2.0f);  // 1.78
+  EXPECT_EQ(observationWeight(2.0f, 3.0f), 1.0f);  // far: at least 1
+  // The box (0.8 m) and the plane (1.1-1.3 m) of one frame, nearWeightDepth 1.2 m:
+  // voxels next to the box get round(2.25) = 2, those next to the plane 1.
+  Scene s = makeSetup();
+  s.params.nearWeightDepth = 1.2f;
+  std::vector<TsdfVoxel> tsdf(kN * kN * kN);
+  integrate(Device::cpu(), s.params, s.depth.data(), nullptr, tsdf.data(), nullptr);
+  int two = 0, one = 0, other = 0;
+  for (const TsdfVoxel& v : tsdf) {
+    two += v.weight == 2;
+    one += v.weight == 1;
+    other += v.weight > 2;
+  }
+  EXPECT_GT(two, 100);
+  EXPECT_GT(one, 100);
+  EXPECT_EQ(other, 0);
+}
+
 TEST(TsdfIntegrate, VoxelsBehindTheSurfaceBeyondTheTruncationAreUntouched) {
   const Scene s = makeSetup();
   std::vector<TsdfVoxel> tsdf(kN * kN * kN);

@@ -18,6 +18,10 @@ struct FusionOptions {
   /// Truncation distance of the signed distance, metres; 0 picks 4 voxels, at least 1 cm.
   float truncation = 0.0f;
   float maxWeight = 128.0f;  ///< running-average weight cap (older frames fade beyond it)
+  /// Metres: a pixel of depth d < nearWeightDepth adds round((nearWeightDepth / d)^2) to
+  /// the weight of the voxels it updates, farther pixels 1 (depth noise grows with d^2);
+  /// 0: every pixel adds 1, as in KinectFusion. (7-Scenes, docs/fusion.md.)
+  float nearWeightDepth = 2.5f;
   bool colorVolume = true;   ///< keep an RGB volume (for colour renders and mesh colours)
   /// T_world_volume: the volume's corner voxel sits at the origin of the volume frame,
   /// voxels run along +x, +y, +z. Absent: axis-aligned with the first camera, centred
@@ -42,6 +46,13 @@ struct FusionOptions {
   std::array<int, 3> icpIterations{10, 5, 4};
   float icpDistanceThreshold = 0.10f;  ///< metres: pairs further apart are rejected
   float icpAngleThreshold = 0.35f;     ///< radians (20 deg): pairs whose normals differ more are rejected
+  /// Weight each pair by (1 m / z)^3, z its live depth: Kinect depth noise grows with
+  /// z^2, so near pairs count more (docs/fusion.md). False: every pair weighs 1, as in
+  /// KinectFusion.
+  bool icpDepthWeights = true;
+  /// Metres: pairs whose point-to-plane residual exceeds it weigh icpHuber / |r| (Huber);
+  /// 0: off.
+  float icpHuber = 0.01f;
 
   // --- tracking failure detection ---
   float minInlierFraction = 0.10f;   ///< inliers / valid live pixels at level 0, below: Lost
@@ -58,6 +69,10 @@ struct FusionOptions {
   // --- raycasting ---
   /// March step in free space, as a fraction of the truncation distance.
   float raycastStepFactor = 0.8f;
+  /// Model normals are central differences of the TSDF over +-normalSpan voxels (1-4).
+  /// 2 averages out the voxel noise that, on floor-dominated views, damped every ICP step
+  /// along the floor so the tracker fell behind (docs/fusion.md); 1 keeps corners sharper.
+  int normalSpan = 2;
 
   /// Time each stage (synchronising the GPU after each) into KinectFusion::timings().
   bool profile = false;
