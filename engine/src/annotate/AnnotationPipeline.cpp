@@ -23,7 +23,10 @@ fusion::FusionOptions fusionOptionsFor(const AnnotatorOptions& options) {
   HF_REQUIRE(std::isfinite(options.truncationVoxels) && options.truncationVoxels > 0.0f,
              "annotation: the truncation must be a positive number of voxels");
   fusion::FusionOptions fusion = options.fusion;
-  if (fusion.truncation == 0.0f && options.useGroundTruthPoses) fusion.truncation = std::max(0.01f, options.truncationVoxels * fusion.voxelSize());
+  HF_REQUIRE(std::isfinite(options.minTruncation) && options.minTruncation > 0.0f,
+             "annotation: the least truncation must be a positive number of metres");
+  if (fusion.truncation == 0.0f && options.useGroundTruthPoses)
+    fusion.truncation = std::max(options.minTruncation, options.truncationVoxels * fusion.voxelSize());
   return fusion;
 }
 
@@ -153,7 +156,13 @@ void DatasetSink::close() {
 
 // --- the loop ----------------------------------------------------------------------
 
-AnnotatorOptions annotatorOptionsFor(const AnnotationProject& project, const std::optional<Pose>& firstGroundTruthPose) {
+float kinectDepthSigma(float z) {
+  const float d = z - 0.4f;
+  return 0.0012f + 0.0019f * d * d;
+}
+
+AnnotatorOptions annotatorOptionsFor(const AnnotationProject& project, const std::optional<Pose>& firstGroundTruthPose,
+                                     bool fitToBoxes) {
   AnnotatorOptions options;
   options.fusion.volumeSize = project.volume.size;
   options.fusion.voxelsPerSide = project.volume.voxels;
@@ -166,20 +175,39 @@ AnnotatorOptions annotatorOptionsFor(const AnnotationProject& project, const std
   if (firstGroundTruthPose) options.fusion.initialPose = *firstGroundTruthPose;
   if (project.volume.pose) {
     options.fusion.volumePose = *project.volume.pose;
-  } else {
-    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-    int boxes = 0;
-    for (const BoxEdit& edit : project.edits)
-      if (edit.kind == BoxEdit::Kind::Set) {
-        sum += boxCentreWorld(edit.box);
-        ++boxes;
-      }
-    if (boxes > 0) {  // the boxes' centre in the middle of an axis-aligned (world) volume
-      Pose pose = Pose::Identity();
-      pose.translation() = sum / float(boxes) - Eigen::Vector3f::Constant(0.5f * project.volume.size);
-      options.fusion.volumePose = pose;
+    return options;
+  }
+  // The world-axis bounds of every box the project sets (their eight corners).
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(3.0e38f), hi = Eigen::Vector3f::Constant(-3.0e38f);
+  std::vector<Eigen::Vector3f> centres;
+  for (const BoxEdit& edit : project.edits) {
+    if (edit.kind != BoxEdit::Kind::Set) continue;
+    const WorldBox& box = edit.box;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3f local(corner & 1 ? 0.5f * box.size.x() : -0.5f * box.size.x(),
+                                  corner & 2 ? 0.5f * box.size.y() : -0.5f * box.size.y(), corner & 4 ? box.size.z() : 0.0f);
+      const Eigen::Vector3f world = box.worldFromObject * local;
+      lo = lo.cwiseMin(world);
+      hi = hi.cwiseMax(world);
+    }
+    centres.push_back(boxCentreWorld(box));
+  }
+  if (centres.empty()) return options;
+  float size = project.volume.size;
+  if (fitToBoxes && project.useGroundTruthPoses) {
+    // Voxels small around the objects: the volume need hold only the boxes (the masks
+    // test model hits inside them) and a margin for the surfaces beside and under them.
+    size = std::min(size, (hi - lo).maxCoeff() + 2.0f * kFittedVolumeMargin);
+    options.fusion.volumeSize = size;
+    if (firstGroundTruthPose) {
+      float nearest = 3.0e38f;
+      for (const Eigen::Vector3f& c : centres) nearest = std::min(nearest, (c - firstGroundTruthPose->translation()).norm());
+      options.minTruncation = std::max(options.minTruncation, 2.0f * kinectDepthSigma(nearest));
     }
   }
+  Pose pose = Pose::Identity();  // the bounds' centre in the middle of an axis-aligned (world) volume
+  pose.translation() = 0.5f * (lo + hi) - Eigen::Vector3f::Constant(0.5f * size);
+  options.fusion.volumePose = pose;
   return options;
 }
 
@@ -238,7 +266,7 @@ AnnotationSummary annotateSource(io::FrameSource& source, AnnotationProject& pro
       ++summary.framesRead;
       if (!annotator) {
         const std::optional<Pose> first = source.hasGroundTruth() ? frame->groundTruthPose : std::nullopt;
-        annotator = std::make_unique<Annotator>(intrinsics, annotatorOptionsFor(project, first), device);
+        annotator = std::make_unique<Annotator>(intrinsics, annotatorOptionsFor(project, first, run.clicks.empty()), device);
       }
       AnnotatedFrame result = annotator->track(*frame);
       if (!result.tracking.good()) ++summary.framesLost;

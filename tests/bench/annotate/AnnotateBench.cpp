@@ -3,6 +3,7 @@
 // a 2 m / 256^3 volume as the thesis's tool), against the generator's exact masks and
 // poses. Counters (machine-readable, docs/annotate.md):
 //   iou_mean            mean mask IoU over (frame, object) pairs with >= 100 true pixels
+//   iou_seq<s>          the same over sequence s alone (0: lounge-class1-q0-near, 1: office-class1-q1-far)
 //   centre_err_cm_med   median object-centre error, cm
 //   orient_err_deg_med  median orientation error, degrees
 //   lost                frames where tracking was lost (not written)
@@ -132,8 +133,11 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
   std::int64_t lost = 0, processed = 0;
   double seconds = 0.0;
   std::map<std::string, StageTiming> stages;
+  std::vector<double> sequenceIouSum(sequences.size(), 0.0), sequencePairs(sequences.size(), 0.0);
   for (auto _ : state) {
-    for (const fs::path& tum : sequences) {
+    for (std::size_t s = 0; s < sequences.size(); ++s) {
+      const fs::path& tum = sequences[s];
+      if (const char* only = std::getenv("HF_BENCH_ANNOTATE_ONLY"); only && std::atoi(only) != int(s)) continue;
       state.PauseTiming();
       const fs::path truthFolder = tum.parent_path().parent_path() / "dataset" / tum.filename();
       const io::DatasetReader truthReader(truthFolder);
@@ -145,6 +149,8 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
       if (const char* size = std::getenv("HF_BENCH_ANNOTATE_VOLUME")) project.volume.size = float(std::atof(size));
       if (const char* voxels = std::getenv("HF_BENCH_ANNOTATE_VOXELS")) project.volume.voxels = std::atoi(voxels);
       project.mask.depthTolerance = tolerance;
+      if (const char* floor = std::getenv("HF_BENCH_ANNOTATE_FLOOR_MARGIN")) project.mask.floorMargin = float(std::atof(floor));
+      if (const char* gaps = std::getenv("HF_BENCH_ANNOTATE_FILL_GAPS")) project.mask.fillGaps = std::atoi(gaps) != 0;
       project.mask.labelLivePoints = state.range(2) == 1;
       for (const annotate::WorldBox& box : annotate::readBoxesFile(tum / "boxes.json")) project.setBox(0, box);
       MemorySource source(*io::openFrameSource(project.source));
@@ -188,7 +194,11 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
             either += a || b;
             truePixels += b;
           }
-          if (truePixels >= 100) ious.push_back(double(both) / double(either));
+          if (truePixels >= 100) {
+            ious.push_back(double(both) / double(either));
+            sequenceIouSum[s] += ious.back();
+            sequencePairs[s] += 1.0;
+          }
           for (const io::ObjectAnnotation& ours : frame.objects) {
             if (ours.id != object.id) continue;
             const Eigen::Vector3f c(0.0f, 0.0f, 0.5f * object.size.z());
@@ -205,6 +215,8 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
   for (double v : ious) iouSum += v;
   state.counters["iou_mean"] = ious.empty() ? 0.0 : iouSum / double(ious.size());
   state.counters["pairs"] = double(ious.size());
+  for (std::size_t s = 0; s < sequences.size(); ++s)  // iou_seq<s>: sequence s alone (0 near lounge, 1 far office)
+    state.counters["iou_seq" + std::to_string(s)] = sequencePairs[s] > 0 ? sequenceIouSum[s] / sequencePairs[s] : 0.0;
   state.counters["centre_err_cm_med"] = 100.0 * median(centreErrors);
   state.counters["orient_err_deg_med"] = median(orientationErrors) * 180.0 / 3.14159265;
   state.counters["lost"] = double(lost);

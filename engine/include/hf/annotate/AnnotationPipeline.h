@@ -46,6 +46,11 @@ struct AnnotatorOptions {
   /// "Measured": 2 voxels beat 1.5, 2.5 and 3); tracking keeps fusion's default, which its
   /// ICP was tuned with.
   float truncationVoxels = 2.0f;
+  /// With ground-truth poses, where fusion.truncation is 0: the least truncation distance,
+  /// metres. annotatorOptionsFor raises it to twice the sensor's depth noise at the
+  /// objects' distance (kinectDepthSigma): a band narrower than the noise leaves far
+  /// surfaces thin and ragged (docs/annotate.md, "Measured": 1.6 cm best at 2.3 m).
+  float minTruncation = 0.01f;
   bool useGroundTruthPoses = false;  ///< integrate at the frame's ground-truth pose instead of tracking
   MaskOptions mask;
   float minVisibleFraction = 0.1f;   ///< objects seen less are left out of a frame
@@ -167,10 +172,24 @@ struct AnnotationSummary {
   double framesPerSecond() const { return seconds > 0.0 ? double(framesRead) / seconds : 0.0; }
 };
 
-/// The fusion and mask settings of a project (volume centred on its boxes unless the
-/// project gives a volume pose; the world of a source with ground truth is its ground
-/// truth's, so the first pose is the first ground-truth pose).
-AnnotatorOptions annotatorOptionsFor(const AnnotationProject& project, const std::optional<Pose>& firstGroundTruthPose);
+/// Axial depth noise (standard deviation, metres) of a Kinect-type sensor at depth z
+/// metres (Nguyen, Izadi, Lovell 2012: 0.0012 + 0.0019 (z - 0.4)^2).
+float kinectDepthSigma(float z);
+
+/// Margin (metres) around the boxes' bounds of a volume fitted to them.
+inline constexpr float kFittedVolumeMargin = 0.15f;
+
+/// The fusion and mask settings of a project (the world of a source with ground truth is
+/// its ground truth's, so the first pose is the first ground-truth pose). Unless the
+/// project gives a volume pose, the volume is centred on the boxes' world-axis bounds;
+/// with ground-truth poses and `fitToBoxes` its edge shrinks to those bounds plus
+/// kFittedVolumeMargin a side (at most the project's size, same voxel count: smaller
+/// voxels at the objects) and the truncation's floor rises to twice kinectDepthSigma at
+/// the first camera's distance to the nearest box. Tracking keeps the project's volume
+/// (its ICP needs the scene around the objects), as does a run that places boxes by
+/// clicks (they may lie outside the boxes known at the start).
+AnnotatorOptions annotatorOptionsFor(const AnnotationProject& project, const std::optional<Pose>& firstGroundTruthPose,
+                                     bool fitToBoxes = true);
 
 /// Annotates the source with the project's boxes into `sink`. Clicks add box edits to
 /// `project` at their frame. Reports progress per frame and stops with hf::Cancelled
