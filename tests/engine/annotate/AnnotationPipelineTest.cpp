@@ -117,6 +117,62 @@ TEST(AnnotationPipeline, GroundTruthPosesGiveMasksCloseToTheGenerators) {
   EXPECT_TRUE(poses[3].pose.isApprox(truth[3].pose, 1e-4f));
 }
 
+// With ground-truth poses the volume shrinks to the boxes (smaller voxels where the
+// masks are decided) and the truncation follows the sensor noise at the boxes' distance
+// (docs/annotate.md, "Measured": +0.007 IoU on the far office sequence, +0.008 near).
+TEST(AnnotationPipeline, GroundTruthPosesFitTheVolumeAndTruncationToTheBoxes) {
+  AnnotationProject project;
+  project.volume.size = 2.0f;
+  project.volume.voxels = 128;
+  project.useGroundTruthPoses = true;
+  Pose a = Pose::Identity(), b = Pose::Identity();
+  a.translation() = Eigen::Vector3f(0.3f, -0.2f, 0.0f);
+  b.translation() = Eigen::Vector3f(0.0f, 0.1f, 0.0f);
+  b.linear() = Eigen::AngleAxisf(0.5f, Eigen::Vector3f::UnitZ()).toRotationMatrix();
+  project.setBox(0, WorldBox{1, 1, "", a, Eigen::Vector3f(0.4f, 0.4f, 0.8f)});
+  project.setBox(0, WorldBox{2, 1, "", b, Eigen::Vector3f(0.3f, 0.5f, 0.5f)});
+  Pose near = Pose::Identity(), far = Pose::Identity();
+  near.translation() = Eigen::Vector3f(0.1f, -1.2f, 0.4f);
+  far.translation() = Eigen::Vector3f(0.1f, -3.0f, 1.5f);
+
+  const AnnotatorOptions fitted = annotatorOptionsFor(project, near);
+  // The boxes span 0.8 m in z (the widest): 0.8 + 2 margins.
+  EXPECT_NEAR(fitted.fusion.volumeSize, 0.8f + 2.0f * kFittedVolumeMargin, 1e-4f);
+  EXPECT_EQ(fitted.fusion.voxelsPerSide, 128);
+  for (const BoxEdit& edit : project.edits)  // every box corner lies inside, with the margin
+    for (int corner = 0; corner < 8; ++corner) {
+      const WorldBox& box = edit.box;
+      const Eigen::Vector3f local(corner & 1 ? 0.5f * box.size.x() : -0.5f * box.size.x(),
+                                  corner & 2 ? 0.5f * box.size.y() : -0.5f * box.size.y(), corner & 4 ? box.size.z() : 0.0f);
+      const Eigen::Vector3f inVolume = fitted.fusion.volumePose.value().inverse() * (box.worldFromObject * local);
+      EXPECT_GE(inVolume.minCoeff(), kFittedVolumeMargin - 1e-4f);
+      EXPECT_LE(inVolume.maxCoeff(), fitted.fusion.volumeSize - kFittedVolumeMargin + 1e-4f);
+    }
+  // Near (about 1 m): the noise is below the 1 cm floor; far (about 3 m): twice the noise.
+  EXPECT_FLOAT_EQ(fitted.minTruncation, 0.01f);
+  const AnnotatorOptions farOptions = annotatorOptionsFor(project, far);
+  const float farDistance = (boxCentreWorld(project.edits[0].box) - far.translation()).norm();
+  EXPECT_NEAR(farOptions.minTruncation, 2.0f * kinectDepthSigma(farDistance), 1e-6f);
+  EXPECT_GT(farOptions.minTruncation, 0.025f);
+  EXPECT_NEAR(kinectDepthSigma(2.3f), 0.0012f + 0.0019f * 1.9f * 1.9f, 1e-7f);
+  // Fusion gets that truncation: 2 voxels of 0.86 cm are less than the far floor.
+  Annotator annotator(Intrinsics{100.0f, 100.0f, 79.5f, 59.5f, 160, 120}, farOptions, Device::cpu());
+  EXPECT_NEAR(annotator.fusion().options().truncation, farOptions.minTruncation, 1e-6f);
+
+  // Tracking, a run with clicks and a project's volume pose keep the project's volume.
+  AnnotationProject tracked = project;
+  tracked.useGroundTruthPoses = false;
+  EXPECT_FLOAT_EQ(annotatorOptionsFor(tracked, near).fusion.volumeSize, 2.0f);
+  EXPECT_FLOAT_EQ(annotatorOptionsFor(tracked, far).minTruncation, 0.01f);
+  EXPECT_FLOAT_EQ(annotatorOptionsFor(project, near, false).fusion.volumeSize, 2.0f);
+  AnnotationProject placed = project;
+  placed.volume.pose = Pose::Identity();
+  EXPECT_FLOAT_EQ(annotatorOptionsFor(placed, near).fusion.volumeSize, 2.0f);
+  // A box larger than the project's volume: the project's size is the most.
+  project.setBox(0, WorldBox{3, 1, "", a, Eigen::Vector3f(3.0f, 0.4f, 0.4f)});
+  EXPECT_FLOAT_EQ(annotatorOptionsFor(project, near).fusion.volumeSize, 2.0f);
+}
+
 TEST(AnnotationPipeline, TrackedPosesFollowTheGroundTruth) {
   const RunResult run = annotateInto(hf::test::freshTempDir("tracked") / "out", projectFor("tiny-orbit", false));
   EXPECT_EQ(run.summary.framesWritten + run.summary.framesLost, 6);
