@@ -59,7 +59,7 @@ void declareAnnotate(ArgParser& parser) {
       .option({"--input-file", "-if"}, "SOURCE",
               "a TUM, 7-Scenes or dataset folder or an .oni file (default: the live sensor, \"openni\")")
       .requiredOption({"--write-training-data", "-wtd"}, "DIR", "the dataset folder to write")
-      .option({"--model-size", "-ms"}, "M", "edge length of the cubic KinectFusion volume, metres", "2")
+      .option({"--model-size", "-ms"}, "M", "edge length of the cubic KinectFusion volume, metres (with --use-gt-poses the most: fitted to the boxes)", "2")
       .option({"--volumetric-size", "-vs"}, "N", "voxels per side of the volume", "256")
       .group("Boxes")
       .option({"--boxes"}, "B.json", "world-frame boxes (the boxes.json hf synth writes)")
