@@ -17,7 +17,9 @@
 // GPU when present).
 // HF_BENCH_ANNOTATE_FRAMES (default 40) and HF_BENCH_ANNOTATE_SEQUENCES (default 2) set
 // the size, HF_BENCH_ANNOTATE_VOLUME / _VOXELS the volume (default 2 m, 256); the
-// sequences are generated once into $TMPDIR/hf-bench-annotate-<frames>.
+// sequences are generated once into $TMPDIR/hf-bench-annotate-<frames>. For experiments:
+// HF_BENCH_ANNOTATE_ONLY=s runs sequence s alone, HF_BENCH_ANNOTATE_FLOOR_MARGIN (metres)
+// and HF_BENCH_ANNOTATE_FILL_GAPS (0/1) override the project's mask settings.
 // BM_MaskKernel times the mask alone (three boxes, 640x480, from a model depth: upload of
 // the model and live depth, both passes, download of the mask) on each device present.
 
