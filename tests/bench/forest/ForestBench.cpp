@@ -10,7 +10,8 @@
 // Data: HF_BENCH_CHAIRS_TRAIN=DIR uses an existing dataset folder (e.g. the `dataset`
 // folder of `hf synth --preset chairs-train --frames 13 --out X`, 24 sequences x 13 =
 // 312 frames; the trainer takes 300 of them). Otherwise the benchmark generates that set
-// once into $HF_BENCH_CACHE/chairs-train-312 (default: ./hf-bench-cache) and reuses it.
+// once into $HF_BENCH_CACHE/chairs-train-312 and reuses it. HF_BENCH_CACHE defaults to
+// hf-bench-cache in the system temp folder, so a run never writes into the checkout.
 // Counters: seconds (wall, end to end), one "<stage>_s" per training stage, trees,
 // nodes. Each benchmark runs once (Iterations(1)): it is long, and its first run is the
 // number a user sees (the page cache holds the PNGs after generation).
@@ -35,7 +36,9 @@ namespace {
 std::filesystem::path chairsTrain() {
   if (const char* given = std::getenv("HF_BENCH_CHAIRS_TRAIN")) return given;
   const char* cache = std::getenv("HF_BENCH_CACHE");
-  const std::filesystem::path root = std::filesystem::path(cache ? cache : "hf-bench-cache") / "chairs-train-312";
+  const std::filesystem::path base =
+      cache ? std::filesystem::path(cache) : std::filesystem::temp_directory_path() / "hf-bench-cache";
+  const std::filesystem::path root = base / "chairs-train-312";
   if (io::DatasetReader::isDataset(root / "dataset")) return root / "dataset";
   std::filesystem::remove_all(root);
   synth::PresetOptions options;
