@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 #include "FusionTestScene.h"
@@ -91,13 +89,13 @@ TEST(BadInput, SuddenJumpsAreTrackedOrReportedNeverSilentDrift) {
   for (int i = 0; i < 60; ++i) {
     if ((i / 10) % 2 == 1) continue;
     const TrackingResult result = fusion.processFrame(f.frame(i));
-    if (std::getenv("HF_DEBUG_FUSION"))
-      std::printf("frame %d state %d inliers %d valid %d rms %.4f motion %.3f %.3f err %.3f\n", i, int(result.state),
-                  result.inliers, result.validPixels, result.residualRms, result.motionTranslation,
-                  result.motionRotation, test::translationError(result.pose, f.poses[std::size_t(i)]));
     if (result.state == TrackingState::Tracked) {
       ++tracked;
-      EXPECT_LT(test::translationError(result.pose, f.poses[std::size_t(i)]), 0.01f) << "frame " << i;
+      // The tracker's own evidence is printed on failure: a silent drift usually passes the
+      // inlier test only just (see minInlierFraction).
+      EXPECT_LT(test::translationError(result.pose, f.poses[std::size_t(i)]), 0.01f)
+          << "frame " << i << ": " << result.inliers << " inliers of " << result.validPixels
+          << " valid pixels, residual " << result.residualRms << " m, motion " << result.motionTranslation << " m";
     } else if (result.state == TrackingState::Lost) {
       EXPECT_NE(result.reason, LostReason::None);
       EXPECT_FALSE(result.message.empty());
