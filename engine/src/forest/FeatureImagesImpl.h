@@ -13,8 +13,6 @@
 
 namespace hf::forest::detail {
 
-inline constexpr int kDepthFillRadius = 8;
-
 /// CPU: rows in parallel (depth, values and row prefix sums of row y into plane row
 /// y + 1), then the column sums as "row += row above", column chunks in parallel.
 inline void featurePlanesRows(const Rgb8* color,      // [h, w]
@@ -27,9 +25,7 @@ inline void featurePlanesRows(const Rgb8* color,      // [h, w]
   for (std::int64_t j = 0; j < rowStride; ++j) planes[j] = 0;
   parallelFor<Backend::Cpu>(h, [=](std::int64_t y) {
     const std::int64_t first = y * w;
-    for (int x = 0; x < w; ++x)
-      depthOut[first + x] = fill ? filledDepth(depthIn, w, x, int(y), kDepthFillRadius)
-                                 : (depthIn[first + x] > 0.0f ? depthIn[first + x] : 0.0f);
+    for (int x = 0; x < w; ++x) depthOut[first + x] = planeDepth(depthIn, w, x, int(y), fill);
     std::uint32_t* row = planes + (y + 1) * rowStride;
     std::uint32_t sum[kFeaturePlaneCount] = {};
     for (int p = 0; p < kFeaturePlaneCount; ++p) row[p] = 0;
@@ -65,8 +61,7 @@ void featurePlanesPasses(const Rgb8* color,      // [h, w]
                          int w, int h, bool lab, bool fill) {
   const std::int64_t rowStride = std::int64_t(w + 1) * kFeaturePlaneCount;
   parallelFor<B>(std::int64_t(w) * h, [=] HF_HD(std::int64_t i) {
-    const int x = int(i % w), y = int(i / w);
-    depthOut[i] = fill ? filledDepth(depthIn, w, x, y, kDepthFillRadius) : (depthIn[i] > 0.0f ? depthIn[i] : 0.0f);
+    depthOut[i] = planeDepth(depthIn, w, int(i % w), int(i / w), fill);
   });
   parallelFor<B>(std::int64_t(w + 1) * (h + 1), [=] HF_HD(std::int64_t i) {
     const int x = int(i % (w + 1)) - 1, y = int(i / (w + 1)) - 1;

@@ -68,6 +68,16 @@ HF_HD_INLINE float filledDepth(const float* depth,  // [height, width] metres
   return 0.0f;
 }
 
+inline constexpr int kDepthFillRadius = 8;
+
+/// The depth a pixel's feature planes use: filled when `fill`, else the input with
+/// missing or negative depth as 0.
+HF_HD_INLINE float planeDepth(const float* depth,  // [height, width] metres
+                              int width, int x, int y, bool fill) {
+  const float d = depth[std::int64_t(y) * width + x];
+  return fill ? filledDepth(depth, width, x, y, kDepthFillRadius) : (d > 0.0f ? d : 0.0f);
+}
+
 /// Integer millimetres of a depth in metres (0 for none or negative).
 HF_HD_INLINE std::uint32_t depthMillimetres(float metres) {
   return metres > 0.0f ? std::uint32_t(floorf(exact::add(exact::mul(metres, 1000.0f), 0.5f))) : 0u;
