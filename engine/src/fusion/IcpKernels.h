@@ -35,7 +35,7 @@ struct IcpParams {
   int liveWidth, liveHeight;
   float distanceThreshold;   ///< metres
   float cosAngleThreshold;   ///< cos of the largest normal angle
-  /// Weight each pair by (1 m / z)^2, z the live point's depth (metres); false: weight 1.
+  /// Weight each pair by (1 m / z)^3, z the live point's depth (metres); false: weight 1.
   bool depthWeights = false;
   float huber = 0.0f;  ///< metres: |r| beyond it is down-weighted by huber / |r|; 0: off
 };
