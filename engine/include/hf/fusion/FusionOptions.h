@@ -55,7 +55,7 @@ struct FusionOptions {
   float icpHuber = 0.01f;
 
   // --- tracking failure detection ---
-  float minInlierFraction = 0.10f;   ///< inliers / valid live pixels at level 0, below: Lost
+  float minInlierFraction = 0.20f;   ///< inliers / valid live pixels at level 0, below: Lost
   int minInliers = 100;              ///< absolute minimum of inliers at level 0
   float maxResidual = 0.02f;         ///< RMS point-to-plane residual (metres) above which: Lost
   /// Metres per frame (counted by source index since the last good frame, so dropped
