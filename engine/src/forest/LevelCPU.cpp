@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <memory>
 
 #include "forest/BinsSimd.h"
 #include "forest/LevelBackend.h"
@@ -86,7 +87,16 @@ class CpuLevelBackend final : public LevelBackend {
     settings_ = settings;
     const std::size_t pairs = nodes.size() * std::size_t(settings.featureCount);
     thresholds_.assign(pairs * std::size_t(settings.thresholds), 0.0f);
-    hist_.assign(pairs * std::size_t(settings.thresholds + 1) * std::size_t(settings.stride), 0);
+    // Not zeroed here: each phase-2 task zeroes the entries it owns in the chunk's first
+    // pass (in parallel, and just before it adds to them; a serial memset of up to 256 MiB
+    // per chunk, page faults included, was ~10 % of a profile with the other thread idle).
+    histSize_ = pairs * std::size_t(settings.thresholds + 1) * std::size_t(settings.stride);
+    if (histSize_ > histCapacity_) {
+      hist_.reset();
+      hist_.reset(new std::int64_t[histSize_]);  // default-initialised: no zeroing, no page touched
+      histCapacity_ = histSize_;
+    }
+    histZeroed_ = false;
     picks_.resize(nodes.size() * std::size_t(settings.thresholds));
     thresholdSamplesImpl<Backend::Cpu>(nodes_.data(), picks_.data(), int(nodes_.size()), settings.thresholds,
                                        settings.seed, settings.thresholdStream);
@@ -129,7 +139,7 @@ class CpuLevelBackend final : public LevelBackend {
     const Feature* features = features_.data();
     const FeatureImagesView* views = views_.data();
     const float* thresholds = thresholds_.data();
-    std::int64_t* hist = hist_.data();
+    std::int64_t* hist = hist_.get();
     const int first = firstImage_;
     const int A = int(nodes_.size());
 
@@ -152,9 +162,25 @@ class CpuLevelBackend final : public LevelBackend {
           const std::uint64_t key = (std::uint64_t(std::uint32_t(s.image - first)) << 32) | tile;
           order_[k++] = OrderEntry{key, i, p.chunkNode};
         }
-      std::sort(order_.begin(), order_.end(), [](const OrderEntry& a, const OrderEntry& b) {
-        return a.key != b.key ? a.key < b.key : a.sample < b.sample;
-      });
+      // By image (a counting sort; the image is the key's high half), then each image's
+      // entries sorted in parallel: the order of one global sort, without its serial time.
+      const std::size_t images = views_.size();
+      std::vector<std::int64_t> start(images + 1, 0);
+      for (const OrderEntry& e : order_) ++start[std::size_t(e.key >> 32) + 1];
+      for (std::size_t b = 0; b < images; ++b) start[b + 1] += start[b];
+      sorted_.resize(order_.size());
+      {
+        std::vector<std::int64_t> next(start.begin(), start.end() - 1);
+        for (const OrderEntry& e : order_) sorted_[std::size_t(next[std::size_t(e.key >> 32)]++)] = e;
+      }
+      order_.swap(sorted_);
+      const long imageCount = long(images);
+#pragma omp parallel for schedule(dynamic, 1)
+      for (long b = 0; b < imageCount; ++b)
+        std::sort(order_.begin() + start[std::size_t(b)], order_.begin() + start[std::size_t(b) + 1],
+                  [](const OrderEntry& x, const OrderEntry& y) {
+                    return x.key != y.key ? x.key < y.key : x.sample < y.sample;
+                  });
     }
 
     // Two phases per segment of the ordered samples, so the response rows fit a budget.
@@ -234,6 +260,8 @@ class CpuLevelBackend final : public LevelBackend {
 
       const std::int64_t* rowBegin = rowBegin_.data();
       const HistogramSample* rowSample = rowSample_.data();
+      const bool zero = !histZeroed_;  // the tasks cover every (node, feature): all entries
+      histZeroed_ = true;
 #pragma omp parallel
       {
         TransposedThresholds transposed;
@@ -244,6 +272,9 @@ class CpuLevelBackend final : public LevelBackend {
           const int f0 = block * featureBlock, f1 = std::min(F, f0 + featureBlock);
           const std::int64_t pairBase = std::int64_t(a) * F;
           const float* blockResponses = responses + std::int64_t(block) * blockStride;
+          if (zero)  // this task's entries, (pairBase + f0 .. f1) × (T + 1) bins × stride
+            std::fill(hist + (pairBase + f0) * (T + 1) * stride, hist + (pairBase + f1) * (T + 1) * stride,
+                      std::int64_t(0));
           if (simd) {  // the same bins, 8 features at a time (BinsSimd.h)
             transposed.assign(thresholds + (pairBase + f0) * T, f1 - f0, T);
             for (std::int64_t row = rowBegin[a]; row < rowBegin[a + 1]; ++row) {
@@ -270,10 +301,11 @@ class CpuLevelBackend final : public LevelBackend {
 
   void bestSplits(const std::vector<std::uint8_t>& objective, std::uint8_t which,
                   std::vector<SplitCandidate>& out) override {
+    zeroHistograms();  // when no pass had samples
     const std::int64_t pairs = std::int64_t(nodes_.size()) * settings_.featureCount;
     out.resize(std::size_t(pairs));
     scratch_.resize(std::size_t(pairs) * std::size_t(settings_.thresholds));
-    bestSplitsImpl<Backend::Cpu>(hist_.data(), thresholds_.data(), objective.data(), which, scratch_.data(),
+    bestSplitsImpl<Backend::Cpu>(hist_.get(), thresholds_.data(), objective.data(), which, scratch_.data(),
                                  out.data(), pairs, settings_.featureCount, scoreSettings());
   }
 
@@ -315,6 +347,20 @@ class CpuLevelBackend final : public LevelBackend {
   }
 
  private:
+  /// Zeroes the chunk's histograms unless a pass's tasks did.
+  void zeroHistograms() {
+    if (histZeroed_) return;
+    std::int64_t* hist = hist_.get();
+    const long pieces = long((histSize_ + kZeroPiece - 1) / kZeroPiece);
+    const std::size_t size = histSize_;
+#pragma omp parallel for schedule(static)
+    for (long p = 0; p < pieces; ++p)
+      std::fill(hist + std::size_t(p) * kZeroPiece, hist + std::min(size, std::size_t(p + 1) * kZeroPiece),
+                std::int64_t(0));
+    histZeroed_ = true;
+  }
+  static constexpr std::size_t kZeroPiece = std::size_t(1) << 16;
+
   ScoreSettings scoreSettings() const {
     ScoreSettings s;
     s.classCount = settings_.classCount;
@@ -341,7 +387,9 @@ class CpuLevelBackend final : public LevelBackend {
   LevelSettings settings_;
   std::vector<std::int64_t> picks_;  ///< [nodes, thresholds] the samples of the thresholds
   std::vector<float> thresholds_;
-  std::vector<std::int64_t> hist_;
+  std::unique_ptr<std::int64_t[]> hist_;  ///< [histSize_] of histCapacity_
+  std::size_t histSize_ = 0, histCapacity_ = 0;
+  bool histZeroed_ = true;  ///< the chunk's histograms are zero or hold its sums
   std::vector<double> scratch_;
 
   struct OrderEntry {
@@ -349,7 +397,7 @@ class CpuLevelBackend final : public LevelBackend {
     std::int32_t sample;  ///< index into the samples
     std::int32_t node;    ///< chunk node
   };
-  std::vector<OrderEntry> order_;
+  std::vector<OrderEntry> order_, sorted_;
   std::vector<std::int64_t> rowBegin_, rowOf_;
   std::vector<HistogramSample> rowSample_;
   std::vector<float> responses_;

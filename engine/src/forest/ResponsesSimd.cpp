@@ -38,6 +38,7 @@ FeatureLanes makeFeatureLanes(const std::vector<Feature>& features) {
     for (std::size_t k = 0; k < 8; ++k) depthLanes += l.depth[g * 8 + k] != 0 ? 1 : 0;
     l.groupKind[g] = std::uint8_t(depthLanes == 8 ? 0 : depthLanes == 0 ? 1 : 2);
   }
+  l.scalarLoads = cpuPrefersScalarLoads();
   return l;
 }
 
@@ -102,35 +103,74 @@ HF_AVX2 inline Corners corners(const Query& q, const Region& r) {
 }
 static_assert(kFeaturePlaneCount == 5, "corners() multiplies by 5 as a shift and an add");
 
+// Gathers by scalar loads and inserts (FeatureLanes::scalarLoads): on AMD Zen the vpgather
+// instructions are microcoded and, with corners missing L1, slower (BM_ForestPhase1).
+HF_AVX2 inline __m256i gather32(const int* base, __m256i index) {
+  alignas(32) int i[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(i), index);
+  __m128i lo = _mm_cvtsi32_si128(base[i[0]]);
+  __m128i hi = _mm_cvtsi32_si128(base[i[4]]);
+  lo = _mm_insert_epi32(lo, base[i[1]], 1);
+  hi = _mm_insert_epi32(hi, base[i[5]], 1);
+  lo = _mm_insert_epi32(lo, base[i[2]], 2);
+  hi = _mm_insert_epi32(hi, base[i[6]], 2);
+  lo = _mm_insert_epi32(lo, base[i[3]], 3);
+  hi = _mm_insert_epi32(hi, base[i[7]], 3);
+  return _mm256_inserti128_si256(_mm256_castsi128_si256(lo), hi, 1);
+}
+// 4 unaligned 64-bit words at int offsets index[0..3].
+HF_AVX2 inline __m256i gather64(const int* base, __m128i index) {
+  alignas(16) int i[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(i), index);
+  long long w[4];
+  for (int k = 0; k < 4; ++k) std::memcpy(&w[k], base + i[k], 8);
+  const __m128i lo = _mm_insert_epi64(_mm_cvtsi64_si128(w[0]), w[1], 1);
+  const __m128i hi = _mm_insert_epi64(_mm_cvtsi64_si128(w[2]), w[3], 1);
+  return _mm256_inserti128_si256(_mm256_castsi128_si256(lo), hi, 1);
+}
+
+// planes[index] of every lane.
+template <bool ScalarLoads>
+HF_AVX2 inline __m256i dwords(const int* planes, __m256i index) {
+  if (ScalarLoads) return gather32(planes, index);
+  return _mm256_i32gather_epi32(planes, index, 4);
+}
+
 // regionSum (d − b − c + a, modulo 2^32) of the plane `plane` of every lane.
+template <bool ScalarLoads>
 HF_AVX2 inline __m256i regionSum(const int* planes, const Corners& k, __m256i plane) {
-  const __m256i a = _mm256_i32gather_epi32(planes, _mm256_add_epi32(k.a, plane), 4);
-  const __m256i b = _mm256_i32gather_epi32(planes, _mm256_add_epi32(k.b, plane), 4);
-  const __m256i c = _mm256_i32gather_epi32(planes, _mm256_add_epi32(k.c, plane), 4);
-  const __m256i d = _mm256_i32gather_epi32(planes, _mm256_add_epi32(k.d, plane), 4);
+  const __m256i a = dwords<ScalarLoads>(planes, _mm256_add_epi32(k.a, plane));
+  const __m256i b = dwords<ScalarLoads>(planes, _mm256_add_epi32(k.b, plane));
+  const __m256i c = dwords<ScalarLoads>(planes, _mm256_add_epi32(k.c, plane));
+  const __m256i d = dwords<ScalarLoads>(planes, _mm256_add_epi32(k.d, plane));
   return _mm256_add_epi32(_mm256_sub_epi32(_mm256_sub_epi32(d, b), c), a);
 }
 
 // regionSum of planes 0 and 1 (depth and valid count) of every lane, from one 64-bit read
 // per corner: 8 gathers of 4 elements instead of 8 of 8 (the planes are interleaved).
 // (depth, count) of 4 corners (64-bit lanes) at the 4 indices of `index`.
+template <bool ScalarLoads>
 HF_AVX2 inline __m256i pairs(const int* planes, __m128i index) {
+  if (ScalarLoads) return gather64(planes, index);
   return _mm256_i32gather_epi64(reinterpret_cast<const long long*>(planes), index, 4);
 }
 
 // d − b − c + a of the (depth, count) pairs of 4 lanes: 32-bit arithmetic keeps the two apart.
+template <bool ScalarLoads>
 HF_AVX2 inline __m256i pairSums(const int* planes, __m128i a, __m128i b, __m128i c, __m128i d) {
-  return _mm256_add_epi32(_mm256_sub_epi32(_mm256_sub_epi32(pairs(planes, d), pairs(planes, b)), pairs(planes, c)),
-                          pairs(planes, a));
+  return _mm256_add_epi32(_mm256_sub_epi32(_mm256_sub_epi32(pairs<ScalarLoads>(planes, d), pairs<ScalarLoads>(planes, b)),
+                                           pairs<ScalarLoads>(planes, c)),
+                          pairs<ScalarLoads>(planes, a));
 }
 
 // regionSum of planes 0 and 1 (depth and valid count) of every lane, from one 64-bit read
 // per corner: 8 gathers of 4 elements instead of 8 of 8 (the planes are interleaved).
+template <bool ScalarLoads>
 HF_AVX2 inline void depthSums(const int* planes, const Corners& k, __m256i& sum, __m256i& count) {
-  const __m256 low = _mm256_castsi256_ps(pairSums(planes, _mm256_castsi256_si128(k.a), _mm256_castsi256_si128(k.b),
+  const __m256 low = _mm256_castsi256_ps(pairSums<ScalarLoads>(planes, _mm256_castsi256_si128(k.a), _mm256_castsi256_si128(k.b),
                                                   _mm256_castsi256_si128(k.c), _mm256_castsi256_si128(k.d)));
   const __m256 high =
-      _mm256_castsi256_ps(pairSums(planes, _mm256_extracti128_si256(k.a, 1), _mm256_extracti128_si256(k.b, 1),
+      _mm256_castsi256_ps(pairSums<ScalarLoads>(planes, _mm256_extracti128_si256(k.a, 1), _mm256_extracti128_si256(k.b, 1),
                                    _mm256_extracti128_si256(k.c, 1), _mm256_extracti128_si256(k.d, 1)));
   // (depth, count) pairs of lanes 0-3 and 4-7 → the depth words of lanes 0-7, and the counts.
   sum = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(low, high, _MM_SHUFFLE(2, 0, 2, 0))),
@@ -142,15 +182,15 @@ static_assert(kDepthPlane == 0 && kValidPlane == 1, "depthSums reads the depth a
 
 // The mean of one region per lane (regionMeanDepthMm or regionMeanColour, unscaled), and
 // for depth lanes whether the region has no valid pixel.
-template <int Kind>
+template <int Kind, bool ScalarLoads>
 HF_AVX2 inline __m256 regionMean(const Query& q, const Region& r, __m256i plane, __m256 isDepth, __m256& empty) {
   const Corners k = corners(q, r);
   __m256i sum, count;
   if (Kind == kDepthGroup) {
-    depthSums(q.planes, k, sum, count);
+    depthSums<ScalarLoads>(q.planes, k, sum, count);
   } else {
-    sum = regionSum(q.planes, k, plane);
-    if (Kind == kMixedGroup) count = regionSum(q.planes, k, _mm256_set1_epi32(kValidPlane));
+    sum = regionSum<ScalarLoads>(q.planes, k, plane);
+    if (Kind == kMixedGroup) count = regionSum<ScalarLoads>(q.planes, k, _mm256_set1_epi32(kValidPlane));
   }
   __m256 depthMean = _mm256_setzero_ps(), colourMean = _mm256_setzero_ps();
   if (Kind != kColourGroup) {
@@ -168,7 +208,7 @@ HF_AVX2 inline __m256 regionMean(const Query& q, const Region& r, __m256i plane,
 }
 
 // The responses of features f..f+7.
-template <int Kind>
+template <int Kind, bool ScalarLoads>
 HF_AVX2 inline __m256 responses(const FeatureLanes& l, int f, const Query& q) {
   Region a = clipped(q, l.o1x.data(), l.o1y.data(), l.r1x.data(), l.r1y.data(), f);
   Region b = clipped(q, l.o2x.data(), l.o2y.data(), l.r2x.data(), l.r2y.data(), f);
@@ -179,8 +219,8 @@ HF_AVX2 inline __m256 responses(const FeatureLanes& l, int f, const Query& q) {
   const __m256i plane1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(l.plane1.data() + f));
   const __m256i plane2 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(l.plane2.data() + f));
   __m256 emptyA = _mm256_setzero_ps(), emptyB = _mm256_setzero_ps();
-  const __m256 meanA = regionMean<Kind>(q, a, plane1, isDepth, emptyA);
-  const __m256 meanB = regionMean<Kind>(q, b, plane2, isDepth, emptyB);
+  const __m256 meanA = regionMean<Kind, ScalarLoads>(q, a, plane1, isDepth, emptyA);
+  const __m256 meanB = regionMean<Kind, ScalarLoads>(q, b, plane2, isDepth, emptyB);
   const __m256 depthScale = _mm256_set1_ps(0.001f);
   const __m256 scale = Kind == kDepthGroup    ? depthScale
                        : Kind == kColourGroup ? q.colourScale
@@ -194,12 +234,9 @@ HF_AVX2 inline __m256 responses(const FeatureLanes& l, int f, const Query& q) {
   return _mm256_blendv_ps(theta, _mm256_set1_ps(invalidResponse()), undefined);
 }
 
-}  // namespace
-
-bool cpuHasSimdResponses() { return __builtin_cpu_supports("avx2"); }
-
-HF_AVX2 void sampleResponsesSimd(const FeatureLanes& l, const FeatureImagesView& images, int x, int y,
-                                 float inverseDepth, float* out, int blockWidth, std::int64_t blockStride) {
+template <bool ScalarLoads>
+HF_AVX2 void sampleResponses(const FeatureLanes& l, const FeatureImagesView& images, int x, int y, float inverseDepth,
+                             float* out, int blockWidth, std::int64_t blockStride) {
   Query q;
   q.planes = reinterpret_cast<const int*>(images.planes);
   q.x = _mm256_set1_epi32(x);
@@ -211,9 +248,9 @@ HF_AVX2 void sampleResponsesSimd(const FeatureLanes& l, const FeatureImagesView&
   q.colourScale = _mm256_set1_ps(images.colourScale);
   for (int f = 0; f < l.padded; f += 8) {
     const int kind = l.groupKind[std::size_t(f / 8)];
-    const __m256 theta = kind == kDepthGroup    ? responses<kDepthGroup>(l, f, q)
-                         : kind == kColourGroup ? responses<kColourGroup>(l, f, q)
-                                                : responses<kMixedGroup>(l, f, q);
+    const __m256 theta = kind == kDepthGroup    ? responses<kDepthGroup, ScalarLoads>(l, f, q)
+                         : kind == kColourGroup ? responses<kColourGroup, ScalarLoads>(l, f, q)
+                                                : responses<kMixedGroup, ScalarLoads>(l, f, q);
     float* to = out + std::int64_t(f / blockWidth) * blockStride + f % blockWidth;  // 8 | blockWidth: one block
     if (f + 8 <= l.count) {
       _mm256_storeu_ps(to, theta);
@@ -225,9 +262,26 @@ HF_AVX2 void sampleResponsesSimd(const FeatureLanes& l, const FeatureImagesView&
   }
 }
 
+}  // namespace
+
+bool cpuHasSimdResponses() { return __builtin_cpu_supports("avx2"); }
+
+bool cpuPrefersScalarLoads() {
+  __builtin_cpu_init();
+  return __builtin_cpu_is("amd");
+}
+
+void sampleResponsesSimd(const FeatureLanes& l, const FeatureImagesView& images, int x, int y, float inverseDepth,
+                         float* out, int blockWidth, std::int64_t blockStride) {
+  if (l.scalarLoads) sampleResponses<true>(l, images, x, y, inverseDepth, out, blockWidth, blockStride);
+  else sampleResponses<false>(l, images, x, y, inverseDepth, out, blockWidth, blockStride);
+}
+
 #else
 
 bool cpuHasSimdResponses() { return false; }
+
+bool cpuPrefersScalarLoads() { return false; }
 
 void sampleResponsesSimd(const FeatureLanes&, const FeatureImagesView&, int, int, float, float*, int, std::int64_t) {
   throw Error("sampleResponsesSimd: this build has no AVX2 responses");

@@ -25,12 +25,19 @@ struct FeatureLanes {
   std::vector<std::int32_t> plane1, plane2;                   ///< [padded] integral plane of region 1 / 2's sum
   std::vector<std::int32_t> depth;                            ///< [padded] −1 for a depth feature, 0 for colour
   std::vector<std::uint8_t> groupKind;                        ///< [padded / 8] 0 all depth, 1 all colour, 2 mixed
+  /// Corners by scalar loads and inserts instead of vpgather (cpuPrefersScalarLoads();
+  /// the same values either way, tests set both).
+  bool scalarLoads = false;
 };
 
 FeatureLanes makeFeatureLanes(const std::vector<Feature>& features);
 
 /// True when this build and CPU can run sampleResponsesSimd.
 bool cpuHasSimdResponses();
+
+/// True on CPUs whose vpgather is slower than scalar loads for phase 1's corners (AMD
+/// Zen: microcoded gathers; BM_ForestPhase1 on the Zen 5 VM: 9.2–9.4 → 8.4 ns per response).
+bool cpuPrefersScalarLoads();
 
 /// featureResponseInverseDepth(images, feature f, x, y, inverseDepth) for every feature f
 /// of `lanes` (bit for bit), into out[(f / blockWidth) · blockStride + f % blockWidth]

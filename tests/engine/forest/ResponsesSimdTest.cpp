@@ -58,7 +58,8 @@ struct Tally {
 
 void expectSimdEqualsScalar(const FeatureImages& images, const std::vector<Feature>& features, int samples,
                             std::mt19937& rng, Tally& tally) {
-  const FeatureLanes lanes = makeFeatureLanes(features);
+  FeatureLanes lanes = makeFeatureLanes(features);
+  lanes.scalarLoads = rng() % 2 == 0;  // corners by vpgather or by scalar loads: the same bits
   const FeatureImagesView view = images.view();
   const int F = int(features.size());
   // Blocks of 8, 16 or 64 features (one row when 64 ≥ F) three block widths apart, the
@@ -142,7 +143,8 @@ TEST(ResponsesSimd, LargeDepthSumsRoundAsTheScalarConversion) {
   for (int k = 0; k < 50; ++k) {
     std::mt19937 local(static_cast<unsigned>(k));
     const int x = int(local() % std::uint32_t(w)), y = int(local() % std::uint32_t(h));
-    const FeatureLanes lanes = makeFeatureLanes(features);
+    FeatureLanes lanes = makeFeatureLanes(features);
+    lanes.scalarLoads = k % 2 == 0;
     std::vector<float> simd(std::size_t(lanes.padded));
     const float inv = exact::div(1.0f, 1.0f);  // depth 1 m: regions up to 401 pixels wide
     sampleResponsesSimd(lanes, images.view(), x, y, inv, simd.data(), lanes.padded, lanes.padded);
