@@ -15,8 +15,9 @@ namespace hf::forest::detail {
 
 void TransposedThresholds::assign(const float* sorted, int count, int thresholds) {
   n = count;
-  padded = (count + 7) / 8 * 8;
+  padded = (count + 15) / 16 * 16;
   T = thresholds;
+  wide = cpuHasWideBins();
   values.assign(std::size_t(padded) * std::size_t(T), std::numeric_limits<float>::infinity());
   for (int j = 0; j < n; ++j)
     for (int t = 0; t < T; ++t) values[std::size_t(t) * std::size_t(padded) + std::size_t(j)] = sorted[j * T + t];
@@ -28,7 +29,37 @@ void TransposedThresholds::assign(const float* sorted, int count, int thresholds
 
 bool cpuHasSimdBins() { return __builtin_cpu_supports("avx2"); }
 
+bool cpuHasWideBins() { return __builtin_cpu_supports("avx512f"); }
+
+namespace {
+
+// responseBinsSimd 16 features at a time: the same compares, counted by masked adds.
+__attribute__((target("avx512f"))) void responseBinsWide(const TransposedThresholds& t, const float* theta,
+                                                          int* bins) {
+  const __m512i one = _mm512_set1_epi32(1), last = _mm512_set1_epi32(t.T);
+  for (int j = 0; j < t.padded; j += 16) {
+    // Lanes past n are not read (masked load: the row may end there).
+    const int left = t.n - j;
+    const __mmask16 inRow = left >= 16 ? __mmask16(0xffff) : left <= 0 ? __mmask16(0) : __mmask16((1u << left) - 1);
+    const __m512 r = _mm512_maskz_loadu_ps(inRow, theta + j);
+    __m512i below = _mm512_setzero_si512();
+    const float* column = t.values.data() + j;
+    for (int k = 0; k < t.T; ++k)
+      below = _mm512_mask_add_epi32(
+          below, _mm512_cmp_ps_mask(_mm512_loadu_ps(column + std::size_t(k) * std::size_t(t.padded)), r, _CMP_LT_OQ),
+          below, one);
+    const __mmask16 isNan = _mm512_cmp_ps_mask(r, r, _CMP_UNORD_Q);
+    _mm512_storeu_si512(bins + j, _mm512_mask_mov_epi32(below, isNan, last));
+  }
+}
+
+}  // namespace
+
 HF_AVX2 void responseBinsSimd(const TransposedThresholds& t, const float* theta, int* bins) {
+  if (t.wide) {
+    responseBinsWide(t, theta, bins);
+    return;
+  }
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256i last = _mm256_set1_epi32(t.T);
   for (int j = 0; j < t.padded; j += 8) {
@@ -53,6 +84,8 @@ HF_AVX2 void responseBinsSimd(const TransposedThresholds& t, const float* theta,
 #else
 
 bool cpuHasSimdBins() { return false; }
+
+bool cpuHasWideBins() { return false; }
 
 void responseBinsSimd(const TransposedThresholds&, const float*, int*) {
   throw Error("responseBinsSimd: this build has no AVX2 bins");

@@ -265,7 +265,7 @@ class CpuLevelBackend final : public LevelBackend {
 #pragma omp parallel
       {
         TransposedThresholds transposed;
-        std::vector<int> bins(simd ? std::size_t(featureBlock + 8) : 0);
+        std::vector<int> bins(simd ? std::size_t(featureBlock + 16) : 0);  // padded to 16 lanes
 #pragma omp for schedule(dynamic, 1)
         for (std::int64_t task = 0; task < std::int64_t(A) * blocks; ++task) {
           const int a = int(task / blocks), block = int(task % blocks);

@@ -1,4 +1,4 @@
-// The AVX2 threshold bins of the CPU histogram pass (forest/BinsSimd.h) against the shared
+// The AVX2 and AVX-512 threshold bins of the CPU histogram pass (forest/BinsSimd.h) against the shared
 // scalar responseBin: random sorted thresholds (with NaN thresholds, sorted last, and
 // repeated values), responses equal to thresholds, NaN and infinite responses, blocks
 // of features that are not multiples of 8.
@@ -31,6 +31,7 @@ TEST(BinsSimd, EqualTheScalarBins) {
       TransposedThresholds transposed;
       transposed.assign(sorted.data(), n, T);
       for (int row = 0; row < 200; ++row) {
+        transposed.wide = cpuHasWideBins() && row % 2 == 0;  // AVX-512 and AVX2 paths alike
         // Exactly n responses, so a read past the row would fault under ASan.
         std::vector<float> theta(static_cast<std::size_t>(n));
         for (float& v : theta) {
