@@ -1,5 +1,6 @@
 #include "forest/ResponsesSimd.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "hf/core/Error.h"
@@ -39,6 +40,7 @@ FeatureLanes makeFeatureLanes(const std::vector<Feature>& features) {
     l.groupKind[g] = std::uint8_t(depthLanes == 8 ? 0 : depthLanes == 0 ? 1 : 2);
   }
   l.scalarLoads = cpuPrefersScalarLoads();
+  l.wide = cpuHasWideResponses();
   return l;
 }
 
@@ -234,9 +236,8 @@ HF_AVX2 inline __m256 responses(const FeatureLanes& l, int f, const Query& q) {
   return _mm256_blendv_ps(theta, _mm256_set1_ps(invalidResponse()), undefined);
 }
 
-template <bool ScalarLoads>
-HF_AVX2 void sampleResponses(const FeatureLanes& l, const FeatureImagesView& images, int x, int y, float inverseDepth,
-                             float* out, int blockWidth, std::int64_t blockStride) {
+// Query of the 8-wide kernel.
+HF_AVX2 inline Query query8(const FeatureImagesView& images, int x, int y, float inverseDepth) {
   Query q;
   q.planes = reinterpret_cast<const int*>(images.planes);
   q.x = _mm256_set1_epi32(x);
@@ -246,21 +247,205 @@ HF_AVX2 void sampleResponses(const FeatureLanes& l, const FeatureImagesView& ima
   q.rowStride = _mm256_set1_epi32((images.width + 1) * kFeaturePlaneCount);
   q.inv = _mm256_set1_ps(inverseDepth);
   q.colourScale = _mm256_set1_ps(images.colourScale);
-  for (int f = 0; f < l.padded; f += 8) {
+  return q;
+}
+
+// Responses f..f+7 into their places.
+template <bool ScalarLoads>
+HF_AVX2 inline void group8(const FeatureLanes& l, int f, const Query& q, float* out, int blockWidth,
+                           std::int64_t blockStride) {
+  const int kind = l.groupKind[std::size_t(f / 8)];
+  const __m256 theta = kind == kDepthGroup    ? responses<kDepthGroup, ScalarLoads>(l, f, q)
+                       : kind == kColourGroup ? responses<kColourGroup, ScalarLoads>(l, f, q)
+                                              : responses<kMixedGroup, ScalarLoads>(l, f, q);
+  float* to = out + std::int64_t(f / blockWidth) * blockStride + f % blockWidth;  // 8 | blockWidth: one block
+  if (f + 8 <= l.count) {
+    _mm256_storeu_ps(to, theta);
+  } else {
+    alignas(32) float tail[8];
+    _mm256_store_ps(tail, theta);
+    std::memcpy(to, tail, sizeof(float) * std::size_t(l.count - f));
+  }
+}
+
+// One group of 8 from the 16-wide loop (mixed groups and unpaired ones).
+template <bool ScalarLoads>
+HF_AVX2 void sampleGroup8(const FeatureLanes& l, int f, const FeatureImagesView& images, int x, int y,
+                          float inverseDepth, float* out, int blockWidth, std::int64_t blockStride) {
+  group8<ScalarLoads>(l, f, query8(images, x, y, inverseDepth), out, blockWidth, blockStride);
+}
+
+template <bool ScalarLoads>
+HF_AVX2 void sampleResponses(const FeatureLanes& l, const FeatureImagesView& images, int x, int y, float inverseDepth,
+                             float* out, int blockWidth, std::int64_t blockStride) {
+  const Query q = query8(images, x, y, inverseDepth);
+  for (int f = 0; f < l.padded; f += 8) group8<ScalarLoads>(l, f, q, out, blockWidth, blockStride);
+}
+
+// ---- 16 features at a time (AVX-512F): the same operations on 16 lanes, for pairs of
+// groups of 8 that are both all depth or both all colour (mixed groups run 8-wide).
+
+#define HF_AVX512 __attribute__((target("avx512f")))
+// GCC 12's AVX-512 headers start casts and extracts from _mm512_undefined_*(), which it
+// then reports as uninitialised (a known false positive).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+struct Query16 {
+  const int* planes;
+  __m512i x, y, width, height, rowStride;
+  __m512 inv, colourScale;
+};
+
+HF_AVX512 inline __m512i scaled16(const float* field, int f, __m512 inv) {
+  return _mm512_cvttps_epi32(_mm512_mul_ps(_mm512_loadu_ps(field + f), inv));
+}
+
+struct Region16 {
+  __m512i x0, y0, x1, y1;
+  __mmask16 valid;
+};
+
+HF_AVX512 inline Region16 clipped16(const Query16& q, const float* ox, const float* oy, const float* rx,
+                                    const float* ry, int f) {
+  const __m512i cx = _mm512_add_epi32(q.x, scaled16(ox, f, q.inv));
+  const __m512i cy = _mm512_add_epi32(q.y, scaled16(oy, f, q.inv));
+  const __m512i hx = scaled16(rx, f, q.inv), hy = scaled16(ry, f, q.inv);
+  const __m512i zero = _mm512_setzero_si512(), one = _mm512_set1_epi32(1);
+  Region16 r;
+  r.x0 = _mm512_max_epi32(_mm512_sub_epi32(cx, hx), zero);
+  r.y0 = _mm512_max_epi32(_mm512_sub_epi32(cy, hy), zero);
+  r.x1 = _mm512_min_epi32(_mm512_add_epi32(_mm512_add_epi32(cx, hx), one), q.width);
+  r.y1 = _mm512_min_epi32(_mm512_add_epi32(_mm512_add_epi32(cy, hy), one), q.height);
+  r.valid = _mm512_cmpgt_epi32_mask(r.x1, r.x0) & _mm512_cmpgt_epi32_mask(r.y1, r.y0);
+  return r;
+}
+
+struct Corners16 {
+  __m512i a, b, c, d;
+};
+HF_AVX512 inline Corners16 corners16(const Query16& q, const Region16& r) {
+  const __m512i row0 = _mm512_mullo_epi32(r.y0, q.rowStride), row1 = _mm512_mullo_epi32(r.y1, q.rowStride);
+  const __m512i col0 = _mm512_add_epi32(_mm512_slli_epi32(r.x0, 2), r.x0);  // x · kFeaturePlaneCount
+  const __m512i col1 = _mm512_add_epi32(_mm512_slli_epi32(r.x1, 2), r.x1);
+  return {_mm512_add_epi32(row0, col0), _mm512_add_epi32(row0, col1), _mm512_add_epi32(row1, col0),
+          _mm512_add_epi32(row1, col1)};
+}
+
+// planes[index] of 16 lanes.
+template <bool ScalarLoads>
+HF_AVX512 inline __m512i dwords16(const int* planes, __m512i index) {
+  if (!ScalarLoads) return _mm512_i32gather_epi32(index, planes, 4);
+  const __m256i lo = gather32(planes, _mm512_castsi512_si256(index));
+  const __m256i hi = gather32(planes, _mm512_extracti64x4_epi64(index, 1));
+  return _mm512_inserti64x4(_mm512_castsi256_si512(lo), hi, 1);
+}
+
+// The (depth, count) pairs of lanes 0-7 (half 0) or 8-15 (half 1) of `index`: 8 64-bit words.
+template <bool ScalarLoads>
+HF_AVX512 inline __m512i pairs16(const int* planes, __m512i index, int half) {
+  const __m256i i = half == 0 ? _mm512_castsi512_si256(index) : _mm512_extracti64x4_epi64(index, 1);
+  if (!ScalarLoads) return _mm512_i32gather_epi64(i, reinterpret_cast<const long long*>(planes), 4);
+  const __m256i lo = gather64(planes, _mm256_castsi256_si128(i));
+  const __m256i hi = gather64(planes, _mm256_extracti128_si256(i, 1));
+  return _mm512_inserti64x4(_mm512_castsi256_si512(lo), hi, 1);
+}
+
+template <bool ScalarLoads>
+HF_AVX512 inline __m512i pairSums16(const int* planes, const Corners16& k, int half) {
+  return _mm512_add_epi32(_mm512_sub_epi32(_mm512_sub_epi32(pairs16<ScalarLoads>(planes, k.d, half),
+                                                            pairs16<ScalarLoads>(planes, k.b, half)),
+                                           pairs16<ScalarLoads>(planes, k.c, half)),
+                          pairs16<ScalarLoads>(planes, k.a, half));
+}
+
+// The region mean of 16 depth lanes (empty: no valid pixel) or 16 colour lanes.
+template <int Kind, bool ScalarLoads>
+HF_AVX512 inline __m512 regionMean16(const Query16& q, const Region16& r, __m512i plane, __mmask16& empty) {
+  static_assert(Kind != kMixedGroup, "mixed groups run 8-wide");
+  const Corners16 k = corners16(q, r);
+  if (Kind == kDepthGroup) {
+    const __m512i low = pairSums16<ScalarLoads>(q.planes, k, 0), high = pairSums16<ScalarLoads>(q.planes, k, 1);
+    // Even 32-bit words of low:high are the depth sums of lanes 0-15, odd ones the counts.
+    const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+    const __m512i odd = _mm512_add_epi32(even, _mm512_set1_epi32(1));
+    const __m512i sum = _mm512_permutex2var_epi32(low, even, high);
+    const __m512i count = _mm512_permutex2var_epi32(low, odd, high);
+    empty = _mm512_cmpeq_epi32_mask(count, _mm512_setzero_si512());
+    // Correctly rounded unsigned conversions, as the scalar float(std::uint32_t).
+    return _mm512_div_ps(_mm512_cvtepu32_ps(sum), _mm512_cvtepu32_ps(count));
+  }
+  const int* p = q.planes;
+  const __m512i sum = _mm512_add_epi32(
+      _mm512_sub_epi32(_mm512_sub_epi32(dwords16<ScalarLoads>(p, _mm512_add_epi32(k.d, plane)),
+                                        dwords16<ScalarLoads>(p, _mm512_add_epi32(k.b, plane))),
+                       dwords16<ScalarLoads>(p, _mm512_add_epi32(k.c, plane))),
+      dwords16<ScalarLoads>(p, _mm512_add_epi32(k.a, plane)));
+  empty = 0;
+  const __m512i area = _mm512_mullo_epi32(_mm512_sub_epi32(r.x1, r.x0), _mm512_sub_epi32(r.y1, r.y0));
+  return _mm512_div_ps(_mm512_cvtepi32_ps(sum), _mm512_cvtepi32_ps(area));
+}
+
+// The responses of features f..f+15, all of kind Kind.
+template <int Kind, bool ScalarLoads>
+HF_AVX512 inline __m512 responses16(const FeatureLanes& l, int f, const Query16& q) {
+  Region16 a = clipped16(q, l.o1x.data(), l.o1y.data(), l.r1x.data(), l.r1y.data(), f);
+  Region16 b = clipped16(q, l.o2x.data(), l.o2y.data(), l.r2x.data(), l.r2y.data(), f);
+  // Where a region is empty, read the origin; the response becomes NaN below.
+  const __mmask16 valid = a.valid & b.valid;
+  for (__m512i* v : {&a.x0, &a.y0, &a.x1, &a.y1, &b.x0, &b.y0, &b.x1, &b.y1}) *v = _mm512_maskz_mov_epi32(valid, *v);
+  const __m512i plane1 = _mm512_loadu_si512(l.plane1.data() + f);
+  const __m512i plane2 = _mm512_loadu_si512(l.plane2.data() + f);
+  __mmask16 emptyA = 0, emptyB = 0;
+  const __m512 meanA = regionMean16<Kind, ScalarLoads>(q, a, plane1, emptyA);
+  const __m512 meanB = regionMean16<Kind, ScalarLoads>(q, b, plane2, emptyB);
+  const __m512 scale = Kind == kDepthGroup ? _mm512_set1_ps(0.001f) : q.colourScale;
+  const __m512 theta = _mm512_mul_ps(_mm512_sub_ps(meanA, meanB), scale);
+  const __mmask16 undefined = __mmask16(~valid) | emptyA | emptyB;
+  return _mm512_mask_mov_ps(theta, undefined, _mm512_set1_ps(invalidResponse()));
+}
+
+// Stores responses f..f+15 (those below l.count) at their places (8 | blockWidth: each half is in one block).
+HF_AVX512 inline void store16(const FeatureLanes& l, int f, __m512 theta, float* out, int blockWidth,
+                              std::int64_t blockStride) {
+  alignas(64) float v[16];
+  _mm512_store_ps(v, theta);
+  for (int h = 0; h < 2; ++h) {
+    const int g = f + 8 * h;
+    if (g >= l.count) break;
+    float* to = out + std::int64_t(g / blockWidth) * blockStride + g % blockWidth;
+    std::memcpy(to, v + 8 * h, sizeof(float) * std::size_t(std::min(8, l.count - g)));
+  }
+}
+
+template <bool ScalarLoads>
+HF_AVX512 void sampleResponses16(const FeatureLanes& l, const FeatureImagesView& images, int x, int y,
+                                 float inverseDepth, float* out, int blockWidth, std::int64_t blockStride) {
+  Query16 q;
+  q.planes = reinterpret_cast<const int*>(images.planes);
+  q.x = _mm512_set1_epi32(x);
+  q.y = _mm512_set1_epi32(y);
+  q.width = _mm512_set1_epi32(images.width);
+  q.height = _mm512_set1_epi32(images.height);
+  q.rowStride = _mm512_set1_epi32((images.width + 1) * kFeaturePlaneCount);
+  q.inv = _mm512_set1_ps(inverseDepth);
+  q.colourScale = _mm512_set1_ps(images.colourScale);
+  for (int f = 0; f < l.padded;) {
     const int kind = l.groupKind[std::size_t(f / 8)];
-    const __m256 theta = kind == kDepthGroup    ? responses<kDepthGroup, ScalarLoads>(l, f, q)
-                         : kind == kColourGroup ? responses<kColourGroup, ScalarLoads>(l, f, q)
-                                                : responses<kMixedGroup, ScalarLoads>(l, f, q);
-    float* to = out + std::int64_t(f / blockWidth) * blockStride + f % blockWidth;  // 8 | blockWidth: one block
-    if (f + 8 <= l.count) {
-      _mm256_storeu_ps(to, theta);
+    if (kind != kMixedGroup && f + 16 <= l.padded && l.groupKind[std::size_t(f / 8 + 1)] == kind) {
+      const __m512 theta = kind == kDepthGroup ? responses16<kDepthGroup, ScalarLoads>(l, f, q)
+                                               : responses16<kColourGroup, ScalarLoads>(l, f, q);
+      store16(l, f, theta, out, blockWidth, blockStride);
+      f += 16;
     } else {
-      alignas(32) float tail[8];
-      _mm256_store_ps(tail, theta);
-      std::memcpy(to, tail, sizeof(float) * std::size_t(l.count - f));
+      sampleGroup8<ScalarLoads>(l, f, images, x, y, inverseDepth, out, blockWidth, blockStride);
+      f += 8;
     }
   }
 }
+
+#pragma GCC diagnostic pop
 
 }  // namespace
 
@@ -271,8 +456,15 @@ bool cpuPrefersScalarLoads() {
   return __builtin_cpu_is("amd");
 }
 
+bool cpuHasWideResponses() { return __builtin_cpu_supports("avx512f"); }
+
 void sampleResponsesSimd(const FeatureLanes& l, const FeatureImagesView& images, int x, int y, float inverseDepth,
                          float* out, int blockWidth, std::int64_t blockStride) {
+  if (l.wide) {
+    if (l.scalarLoads) sampleResponses16<true>(l, images, x, y, inverseDepth, out, blockWidth, blockStride);
+    else sampleResponses16<false>(l, images, x, y, inverseDepth, out, blockWidth, blockStride);
+    return;
+  }
   if (l.scalarLoads) sampleResponses<true>(l, images, x, y, inverseDepth, out, blockWidth, blockStride);
   else sampleResponses<false>(l, images, x, y, inverseDepth, out, blockWidth, blockStride);
 }
@@ -282,6 +474,8 @@ void sampleResponsesSimd(const FeatureLanes& l, const FeatureImagesView& images,
 bool cpuHasSimdResponses() { return false; }
 
 bool cpuPrefersScalarLoads() { return false; }
+
+bool cpuHasWideResponses() { return false; }
 
 void sampleResponsesSimd(const FeatureLanes&, const FeatureImagesView&, int, int, float, float*, int, std::int64_t) {
   throw Error("sampleResponsesSimd: this build has no AVX2 responses");

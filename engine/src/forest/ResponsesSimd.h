@@ -28,6 +28,8 @@ struct FeatureLanes {
   /// Corners by scalar loads and inserts instead of vpgather (cpuPrefersScalarLoads();
   /// the same values either way, tests set both).
   bool scalarLoads = false;
+  /// Pairs of homogeneous groups 16 lanes at a time in AVX-512F (cpuHasWideResponses(); the same bits).
+  bool wide = false;
 };
 
 FeatureLanes makeFeatureLanes(const std::vector<Feature>& features);
@@ -38,6 +40,9 @@ bool cpuHasSimdResponses();
 /// True on CPUs whose vpgather is slower than scalar loads for phase 1's corners (AMD
 /// Zen: microcoded gathers; BM_ForestPhase1 on the Zen 5 VM: 9.2–9.4 → 8.4 ns per response).
 bool cpuPrefersScalarLoads();
+
+/// True when sampleResponsesSimd can run 16 features at a time (AVX-512F).
+bool cpuHasWideResponses();
 
 /// featureResponseInverseDepth(images, feature f, x, y, inverseDepth) for every feature f
 /// of `lanes` (bit for bit), into out[(f / blockWidth) · blockStride + f % blockWidth]

@@ -4,7 +4,8 @@
 // frames, samples in the trainer's order (image, 64×64 tile, row, column), responses
 // stored block-major as the trainer stores them. Thread CPU time per response; samePixel:1
 // puts every sample at the first one's pixel (no cache misses on the planes), the floor
-// of the arithmetic and gathers. HF_BENCH_TILE_SHIFT=k orders by 2^k-pixel tiles instead
+// of the arithmetic and loads; wide:0 / scalarLoads:0 turn off the AVX-512 lanes and the
+// scalar corner loads where the CPU would use them. HF_BENCH_TILE_SHIFT=k orders by 2^k-pixel tiles instead
 // of 64 (k = 6). Run with --benchmark_enable_random_interleaving=true
 // --benchmark_repetitions=N for ratios under a shared machine's load. Needs the
 // chairs-train set of ForestBench.cpp.
@@ -94,7 +95,9 @@ void BM_ForestPhase1(benchmark::State& state) {
     return;
   }
   const bool samePixel = state.range(0) != 0;  // every sample at the first one's pixel: no misses on the planes
-  const forest::detail::FeatureLanes lanes = forest::detail::makeFeatureLanes(d->features);
+  forest::detail::FeatureLanes lanes = forest::detail::makeFeatureLanes(d->features);
+  lanes.wide = lanes.wide && state.range(1) != 0;              // 16 lanes where the CPU has AVX-512
+  lanes.scalarLoads = lanes.scalarLoads && state.range(2) != 0;  // scalar loads where the CPU prefers them
   const int block = 64, blocks = (lanes.count + block - 1) / block;
   const std::int64_t rows = std::int64_t(d->samples.size()), blockStride = rows * block;
   std::vector<float> out(std::size_t(blocks * blockStride));
@@ -112,7 +115,10 @@ void BM_ForestPhase1(benchmark::State& state) {
       double(rows) * lanes.count, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-BENCHMARK(BM_ForestPhase1)->ArgName("samePixel")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ForestPhase1)
+    ->ArgNames({"samePixel", "wide", "scalarLoads"})
+    ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace hf::bench

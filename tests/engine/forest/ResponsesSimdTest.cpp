@@ -60,6 +60,7 @@ void expectSimdEqualsScalar(const FeatureImages& images, const std::vector<Featu
                             std::mt19937& rng, Tally& tally) {
   FeatureLanes lanes = makeFeatureLanes(features);
   lanes.scalarLoads = rng() % 2 == 0;  // corners by vpgather or by scalar loads: the same bits
+  lanes.wide = cpuHasWideResponses() && rng() % 3 != 0;  // 16 lanes in AVX-512 or 8 in AVX2
   const FeatureImagesView view = images.view();
   const int F = int(features.size());
   // Blocks of 8, 16 or 64 features (one row when 64 ≥ F) three block widths apart, the
@@ -145,6 +146,7 @@ TEST(ResponsesSimd, LargeDepthSumsRoundAsTheScalarConversion) {
     const int x = int(local() % std::uint32_t(w)), y = int(local() % std::uint32_t(h));
     FeatureLanes lanes = makeFeatureLanes(features);
     lanes.scalarLoads = k % 2 == 0;
+    lanes.wide = cpuHasWideResponses() && k % 4 < 2;
     std::vector<float> simd(std::size_t(lanes.padded));
     const float inv = exact::div(1.0f, 1.0f);  // depth 1 m: regions up to 401 pixels wide
     sampleResponsesSimd(lanes, images.view(), x, y, inv, simd.data(), lanes.padded, lanes.padded);
