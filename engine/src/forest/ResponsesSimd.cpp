@@ -107,7 +107,7 @@ static_assert(kFeaturePlaneCount == 5, "corners() multiplies by 5 as a shift and
 
 // Gathers by scalar loads and inserts (FeatureLanes::scalarLoads): on AMD Zen the vpgather
 // instructions are microcoded and, with corners missing L1, slower (BM_ForestPhase1).
-HF_AVX2 inline __m256i gather32(const int* base, __m256i index) {
+__attribute__((target("avx2"), always_inline)) inline __m256i gather32(const int* base, __m256i index) {
   alignas(32) int i[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(i), index);
   __m128i lo = _mm_cvtsi32_si128(base[i[0]]);
@@ -121,7 +121,7 @@ HF_AVX2 inline __m256i gather32(const int* base, __m256i index) {
   return _mm256_inserti128_si256(_mm256_castsi128_si256(lo), hi, 1);
 }
 // 4 unaligned 64-bit words at int offsets index[0..3].
-HF_AVX2 inline __m256i gather64(const int* base, __m128i index) {
+__attribute__((target("avx2"), always_inline)) inline __m256i gather64(const int* base, __m128i index) {
   alignas(16) int i[4];
   _mm_store_si128(reinterpret_cast<__m128i*>(i), index);
   long long w[4];
@@ -286,6 +286,9 @@ HF_AVX2 void sampleResponses(const FeatureLanes& l, const FeatureImagesView& ima
 // groups of 8 that are both all depth or both all colour (mixed groups run 8-wide).
 
 #define HF_AVX512 __attribute__((target("avx512f")))
+// Helpers of the 16-wide path must inline into it (GCC kept gather32 and pairs16 out of
+// line there: ~20 % of a profile in calls).
+#define HF_AVX512_INLINE __attribute__((target("avx512f"), always_inline)) inline
 // GCC 12's AVX-512 headers start casts and extracts from _mm512_undefined_*(), which it
 // then reports as uninitialised (a known false positive).
 #pragma GCC diagnostic push
@@ -298,7 +301,7 @@ struct Query16 {
   __m512 inv, colourScale;
 };
 
-HF_AVX512 inline __m512i scaled16(const float* field, int f, __m512 inv) {
+HF_AVX512_INLINE __m512i scaled16(const float* field, int f, __m512 inv) {
   return _mm512_cvttps_epi32(_mm512_mul_ps(_mm512_loadu_ps(field + f), inv));
 }
 
@@ -307,7 +310,7 @@ struct Region16 {
   __mmask16 valid;
 };
 
-HF_AVX512 inline Region16 clipped16(const Query16& q, const float* ox, const float* oy, const float* rx,
+HF_AVX512_INLINE Region16 clipped16(const Query16& q, const float* ox, const float* oy, const float* rx,
                                     const float* ry, int f) {
   const __m512i cx = _mm512_add_epi32(q.x, scaled16(ox, f, q.inv));
   const __m512i cy = _mm512_add_epi32(q.y, scaled16(oy, f, q.inv));
@@ -325,7 +328,7 @@ HF_AVX512 inline Region16 clipped16(const Query16& q, const float* ox, const flo
 struct Corners16 {
   __m512i a, b, c, d;
 };
-HF_AVX512 inline Corners16 corners16(const Query16& q, const Region16& r) {
+HF_AVX512_INLINE Corners16 corners16(const Query16& q, const Region16& r) {
   const __m512i row0 = _mm512_mullo_epi32(r.y0, q.rowStride), row1 = _mm512_mullo_epi32(r.y1, q.rowStride);
   const __m512i col0 = _mm512_add_epi32(_mm512_slli_epi32(r.x0, 2), r.x0);  // x · kFeaturePlaneCount
   const __m512i col1 = _mm512_add_epi32(_mm512_slli_epi32(r.x1, 2), r.x1);
@@ -335,7 +338,7 @@ HF_AVX512 inline Corners16 corners16(const Query16& q, const Region16& r) {
 
 // planes[index] of 16 lanes.
 template <bool ScalarLoads>
-HF_AVX512 inline __m512i dwords16(const int* planes, __m512i index) {
+HF_AVX512_INLINE __m512i dwords16(const int* planes, __m512i index) {
   if (!ScalarLoads) return _mm512_i32gather_epi32(index, planes, 4);
   const __m256i lo = gather32(planes, _mm512_castsi512_si256(index));
   const __m256i hi = gather32(planes, _mm512_extracti64x4_epi64(index, 1));
@@ -344,7 +347,7 @@ HF_AVX512 inline __m512i dwords16(const int* planes, __m512i index) {
 
 // The (depth, count) pairs of lanes 0-7 (half 0) or 8-15 (half 1) of `index`: 8 64-bit words.
 template <bool ScalarLoads>
-HF_AVX512 inline __m512i pairs16(const int* planes, __m512i index, int half) {
+HF_AVX512_INLINE __m512i pairs16(const int* planes, __m512i index, int half) {
   const __m256i i = half == 0 ? _mm512_castsi512_si256(index) : _mm512_extracti64x4_epi64(index, 1);
   if (!ScalarLoads) return _mm512_i32gather_epi64(i, reinterpret_cast<const long long*>(planes), 4);
   const __m256i lo = gather64(planes, _mm256_castsi256_si128(i));
@@ -353,7 +356,7 @@ HF_AVX512 inline __m512i pairs16(const int* planes, __m512i index, int half) {
 }
 
 template <bool ScalarLoads>
-HF_AVX512 inline __m512i pairSums16(const int* planes, const Corners16& k, int half) {
+HF_AVX512_INLINE __m512i pairSums16(const int* planes, const Corners16& k, int half) {
   return _mm512_add_epi32(_mm512_sub_epi32(_mm512_sub_epi32(pairs16<ScalarLoads>(planes, k.d, half),
                                                             pairs16<ScalarLoads>(planes, k.b, half)),
                                            pairs16<ScalarLoads>(planes, k.c, half)),
@@ -362,7 +365,7 @@ HF_AVX512 inline __m512i pairSums16(const int* planes, const Corners16& k, int h
 
 // The region mean of 16 depth lanes (empty: no valid pixel) or 16 colour lanes.
 template <int Kind, bool ScalarLoads>
-HF_AVX512 inline __m512 regionMean16(const Query16& q, const Region16& r, __m512i plane, __mmask16& empty) {
+HF_AVX512_INLINE __m512 regionMean16(const Query16& q, const Region16& r, __m512i plane, __mmask16& empty) {
   static_assert(Kind != kMixedGroup, "mixed groups run 8-wide");
   const Corners16 k = corners16(q, r);
   if (Kind == kDepthGroup) {
@@ -389,7 +392,7 @@ HF_AVX512 inline __m512 regionMean16(const Query16& q, const Region16& r, __m512
 
 // The responses of features f..f+15, all of kind Kind.
 template <int Kind, bool ScalarLoads>
-HF_AVX512 inline __m512 responses16(const FeatureLanes& l, int f, const Query16& q) {
+HF_AVX512_INLINE __m512 responses16(const FeatureLanes& l, int f, const Query16& q) {
   Region16 a = clipped16(q, l.o1x.data(), l.o1y.data(), l.r1x.data(), l.r1y.data(), f);
   Region16 b = clipped16(q, l.o2x.data(), l.o2y.data(), l.r2x.data(), l.r2y.data(), f);
   // Where a region is empty, read the origin; the response becomes NaN below.
@@ -407,7 +410,7 @@ HF_AVX512 inline __m512 responses16(const FeatureLanes& l, int f, const Query16&
 }
 
 // Stores responses f..f+15 (those below l.count) at their places (8 | blockWidth: each half is in one block).
-HF_AVX512 inline void store16(const FeatureLanes& l, int f, __m512 theta, float* out, int blockWidth,
+HF_AVX512_INLINE void store16(const FeatureLanes& l, int f, __m512 theta, float* out, int blockWidth,
                               std::int64_t blockStride) {
   alignas(64) float v[16];
   _mm512_store_ps(v, theta);
