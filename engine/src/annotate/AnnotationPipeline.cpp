@@ -171,6 +171,9 @@ AnnotatorOptions annotatorOptionsFor(const AnnotationProject& project, const std
   options.mask.floorMargin = project.mask.floorMargin;
   options.mask.labelLivePoints = project.mask.labelLivePoints;
   options.mask.fillGaps = project.mask.fillGaps;
+  options.mask.gapNeighbours = project.mask.gapNeighbours;
+  options.mask.liveSupportRadius = project.mask.liveSupport ? MaskOptions{}.liveSupportRadius : 0;
+  options.mask.liveBehindMargin = project.mask.liveSupport ? MaskOptions{}.liveBehindMargin : 0.0f;
   options.minVisibleFraction = project.mask.minVisibleFraction;
   if (firstGroundTruthPose) options.fusion.initialPose = *firstGroundTruthPose;
   if (project.volume.pose) {

@@ -96,6 +96,8 @@ std::string projectToJson(const AnnotationProject& p) {
   w.field("min_visible_fraction", p.mask.minVisibleFraction);
   w.field("live_points", p.mask.labelLivePoints);
   w.field("fill_gaps", p.mask.fillGaps);
+  w.field("gap_neighbours", p.mask.gapNeighbours);
+  w.field("live_support", p.mask.liveSupport);
   w.endObject();
   w.field("every", p.every);
   w.key("edits");
@@ -151,9 +153,12 @@ AnnotationProject parseProjectJson(std::string_view text, const std::string& nam
     p.useGroundTruthPoses = kind == "ground_truth";
   }
   if (auto mask = root.optionalField("mask")) {
-    mask->requireOnlyKeys({"depth_tolerance", "floor_margin", "min_visible_fraction", "live_points", "fill_gaps"});
+    mask->requireOnlyKeys({"depth_tolerance", "floor_margin", "min_visible_fraction", "live_points", "fill_gaps",
+                           "gap_neighbours", "live_support"});
     if (auto v = mask->optionalField("live_points")) p.mask.labelLivePoints = v->boolean();
     if (auto v = mask->optionalField("fill_gaps")) p.mask.fillGaps = v->boolean();
+    if (auto v = mask->optionalField("gap_neighbours")) p.mask.gapNeighbours = v->int32(1, 8);
+    if (auto v = mask->optionalField("live_support")) p.mask.liveSupport = v->boolean();
     if (auto v = mask->optionalField("depth_tolerance")) p.mask.depthTolerance = float(v->number());
     if (auto v = mask->optionalField("floor_margin")) p.mask.floorMargin = float(v->number());
     if (auto v = mask->optionalField("min_visible_fraction")) {

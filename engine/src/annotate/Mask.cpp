@@ -44,9 +44,14 @@ void checkSize(int width, int height, const Intrinsics& k, const char* what) {
 
 void MaskOptions::validate() const {
   for (const auto& [value, name] : {std::pair{depthTolerance, "depth tolerance"}, std::pair{floorMargin, "floor margin"},
-                                    std::pair{occlusionMargin, "occlusion margin"}})
+                                    std::pair{occlusionMargin, "occlusion margin"},
+                                    std::pair{liveBehindMargin, "live-behind margin"}})
     if (!std::isfinite(value) || value < 0.0f)
       throw Error(std::string("mask options: the ") + name + " must be finite and >= 0, got " + std::to_string(value));
+  if (gapNeighbours < 1 || gapNeighbours > 8)
+    throw Error("mask options: the gap neighbours must be 1..8, got " + std::to_string(gapNeighbours));
+  if (liveSupportRadius < 0 || liveSupportRadius > 8)
+    throw Error("mask options: the live support radius must be 0..8 pixels, got " + std::to_string(liveSupportRadius));
 }
 
 double projectedBoxArea(const WorldBox& box, const Intrinsics& k, const Pose& worldFromCamera) {
@@ -133,6 +138,9 @@ MaskResult MaskRenderer::render(const fusion::Float3* worldVertices, const float
   p.fillFromLiveDepth = options_.fillFromLiveDepth;
   p.labelLivePoints = options_.labelLivePoints;
   p.fillGaps = options_.fillGaps;
+  p.gapNeighbours = options_.gapNeighbours;
+  p.liveSupportRadius = options_.liveSupportRadius;
+  p.liveBehindMargin = options_.liveBehindMargin;
   p.boxCount = int(boxes.size());
   p.pixelCount = std::int64_t(intrinsics.width) * intrinsics.height;
   Buffers& b = *buffers_;
@@ -173,7 +181,7 @@ MaskResult MaskRenderer::render(const fusion::Float3* worldVertices, const float
   MaskResult result;
   result.mask = Image<std::uint16_t>(intrinsics.width, intrinsics.height, 0);
   const bool needsDepth = options_.depthTolerance > 0.0f || options_.fillFromLiveDepth || options_.labelLivePoints ||
-                          options_.fillGaps;
+                          options_.fillGaps || options_.liveSupportRadius > 0 || options_.liveBehindMargin > 0.0f;
   const float* depth = liveDepth.empty() || !needsDepth ? nullptr : liveDepth.data();
 
   if (device_.isCpu()) {

@@ -6,8 +6,14 @@
 // frame (xn, yn, 1), so a ray parameter t is camera z) is clipped against each box (slab
 // test in the object frame) and its model hit (the raycast surface point) tested
 // against the box's six faces (half-space tests), as are its live point's where asked.
+// With the live-depth checks (MaskParams::liveSupportRadius, liveBehindMargin) the
+// sensor's own depth vetoes the model where the two disagree: a model hit with the live
+// surface well behind it is not the object (the model is wider than the object, or the
+// pose is off), and a model hit where the frame has no depth needs a live point of the
+// same box next to it (the TSDF widens silhouettes into the projector's shadow and into
+// out-of-range background, where no measurement ever carved it; docs/annotate.md).
 // Pass two (gapChunk): a pixel with no evidence at all (no model hit and no live depth)
-// takes the id of a box its ray passes through when at least kGapNeighbours of its 8
+// takes the id of a box its ray passes through when at least gapNeighbours of its 8
 // neighbours carry it after pass one: the sensor drops depth at silhouettes and the
 // fused surface is eroded there by about a pixel (docs/annotate.md, "Masks"). Per box
 // and chunk three integers are counted: pixels labelled with the box (pass two),
@@ -34,6 +40,11 @@ struct MaskBox {
   std::uint16_t id = 0;
 };
 
+/// Labelled neighbours (of 8) that give a pixel without evidence their label: 4 measured
+/// best on the chairs-train benchmark with the live-depth checks (3: -0.5 to -2 points of
+/// IoU, 5: -0.3 near tracked; docs/annotate.md, "Measured").
+inline constexpr int kDefaultGapNeighbours = 4;
+
 struct MaskParams {
   Intrinsics intrinsics;
   Rigid3f cameraFromWorld;  ///< T_camera_world of this frame
@@ -42,6 +53,13 @@ struct MaskParams {
   bool fillFromLiveDepth = false;  ///< pixels without a model hit use the live depth's point
   bool labelLivePoints = false;    ///< a live point inside a box labels its pixel too
   bool fillGaps = false;           ///< pass two labels pixels without evidence from their neighbours
+  int gapNeighbours = kDefaultGapNeighbours;  ///< labelled neighbours (of 8) that fill a gap
+  /// Pixels (Chebyshev radius; 0: off): a model hit where the frame has no depth labels the
+  /// pixel only when a live point within this radius lies inside the same box.
+  int liveSupportRadius = 0;
+  /// Metres (0: off): a model hit with the live depth more than this behind it is not
+  /// tested (the live point still is, with labelLivePoints).
+  float liveBehindMargin = 0;
   int boxCount = 0;
   std::int64_t pixelCount = 0;
 };
@@ -51,10 +69,6 @@ inline constexpr int kCountMask = 0;        ///< pixels labelled with the box
 inline constexpr int kCountSilhouette = 1;  ///< pixels whose ray passes through the box
 inline constexpr int kCountOccluded = 2;    ///< silhouette pixels hidden by a surface in front of the box
 inline constexpr std::int64_t kMaskChunk = 64;  ///< pixels per counting chunk
-/// Labelled neighbours (of 8) that give a pixel without evidence their label: 3 measured
-/// best on the chairs-train benchmark (2 and 4 lose 0.2-0.7 points of IoU; iterating the
-/// fill loses 1.5).
-inline constexpr int kGapNeighbours = 3;
 
 HF_HD_INLINE std::int64_t maskChunkCount(std::int64_t pixels) { return (pixels + kMaskChunk - 1) / kMaskChunk; }
 
@@ -123,6 +137,26 @@ HF_HD_INLINE bool inBoxRectangle(const MaskBox& box, int u, int v) {
   return u >= box.u0 && u <= box.u1 && v >= box.v0 && v <= box.v1;
 }
 
+/// Whether a live point within `radius` pixels of (u, v) (the pixel itself excluded)
+/// lies inside the box: the sensor saw the object next to a pixel it has no depth for.
+HF_HD_INLINE bool liveSupport(const MaskParams& p, const MaskBox& box, const float* liveDepth, int u, int v,
+                              int radius) {
+  const int width = p.intrinsics.width, height = p.intrinsics.height;
+  for (int dv = -radius; dv <= radius; ++dv)
+    for (int du = -radius; du <= radius; ++du) {
+      const int nu = u + du, nv = v + dv;
+      if ((du == 0 && dv == 0) || nu < 0 || nv < 0 || nu >= width || nv >= height) continue;
+      const float z = liveDepth[std::int64_t(nv) * width + nu];
+      if (!liveDepthSeen(z)) continue;
+      const float xn = (float(nu) - p.intrinsics.cx) / p.intrinsics.fx;
+      const float yn = (float(nv) - p.intrinsics.cy) / p.intrinsics.fy;
+      float lx = 0, ly = 0, lz = 0;
+      box.objectFromCamera.apply(xn * z, yn * z, z, lx, ly, lz);
+      if (insideBox(box, lx, ly, lz)) return true;
+    }
+  return false;
+}
+
 /// Pass one: labels the pixels of one chunk from their own evidence into `labels` and
 /// counts each box's silhouette and occluded pixels into `counts` (mask counts: 0).
 HF_HD_INLINE void maskChunk(std::int64_t chunk, const MaskParams& p,
@@ -145,6 +179,11 @@ HF_HD_INLINE void maskChunk(std::int64_t chunk, const MaskParams& p,
     const bool liveSeen = liveDepthSeen(live);
     float hx = 0, hy = 0, hz = 0;
     bool hit = modelHit(p, vertices, modelDepth, i, xn, yn, hx, hy, hz);
+    // The live-depth checks on the model's hit (see the top of this file); a pixel
+    // without depth is checked only when the frame has depth at all.
+    const bool modelSurface = hit;
+    const bool liveBehind = modelSurface && liveSeen && p.liveBehindMargin > 0.0f && live > hz + p.liveBehindMargin;
+    const bool needSupport = modelSurface && !liveSeen && liveDepth && p.liveSupportRadius > 0;
     if (!hit && p.fillFromLiveDepth && liveSeen) {  // no model surface: the live point stands in
       hit = true;
       hx = xn * live, hy = yn * live, hz = live;
@@ -170,9 +209,10 @@ HF_HD_INLINE void maskChunk(std::int64_t chunk, const MaskParams& p,
       if (label != 0) continue;
       float lx = 0, ly = 0, lz = 0;
       bool inside = false;
-      if (hit && agrees) {
+      if (hit && agrees && !liveBehind) {
         box.objectFromCamera.apply(hx, hy, hz, lx, ly, lz);
         inside = insideBox(box, lx, ly, lz);
+        if (inside && needSupport) inside = liveSupport(p, box, liveDepth, u, v, p.liveSupportRadius);
       }
       if (!inside && p.labelLivePoints && liveSeen) {  // the live point, where the model lost a thin part
         box.objectFromCamera.apply(xn * live, yn * live, live, lx, ly, lz);
@@ -218,7 +258,7 @@ HF_HD_INLINE void gapChunk(std::int64_t chunk, const MaskParams& p,
               ++same;
           }
         float tIn = 0, tOut = 0;
-        if (same >= kGapNeighbours && rayThroughBox(box, xn, yn, tIn, tOut)) label = box.id;
+        if (same >= p.gapNeighbours && rayThroughBox(box, xn, yn, tIn, tOut)) label = box.id;
       }
     }
     mask[i] = label;

@@ -19,7 +19,8 @@
 // the size, HF_BENCH_ANNOTATE_VOLUME / _VOXELS the volume (default 2 m, 256); the
 // sequences are generated once into $TMPDIR/hf-bench-annotate-<frames>. For experiments:
 // HF_BENCH_ANNOTATE_ONLY=s runs sequence s alone, HF_BENCH_ANNOTATE_FLOOR_MARGIN (metres)
-// and HF_BENCH_ANNOTATE_FILL_GAPS (0/1) override the project's mask settings.
+// HF_BENCH_ANNOTATE_FILL_GAPS (0/1), _GAP_NEIGHBOURS (1..8) and _LIVE_SUPPORT (0/1) override
+// the project's mask settings (the masks before session 5: _GAP_NEIGHBOURS=3 _LIVE_SUPPORT=0).
 // BM_MaskKernel times the mask alone (three boxes, 640x480, from a model depth: upload of
 // the model and live depth, both passes, download of the mask) on each device present.
 
@@ -27,6 +28,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -85,6 +87,19 @@ std::vector<fs::path> syntheticSequences(int frames, int sequences) {
   return folders;
 }
 
+// HF_BENCH_ANNOTATE_DUMP=DIR: for mask experiments off the pipeline, every annotated
+// frame's model depth, live depth, our mask, the exact mask and depth are written raw
+// (little-endian, [H, W]) with meta.txt (intrinsics, boxes, camera poses) under DIR/<seq>.
+template <typename T>
+void dumpRaw(const fs::path& file, const Image<T>& image) {
+  std::ofstream out(file, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(image.data()), std::streamsize(image.pixelCount() * sizeof(T)));
+}
+void dumpPose(std::ostream& out, const Pose& pose) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) out << ' ' << pose.matrix()(r, c);
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -104,6 +119,7 @@ class MemorySource : public io::FrameSource {
     return frames_[next_++];  // a copy, as a sensor hands over a fresh frame
   }
   std::optional<std::int64_t> frameCount() const override { return std::int64_t(frames_.size()); }
+  const io::Frame& frame(std::size_t i) const { return frames_.at(i); }
   void seek(std::int64_t index) override { next_ = std::size_t(index); }
   Intrinsics intrinsics() const override { return intrinsics_; }
   bool hasGroundTruth() const override { return groundTruth_; }
@@ -153,6 +169,8 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
       project.mask.depthTolerance = tolerance;
       if (const char* floor = std::getenv("HF_BENCH_ANNOTATE_FLOOR_MARGIN")) project.mask.floorMargin = float(std::atof(floor));
       if (const char* gaps = std::getenv("HF_BENCH_ANNOTATE_FILL_GAPS")) project.mask.fillGaps = std::atoi(gaps) != 0;
+      if (const char* n = std::getenv("HF_BENCH_ANNOTATE_GAP_NEIGHBOURS")) project.mask.gapNeighbours = std::atoi(n);
+      if (const char* support = std::getenv("HF_BENCH_ANNOTATE_LIVE_SUPPORT")) project.mask.liveSupport = std::atoi(support) != 0;
       project.mask.labelLivePoints = state.range(2) == 1;
       for (const annotate::WorldBox& box : annotate::readBoxesFile(tum / "boxes.json")) project.setBox(0, box);
       MemorySource source(*io::openFrameSource(project.source));
@@ -164,12 +182,19 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
       };
       std::vector<Annotated> results;
       results.reserve(truth.size());
+      struct Dumped {
+        Pose pose = Pose::Identity();
+        Image<float> modelDepth;
+      };
+      std::map<std::size_t, Dumped> dumped;  // HF_BENCH_ANNOTATE_DUMP only
+      const bool dumping = std::getenv("HF_BENCH_ANNOTATE_DUMP") != nullptr;
       double callbackSeconds = 0.0;
       annotate::AnnotationRun run;
       run.onFrame = [&](const annotate::AnnotatedFrame& frame) {
         const auto start = std::chrono::steady_clock::now();
         ++processed;
         if (frame.annotated) results.push_back({frame.sourceIndex, frame.mask.mask, frame.objects});
+        if (frame.annotated && dumping) dumped[std::size_t(frame.sourceIndex)] = {frame.worldFromCamera, frame.model.depth};
         callbackSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       };
       const fs::path out = tum.parent_path().parent_path() / "annotated" / (tum.filename().string() + (groundTruth ? "-gt" : "-tracked"));
@@ -185,6 +210,33 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
         StageTiming& sum = stages[stage.name];
         sum.totalSeconds += stage.totalSeconds;
         sum.calls += stage.calls;
+      }
+      if (const char* dump = std::getenv("HF_BENCH_ANNOTATE_DUMP")) {
+        const fs::path dir = fs::path(dump) / (tum.filename().string() + (groundTruth ? "-gt" : "-tracked"));
+        fs::create_directories(dir);
+        std::ofstream meta(dir / "meta.txt");
+        meta.precision(9);
+        const Intrinsics k = source.intrinsics();
+        meta << "intrinsics " << k.fx << ' ' << k.fy << ' ' << k.cx << ' ' << k.cy << ' ' << k.width << ' ' << k.height << "\n";
+        for (const annotate::WorldBox& box : annotate::readBoxesFile(tum / "boxes.json")) {
+          meta << "box " << box.id << ' ' << box.size.x() << ' ' << box.size.y() << ' ' << box.size.z();
+          dumpPose(meta, box.worldFromObject);
+          meta << "\n";
+        }
+        for (const Annotated& frame : results) {
+          const std::size_t i = std::size_t(frame.index);
+          meta << "frame " << frame.index;
+          dumpPose(meta, dumped.at(i).pose);
+          meta << "\n";
+          const std::string stem = "f" + std::to_string(frame.index);
+          dumpRaw(dir / (stem + ".model.f32"), dumped.at(i).modelDepth);
+          dumpRaw(dir / (stem + ".live.f32"), source.frame(i).depth);
+          dumpRaw(dir / (stem + ".ours.u16"), frame.mask);
+          dumpRaw(dir / (stem + ".gt.u16"), truth.at(i).mask);
+          Image<float> gtDepth(truth.at(i).depthMm.width(), truth.at(i).depthMm.height(), 0.0f);
+          for (std::int64_t j = 0; j < gtDepth.pixelCount(); ++j) gtDepth.data()[j] = float(truth.at(i).depthMm.data()[j]) * 0.001f;
+          dumpRaw(dir / (stem + ".gtdepth.f32"), gtDepth);
+        }
       }
       for (const Annotated& frame : results) {
         const io::DatasetFrame& gt = truth.at(std::size_t(frame.index));

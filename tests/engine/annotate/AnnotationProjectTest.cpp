@@ -44,6 +44,8 @@ TEST(AnnotationProject, WriteThenReadGivesTheSameProject) {
   p.mask.minVisibleFraction = 0.25f;
   p.mask.labelLivePoints = false;  // both default to true
   p.mask.fillGaps = false;
+  p.mask.gapNeighbours = 6;  // default 4
+  p.mask.liveSupport = false;  // default true
   p.every = 3;
   p.setBox(0, box(1, 0.0f));
   p.removeBox(7, 1);
@@ -61,6 +63,8 @@ TEST(AnnotationProject, WriteThenReadGivesTheSameProject) {
   EXPECT_EQ(q.mask.minVisibleFraction, 0.25f);
   EXPECT_FALSE(q.mask.labelLivePoints);
   EXPECT_FALSE(q.mask.fillGaps);
+  EXPECT_EQ(q.mask.gapNeighbours, 6);
+  EXPECT_FALSE(q.mask.liveSupport);
   EXPECT_EQ(q.every, 3);
   ASSERT_EQ(q.edits.size(), 2u);
   EXPECT_EQ(q.edits[1].kind, BoxEdit::Kind::Remove);
@@ -93,6 +97,9 @@ TEST(AnnotationProject, BadInputNamesTheFileAndTheField) {
   EXPECT_NE(errorOf(R"({"version":1,"source":"x","volume":{"voxels":3}})").find("voxels"), std::string::npos);
   EXPECT_NE(errorOf(R"({"version":1,"source":"x","mask":{"min_visible_fraction":2}})").find("min_visible_fraction"),
             std::string::npos);
+  EXPECT_NE(errorOf(R"({"version":1,"source":"x","mask":{"gap_neighbours":9}})").find("gap_neighbours"), std::string::npos);
+  EXPECT_NE(errorOf(R"({"version":1,"source":"x","mask":{"gap_neighbours":0}})").find("gap_neighbours"), std::string::npos);
+  EXPECT_NE(errorOf(R"({"version":1,"source":"x","mask":{"live_support":1}})").find("live_support"), std::string::npos);
   EXPECT_NE(errorOf(R"({"version":1,"source":"x","edits":[{"first_frame":0}]})").find("exactly one"), std::string::npos);
   const std::string badBox =
       errorOf(R"({"version":1,"source":"x","edits":[{"first_frame":0,"box":{"id":1,"class":0,"pose":[0,0,0,0,0,0,1],"size":[1,1,1]}}]})");

@@ -1,6 +1,7 @@
 // CPU vs CUDA object masks: the same kernel on both backends gives bit-identical masks
 // and identical integer counts (so identical visible fractions), on the tiny synthetic
 // scene from several viewpoints, with and without live-depth agreement and live points,
+// with live-depth holes and surfaces behind the model (the live-depth checks),
 // from a vertex map and from a model depth with holes (the gap fill). Skipped without a GPU.
 
 #include <gtest/gtest.h>
@@ -26,6 +27,8 @@ TEST(MaskAgreementCuda, CudaMasksEqualCpuMasks) {
       Image<float> live = truth.depth;
       for (int v = 0; v < live.height(); v += 3)
         for (int u = 0; u < live.width(); u += 5) live(u, v) *= 0.9f;  // disagreeing live depth here and there
+      for (int v = 1; v < live.height(); v += 4)
+        for (int u = 1; u < live.width(); u += 3) live(u, v) = (u + v) % 2 ? 0.0f : live(u, v) * 1.1f;  // holes, surfaces behind
       Image<float> model = truth.depth;  // the model as fusion's model view gives it, with holes
       for (int v = 1; v < model.height(); v += 7)
         for (int u = 2; u < model.width(); u += 11) model(u, v) = 0.0f;

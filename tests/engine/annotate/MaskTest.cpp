@@ -167,8 +167,12 @@ TEST(Mask, GapsWithFewLabelledNeighboursOrOutsideTheBoxStayBackground) {
   const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
   const MaskResult r = renderMask(Device::cpu(), vertices, depth, k, Pose::Identity(), {box});
   EXPECT_EQ(r.mask(32, 24), 1);
-  EXPECT_EQ(r.mask(33, 24), 1) << "three labelled neighbours";
-  EXPECT_EQ(r.mask(34, 24), 0) << "one pass only: no labelled neighbour";
+  EXPECT_EQ(r.mask(33, 24), 0) << "three labelled neighbours: one short of the default four";
+  MaskOptions three;
+  three.gapNeighbours = 3;
+  const MaskResult r3 = renderMask(Device::cpu(), vertices, depth, k, Pose::Identity(), {box}, three);
+  EXPECT_EQ(r3.mask(33, 24), 1) << "three labelled neighbours";
+  EXPECT_EQ(r3.mask(34, 24), 0) << "one pass only: no labelled neighbour";
   // A lone labelled pixel gives its gap neighbours too few votes.
   auto lone = backProjectToWorld(Image<float>(k.width, k.height, 0.0f), k, Pose::Identity());
   lone(32, 24) = fusion::Float3{0.0f, 0.0f, 2.0f};
@@ -183,9 +187,60 @@ TEST(Mask, GapsWithFewLabelledNeighboursOrOutsideTheBoxStayBackground) {
     edge(43, v) = fusion::Float3::invalid();
     edgeLive(43, v) = 0.0f;
   }
-  const MaskResult cut = renderMask(Device::cpu(), edge, edgeLive, k, Pose::Identity(), {box});
+  const MaskResult cut = renderMask(Device::cpu(), edge, edgeLive, k, Pose::Identity(), {box}, three);
   EXPECT_EQ(cut.mask(42, 24), 1);
   EXPECT_EQ(cut.mask(43, 24), 0);
+}
+
+// The fused model is wider than the object where no measurement carved free space: in
+// the projector's shadow beside it and against background beyond the sensor's range.
+TEST(Mask, AModelHitWhereTheFrameHasNoDepthNeedsALivePointOfTheBoxNextToIt) {
+  const Intrinsics k = smallCamera();
+  const auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());  // the model: all inside
+  Image<float> live = constantDepth(k, 2.0f);
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 31; u < k.width; ++u) live(u, v) = 0.0f;  // the sensor saw nothing right of column 30
+  for (int v = 9; v <= 11; ++v)
+    for (int u = 23; u <= 25; ++u) live(u, v) = 3.0f;  // background behind the box around (24, 10)...
+  live(24, 10) = 0.0f;                                   // ...which has no depth
+  live(26, 24) = 0.0f;                                   // a dropout amid the object
+  const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);  // pixels 22..41
+  MaskOptions options;
+  options.fillGaps = false;
+  const MaskResult r = renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options);
+  EXPECT_EQ(r.mask(30, 24), 1) << "live point in the box";
+  EXPECT_EQ(r.mask(31, 24), 1) << "no depth, a live point of the box next to it: a dropout at the edge";
+  EXPECT_EQ(r.mask(32, 24), 0) << "no depth and no live point of the box within a pixel";
+  EXPECT_EQ(r.mask(40, 24), 0);
+  EXPECT_EQ(r.mask(26, 24), 1);
+  EXPECT_EQ(r.mask(24, 10), 0) << "live points next to it, but behind the box";
+  options.liveSupportRadius = 0;  // the model alone, as before
+  const MaskResult old = renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options);
+  EXPECT_EQ(old.mask(32, 24), 1);
+  EXPECT_EQ(old.mask(40, 24), 1);
+  options.liveSupportRadius = 3;
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(33, 24), 1);
+  // Without any live depth image there is nothing to check against: the model decides.
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, {}, k, Pose::Identity(), {box}).mask(40, 24), 1);
+}
+
+TEST(Mask, AModelHitWithTheLiveSurfaceWellBehindItIsNotTheObject) {
+  const Intrinsics k = smallCamera();
+  const auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());  // the model: all inside
+  Image<float> live = constantDepth(k, 2.0f);
+  live(30, 24) = 3.0f;   // the wall behind: the model is wider than the object here
+  live(31, 24) = 2.02f;  // within the margin (3 cm): the object
+  live(32, 24) = 2.07f;  // behind the hit by more than the margin, but inside the box: its live point labels it
+  const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
+  MaskOptions options;
+  const MaskResult r = renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options);
+  EXPECT_EQ(r.mask(30, 24), 0);
+  EXPECT_EQ(r.mask(31, 24), 1);
+  EXPECT_EQ(r.mask(32, 24), 1);
+  options.labelLivePoints = false;
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(32, 24), 0);
+  options.liveBehindMargin = 0.0f;  // off: the model decides, as before
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(30, 24), 1);
 }
 
 TEST(Mask, FirstBoxInTheListWinsWhereBoxesOverlap) {
@@ -214,6 +269,17 @@ TEST(Mask, BadInputIsAnError) {
   MaskOptions options;
   options.depthTolerance = -1.0f;
   EXPECT_THROW(MaskRenderer(Device::cpu(), options), Error);
+  for (int n : {0, 9}) {
+    MaskOptions gaps;
+    gaps.gapNeighbours = n;
+    EXPECT_THROW(MaskRenderer(Device::cpu(), gaps), Error) << n;
+  }
+  MaskOptions support;
+  support.liveSupportRadius = -1;
+  EXPECT_THROW(MaskRenderer(Device::cpu(), support), Error);
+  support = MaskOptions{};
+  support.liveBehindMargin = std::nanf("");
+  EXPECT_THROW(MaskRenderer(Device::cpu(), support), Error);
 }
 
 TEST(Mask, NoBoxesGiveAnEmptyMask) {

@@ -1,7 +1,9 @@
 #pragma once
 // Object masks (thesis §3.5, Listing 3.2): the model surface raycast from a frame's
 // pose, given as a world-frame vertex map, is labelled pixel by pixel with the id of
-// the first box (in list order) whose six faces contain the hit. Optionally the live
+// the first box (in list order) whose six faces contain the hit, unless the frame's own
+// depth contradicts it (the live surface well behind the hit, or no depth there and no
+// live point of the box next to it). Optionally the live
 // depth must agree with the model, so that moving clutter in front of an object is not
 // labelled. Where the model has no surface the live depth's point can stand in (on by
 // default: early frames of a reconstruction have holes), and pixels with neither take
@@ -45,9 +47,20 @@ struct MaskOptions {
   /// hit is not (the TSDF erodes thin parts and silhouette edges by about a pixel).
   bool labelLivePoints = true;
   /// A pixel with no evidence (no model hit, no live depth) whose ray passes through a box
-  /// takes its id when at least 3 of its 8 neighbours have it: the sensor drops depth at
-  /// silhouettes, where the fused surface is eroded by about a pixel.
+  /// takes its id when at least `gapNeighbours` of its 8 neighbours have it: the sensor
+  /// drops depth at silhouettes, where the fused surface is eroded by about a pixel.
   bool fillGaps = true;
+  int gapNeighbours = 4;  ///< 1..8
+  /// Pixels (0: off): where the frame has no depth, a model hit labels its pixel only when
+  /// a live point within this Chebyshev radius lies inside the same box. The TSDF widens
+  /// silhouettes into the projector's shadow and into background beyond the sensor's
+  /// range, where no measurement carves free space; the sensor's own dropouts at an
+  /// object's edge lie next to its measured points (docs/annotate.md, "Masks").
+  int liveSupportRadius = 1;
+  /// Metres (0: off): a model hit with the live depth more than this behind it is not the
+  /// object's surface in this frame (the model is wider, or the pose is off); the pixel
+  /// is then decided by its live point alone.
+  float liveBehindMargin = 0.03f;
 
   /// Throws hf::Error unless the values are finite and >= 0.
   void validate() const;
