@@ -174,6 +174,7 @@ AnnotatorOptions annotatorOptionsFor(const AnnotationProject& project, const std
   options.mask.gapNeighbours = project.mask.gapNeighbours;
   options.mask.liveSupportRadius = project.mask.liveSupport ? MaskOptions{}.liveSupportRadius : 0;
   options.mask.liveBehindMargin = project.mask.liveSupport ? MaskOptions{}.liveBehindMargin : 0.0f;
+  options.mask.fillGapsOverModel = project.mask.liveSupport;
   options.minVisibleFraction = project.mask.minVisibleFraction;
   if (firstGroundTruthPose) options.fusion.initialPose = *firstGroundTruthPose;
   if (project.volume.pose) {

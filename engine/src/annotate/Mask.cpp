@@ -141,6 +141,7 @@ MaskResult MaskRenderer::render(const fusion::Float3* worldVertices, const float
   p.gapNeighbours = options_.gapNeighbours;
   p.liveSupportRadius = options_.liveSupportRadius;
   p.liveBehindMargin = options_.liveBehindMargin;
+  p.gapsOverModel = options_.fillGapsOverModel;
   p.boxCount = int(boxes.size());
   p.pixelCount = std::int64_t(intrinsics.width) * intrinsics.height;
   Buffers& b = *buffers_;

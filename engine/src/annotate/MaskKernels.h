@@ -12,10 +12,11 @@
 // pose is off), and a model hit where the frame has no depth needs a live point of the
 // same box next to it (the TSDF widens silhouettes into the projector's shadow and into
 // out-of-range background, where no measurement ever carved it; docs/annotate.md).
-// Pass two (gapChunk): a pixel with no evidence at all (no model hit and no live depth)
-// takes the id of a box its ray passes through when at least gapNeighbours of its 8
-// neighbours carry it after pass one: the sensor drops depth at silhouettes and the
-// fused surface is eroded there by about a pixel (docs/annotate.md, "Masks"). Per box
+// Pass two (gapChunk): a pixel with no evidence at all (no model hit and no live depth;
+// with gapsOverModel, no live depth and no model hit in front of the box) takes the id of
+// a box its ray passes through when at least gapNeighbours of its 8 neighbours carry it
+// after pass one: the sensor drops depth at silhouettes and the fused surface is eroded
+// there by about a pixel (docs/annotate.md, "Masks"). Per box
 // and chunk three integers are counted: pixels labelled with the box (pass two),
 // pixels whose ray passes through the box (its silhouette inside the image), and of
 // those the pixels where a surface lies in front of the box (occluded) (pass one).
@@ -60,6 +61,9 @@ struct MaskParams {
   /// Metres (0: off): a model hit with the live depth more than this behind it is not
   /// tested (the live point still is, with labelLivePoints).
   float liveBehindMargin = 0;
+  /// Pass two also fills pixels without live depth whose model hit was not taken (outside
+  /// the box, or vetoed), unless that hit lies in front of the box (an occluder).
+  bool gapsOverModel = false;
   int boxCount = 0;
   std::int64_t pixelCount = 0;
 };
@@ -243,9 +247,11 @@ HF_HD_INLINE void gapChunk(std::int64_t chunk, const MaskParams& p,
     const int u = int(i % width), v = int(i / width);
     const float xn = (float(u) - p.intrinsics.cx) / p.intrinsics.fx;
     const float yn = (float(v) - p.intrinsics.cy) / p.intrinsics.fy;
-    float hx, hy, hz;
+    float hx = 0, hy = 0, hz = 0;
+    const bool hit = label == 0 && p.fillGaps && modelHit(p, vertices, modelDepth, i, xn, yn, hx, hy, hz);
+    // Without a live depth image a model hit stays evidence (nothing could veto it).
     if (label == 0 && p.fillGaps && !(liveDepth && liveDepthSeen(liveDepth[i])) &&
-        !modelHit(p, vertices, modelDepth, i, xn, yn, hx, hy, hz)) {  // no evidence at all
+        (!hit || (p.gapsOverModel && liveDepth))) {
       for (int b = 0; b < p.boxCount && label == 0; ++b) {  // the first box in list order wins
         const MaskBox& box = boxes[b];
         if (!inBoxRectangle(box, u, v)) continue;
@@ -258,7 +264,9 @@ HF_HD_INLINE void gapChunk(std::int64_t chunk, const MaskParams& p,
               ++same;
           }
         float tIn = 0, tOut = 0;
-        if (same >= p.gapNeighbours && rayThroughBox(box, xn, yn, tIn, tOut)) label = box.id;
+        if (same < p.gapNeighbours || !rayThroughBox(box, xn, yn, tIn, tOut)) continue;
+        if (hit && hz < (tIn > 0.0f ? tIn : 0.0f) - p.occlusionMargin) continue;  // an occluder's surface
+        label = box.id;
       }
     }
     mask[i] = label;

@@ -243,6 +243,26 @@ TEST(Mask, AModelHitWithTheLiveSurfaceWellBehindItIsNotTheObject) {
   EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(30, 24), 1);
 }
 
+TEST(Mask, APixelWithoutLiveDepthWhoseModelHitIsBehindTheBoxIsAGap) {
+  const Intrinsics k = smallCamera();
+  auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());
+  Image<float> live = constantDepth(k, 2.0f);
+  // The object's edge where the sensor dropped the depth and the TSDF eroded the surface:
+  // the model shows the wall behind the box.
+  vertices(32, 24) = fusion::Float3{vertices(32, 24).x * 1.5f, vertices(32, 24).y * 1.5f, 3.0f};
+  live(32, 24) = 0.0f;
+  // An occluder's edge in front of the box, without live depth: not a gap.
+  vertices(28, 24) = fusion::Float3{vertices(28, 24).x * 0.5f, vertices(28, 24).y * 0.5f, 1.0f};
+  live(28, 24) = 0.0f;
+  const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
+  MaskOptions options;
+  const MaskResult r = renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options);
+  EXPECT_EQ(r.mask(32, 24), 1);
+  EXPECT_EQ(r.mask(28, 24), 0);
+  options.fillGapsOverModel = false;  // a model hit is evidence, as before
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(32, 24), 0);
+}
+
 TEST(Mask, FirstBoxInTheListWinsWhereBoxesOverlap) {
   const Intrinsics k = smallCamera();
   const auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());

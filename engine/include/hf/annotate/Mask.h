@@ -61,6 +61,10 @@ struct MaskOptions {
   /// object's surface in this frame (the model is wider, or the pose is off); the pixel
   /// is then decided by its live point alone.
   float liveBehindMargin = 0.03f;
+  /// With fillGaps: a pixel without live depth whose model hit was not taken (outside
+  /// the box, or vetoed above) is a gap too, unless the hit is in front of the box (an
+  /// occluder): the TSDF erodes silhouettes where the sensor drops their depth.
+  bool fillGapsOverModel = true;
 
   /// Throws hf::Error unless the values are finite and >= 0.
   void validate() const;
