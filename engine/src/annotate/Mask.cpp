@@ -50,6 +50,8 @@ void MaskOptions::validate() const {
       throw Error(std::string("mask options: the ") + name + " must be finite and >= 0, got " + std::to_string(value));
   if (gapNeighbours < 1 || gapNeighbours > 8)
     throw Error("mask options: the gap neighbours must be 1..8, got " + std::to_string(gapNeighbours));
+  if (projectorSide < -1 || projectorSide > 1)
+    throw Error("mask options: the projector side must be -1, 0 or 1, got " + std::to_string(projectorSide));
   if (liveSupportRadius < 0 || liveSupportRadius > 8)
     throw Error("mask options: the live support radius must be 0..8 pixels, got " + std::to_string(liveSupportRadius));
 }
@@ -140,6 +142,7 @@ MaskResult MaskRenderer::render(const fusion::Float3* worldVertices, const float
   p.fillGaps = options_.fillGaps;
   p.gapNeighbours = options_.gapNeighbours;
   p.liveSupportRadius = options_.liveSupportRadius;
+  p.projectorSide = options_.projectorSide;
   p.liveBehindMargin = options_.liveBehindMargin;
   p.gapsOverModel = options_.fillGapsOverModel;
   p.boxCount = int(boxes.size());

@@ -58,6 +58,10 @@ struct MaskParams {
   /// Pixels (Chebyshev radius; 0: off): a model hit where the frame has no depth labels the
   /// pixel only when a live point within this radius lies inside the same box.
   int liveSupportRadius = 0;
+  /// +1: the depth projector lies along the camera's +x axis, so its shadow falls left of
+  /// objects, and a pixel without depth whose only live points of the box lie to its right
+  /// is taken for shadow (those do not support it); -1 mirrored; 0: every side supports.
+  int projectorSide = 0;
   /// Metres (0: off): a model hit with the live depth more than this behind it is not
   /// tested (the live point still is, with labelLivePoints).
   float liveBehindMargin = 0;
@@ -141,15 +145,17 @@ HF_HD_INLINE bool inBoxRectangle(const MaskBox& box, int u, int v) {
   return u >= box.u0 && u <= box.u1 && v >= box.v0 && v <= box.v1;
 }
 
-/// Whether a live point within `radius` pixels of (u, v) (the pixel itself excluded)
-/// lies inside the box: the sensor saw the object next to a pixel it has no depth for.
+/// Whether a live point within `radius` pixels of (u, v) (the pixel itself excluded, and
+/// the columns on the projector's side, see MaskParams::projectorSide) lies inside the
+/// box: the sensor saw the object next to a pixel it has no depth for.
 HF_HD_INLINE bool liveSupport(const MaskParams& p, const MaskBox& box, const float* liveDepth, int u, int v,
                               int radius) {
   const int width = p.intrinsics.width, height = p.intrinsics.height;
   for (int dv = -radius; dv <= radius; ++dv)
     for (int du = -radius; du <= radius; ++du) {
       const int nu = u + du, nv = v + dv;
-      if ((du == 0 && dv == 0) || nu < 0 || nv < 0 || nu >= width || nv >= height) continue;
+      if ((du == 0 && dv == 0) || du * p.projectorSide > 0 || nu < 0 || nv < 0 || nu >= width || nv >= height)
+        continue;
       const float z = liveDepth[std::int64_t(nv) * width + nu];
       if (!liveDepthSeen(z)) continue;
       const float xn = (float(nu) - p.intrinsics.cx) / p.intrinsics.fx;

@@ -204,6 +204,8 @@ TEST(Mask, AModelHitWhereTheFrameHasNoDepthNeedsALivePointOfTheBoxNextToIt) {
     for (int u = 23; u <= 25; ++u) live(u, v) = 3.0f;  // background behind the box around (24, 10)...
   live(24, 10) = 0.0f;                                   // ...which has no depth
   live(26, 24) = 0.0f;                                   // a dropout amid the object
+  for (int v = 20; v <= 28; ++v)
+    for (int u = 21; u <= 23; ++u) live(u, v) = 0.0f;  // no depth left of the object: the projector's shadow
   const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);  // pixels 22..41
   MaskOptions options;
   options.fillGaps = false;
@@ -214,6 +216,11 @@ TEST(Mask, AModelHitWhereTheFrameHasNoDepthNeedsALivePointOfTheBoxNextToIt) {
   EXPECT_EQ(r.mask(40, 24), 0);
   EXPECT_EQ(r.mask(26, 24), 1);
   EXPECT_EQ(r.mask(24, 10), 0) << "live points next to it, but behind the box";
+  EXPECT_EQ(r.mask(23, 24), 0) << "the object's live points lie right of it only: the projector's (+x) shadow";
+  options.projectorSide = -1;
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(23, 24), 1);
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(31, 24), 0);
+  options.projectorSide = 1;
   options.liveSupportRadius = 0;  // the model alone, as before
   const MaskResult old = renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options);
   EXPECT_EQ(old.mask(32, 24), 1);
@@ -299,6 +306,9 @@ TEST(Mask, BadInputIsAnError) {
   EXPECT_THROW(MaskRenderer(Device::cpu(), support), Error);
   support = MaskOptions{};
   support.liveBehindMargin = std::nanf("");
+  EXPECT_THROW(MaskRenderer(Device::cpu(), support), Error);
+  support = MaskOptions{};
+  support.projectorSide = 2;
   EXPECT_THROW(MaskRenderer(Device::cpu(), support), Error);
 }
 

@@ -57,6 +57,12 @@ struct MaskOptions {
   /// range, where no measurement carves free space; the sensor's own dropouts at an
   /// object's edge lie next to its measured points (docs/annotate.md, "Masks").
   int liveSupportRadius = 1;
+  /// Where the depth sensor's projector sits: +1 along the camera's +x axis (the Kinect v1,
+  /// and hf synth's sensor model), so its shadow falls on the background left of objects;
+  /// -1 along -x; 0 unknown. A pixel without depth is not supported by live points on the
+  /// projector's side of it (right of it for +1): its depth is missing because the object
+  /// there shadows it, not because it is the object.
+  int projectorSide = 1;
   /// Metres (0: off): a model hit with the live depth more than this behind it is not the
   /// object's surface in this frame (the model is wider, or the pose is off); the pixel
   /// is then decided by its live point alone.
