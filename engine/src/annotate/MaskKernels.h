@@ -42,8 +42,8 @@ struct MaskBox {
 };
 
 /// Labelled neighbours (of 8) that give a pixel without evidence their label: 4 measured
-/// best on the chairs-train benchmark with the live-depth checks (3: -0.5 to -2 points of
-/// IoU, 5: -0.3 near tracked; docs/annotate.md, "Measured").
+/// best on the chairs-train benchmark with the live-depth checks (3: -0.4 to -1.7 points
+/// of IoU, 5: -0.3 to -0.8; docs/annotate.md, "Measured", session 5).
 inline constexpr int kDefaultGapNeighbours = 4;
 
 struct MaskParams {
