@@ -41,10 +41,10 @@ struct MaskBox {
   std::uint16_t id = 0;
 };
 
-/// Labelled neighbours (of 8) that give a pixel without evidence their label: 4 measured
-/// best on the chairs-train benchmark with the live-depth checks (3: -0.4 to -1.7 points
-/// of IoU, 5: -0.3 to -0.8; docs/annotate.md, "Measured", session 5).
-inline constexpr int kDefaultGapNeighbours = 4;
+/// Labelled neighbours (of 8) that give a pixel without evidence their label: 3. On the
+/// long benchmark videos 4 is better by 0.4-1.7 points of IoU, on the main job's 4-frame
+/// videos (a model seen from few views) 3 by 1.3 (docs/annotate.md, "Measured", session 5).
+inline constexpr int kDefaultGapNeighbours = 3;
 
 struct MaskParams {
   Intrinsics intrinsics;

@@ -44,7 +44,7 @@ TEST(AnnotationProject, WriteThenReadGivesTheSameProject) {
   p.mask.minVisibleFraction = 0.25f;
   p.mask.labelLivePoints = false;  // both default to true
   p.mask.fillGaps = false;
-  p.mask.gapNeighbours = 6;  // default 4
+  p.mask.gapNeighbours = 6;  // default 3
   p.mask.liveSupport = false;  // default true
   p.every = 3;
   p.setBox(0, box(1, 0.0f));

@@ -167,12 +167,12 @@ TEST(Mask, GapsWithFewLabelledNeighboursOrOutsideTheBoxStayBackground) {
   const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
   const MaskResult r = renderMask(Device::cpu(), vertices, depth, k, Pose::Identity(), {box});
   EXPECT_EQ(r.mask(32, 24), 1);
-  EXPECT_EQ(r.mask(33, 24), 0) << "three labelled neighbours: one short of the default four";
-  MaskOptions three;
-  three.gapNeighbours = 3;
-  const MaskResult r3 = renderMask(Device::cpu(), vertices, depth, k, Pose::Identity(), {box}, three);
-  EXPECT_EQ(r3.mask(33, 24), 1) << "three labelled neighbours";
-  EXPECT_EQ(r3.mask(34, 24), 0) << "one pass only: no labelled neighbour";
+  EXPECT_EQ(r.mask(33, 24), 1) << "three labelled neighbours";
+  EXPECT_EQ(r.mask(34, 24), 0) << "one pass only: no labelled neighbour";
+  MaskOptions four;
+  four.gapNeighbours = 4;
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, depth, k, Pose::Identity(), {box}, four).mask(33, 24), 0)
+      << "three labelled neighbours: one short of four";
   // A lone labelled pixel gives its gap neighbours too few votes.
   auto lone = backProjectToWorld(Image<float>(k.width, k.height, 0.0f), k, Pose::Identity());
   lone(32, 24) = fusion::Float3{0.0f, 0.0f, 2.0f};
@@ -187,7 +187,7 @@ TEST(Mask, GapsWithFewLabelledNeighboursOrOutsideTheBoxStayBackground) {
     edge(43, v) = fusion::Float3::invalid();
     edgeLive(43, v) = 0.0f;
   }
-  const MaskResult cut = renderMask(Device::cpu(), edge, edgeLive, k, Pose::Identity(), {box}, three);
+  const MaskResult cut = renderMask(Device::cpu(), edge, edgeLive, k, Pose::Identity(), {box});
   EXPECT_EQ(cut.mask(42, 24), 1);
   EXPECT_EQ(cut.mask(43, 24), 0);
 }

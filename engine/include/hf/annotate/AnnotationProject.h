@@ -53,7 +53,7 @@ struct ProjectMaskSettings {
   float minVisibleFraction = 0.1f;  ///< objects seen less are left out of a frame
   bool labelLivePoints = true;      ///< live points inside a box label their pixels too (MaskOptions)
   bool fillGaps = true;             ///< pixels without evidence take their neighbours' label (MaskOptions)
-  int gapNeighbours = 4;            ///< labelled neighbours (of 8) that fill a gap, 1..8 (MaskOptions)
+  int gapNeighbours = 3;            ///< labelled neighbours (of 8) that fill a gap, 1..8 (MaskOptions)
   bool liveSupport = true;          ///< the live depth vetoes model hits it contradicts (MaskOptions)
 };
 

@@ -50,7 +50,7 @@ struct MaskOptions {
   /// takes its id when at least `gapNeighbours` of its 8 neighbours have it: the sensor
   /// drops depth at silhouettes, where the fused surface is eroded by about a pixel.
   bool fillGaps = true;
-  int gapNeighbours = 4;  ///< 1..8
+  int gapNeighbours = 3;  ///< 1..8 (docs/annotate.md, session 5: 3 or 4)
   /// Pixels (0: off): where the frame has no depth, a model hit labels its pixel only when
   /// a live point within this Chebyshev radius lies inside the same box. The TSDF widens
   /// silhouettes into the projector's shadow and into background beyond the sensor's
