@@ -1,6 +1,7 @@
 // Object masks from a world-frame vertex map and boxes: the half-space test, the floor
-// margin, live-depth agreement, first box wins, the visible fraction, and agreement
-// with the synthetic generator's exact instance masks.
+// margin, live-depth agreement, the live-depth checks (support, live surface behind, gap
+// fill), first box wins, the visible fraction, and agreement with the synthetic
+// generator's exact instance masks (on a perfect model, and on the sensor's depth).
 
 #include "hf/annotate/Mask.h"
 
@@ -10,6 +11,7 @@
 #include "TestSupport.h"
 #include "hf/annotate/ObjectPose.h"
 #include "hf/core/Error.h"
+#include "hf/synth/KinectNoiseModel.h"
 
 namespace hf::annotate {
 namespace {
@@ -268,6 +270,54 @@ TEST(Mask, APixelWithoutLiveDepthWhoseModelHitIsBehindTheBoxIsAGap) {
   EXPECT_EQ(r.mask(28, 24), 0);
   options.fillGapsOverModel = false;  // a model hit is evidence, as before
   EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(32, 24), 0);
+}
+
+// The failure the live-depth checks are for, end to end: the sensor's depth (hf synth's
+// Kinect model: projector shadow, edge dropouts, lateral noise) and a model that, as a
+// TSDF does, extends near surfaces into the pixels no measurement carved (here: where the
+// sensor has no depth, the nearest surface within 3 px). The checks must bring the masks
+// clearly closer to the generator's instance masks.
+TEST(Mask, TheLiveDepthChecksKeepAWidenedModelOutOfTheShadowOnTheSensorsDepth) {
+  const test::TinyScene scene(320, 240);
+  const synth::KinectNoiseModel sensor(synth::KinectNoiseParameters{}, 7);
+  MaskOptions old;
+  old.liveSupportRadius = 0;
+  old.liveBehindMargin = 0.0f;
+  old.fillGapsOverModel = false;
+  MaskRenderer checked(Device::cpu()), before(Device::cpu(), old);
+  double iouChecked = 0.0, iouBefore = 0.0;
+  int pairs = 0;
+  for (float azimuth : {-20.0f, 40.0f, 100.0f, 200.0f}) {
+    const Pose pose = test::TinyScene::viewFrom(azimuth, 1.6f);
+    const synth::RenderResult truth = scene.render(pose);
+    Image<float> live;
+    sensor.applyDepth(truth, scene.camera(), std::int64_t(azimuth), live);
+    Image<float> model = truth.depth;
+    const int w = model.width(), h = model.height();
+    for (int v = 0; v < h; ++v)
+      for (int u = 0; u < w; ++u) {
+        if (live(u, v) > 0.0f) continue;
+        for (int dv = -3; dv <= 3; ++dv)
+          for (int du = -3; du <= 3; ++du) {
+            const int nu = u + du, nv = v + dv;
+            if (nu < 0 || nv < 0 || nu >= w || nv >= h || !(truth.depth(nu, nv) > 0.0f)) continue;
+            if (!(model(u, v) > 0.0f) || truth.depth(nu, nv) < model(u, v)) model(u, v) = truth.depth(nu, nv);
+          }
+      }
+    const MaskResult a = checked.renderFromDepth(model, live, scene.camera(), pose, scene.boxes);
+    const MaskResult b = before.renderFromDepth(model, live, scene.camera(), pose, scene.boxes);
+    for (const WorldBox& box : scene.boxes) {
+      std::int64_t truePixels = 0;
+      for (std::int64_t i = 0; i < truth.instanceId.pixelCount(); ++i) truePixels += truth.instanceId.data()[i] == box.id;
+      if (truePixels < 100) continue;
+      iouChecked += test::maskIou(a.mask, truth.instanceId, box.id);
+      iouBefore += test::maskIou(b.mask, truth.instanceId, box.id);
+      ++pairs;
+    }
+  }
+  ASSERT_GT(pairs, 4);
+  iouChecked /= pairs, iouBefore /= pairs;
+  EXPECT_GT(iouChecked, iouBefore + 0.02) << "mean IoU with the checks " << iouChecked << ", without " << iouBefore;
 }
 
 TEST(Mask, FirstBoxInTheListWinsWhereBoxesOverlap) {
