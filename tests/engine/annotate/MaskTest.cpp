@@ -1,6 +1,7 @@
 // Object masks from a world-frame vertex map and boxes: the half-space test, the floor
-// margin, live-depth agreement, first box wins, the visible fraction, and agreement
-// with the synthetic generator's exact instance masks.
+// margin, live-depth agreement, the live-depth checks (support, live surface behind, gap
+// fill), first box wins, the visible fraction, and agreement with the synthetic
+// generator's exact instance masks (on a perfect model, and on the sensor's depth).
 
 #include "hf/annotate/Mask.h"
 
@@ -10,6 +11,7 @@
 #include "TestSupport.h"
 #include "hf/annotate/ObjectPose.h"
 #include "hf/core/Error.h"
+#include "hf/synth/KinectNoiseModel.h"
 
 namespace hf::annotate {
 namespace {
@@ -169,6 +171,10 @@ TEST(Mask, GapsWithFewLabelledNeighboursOrOutsideTheBoxStayBackground) {
   EXPECT_EQ(r.mask(32, 24), 1);
   EXPECT_EQ(r.mask(33, 24), 1) << "three labelled neighbours";
   EXPECT_EQ(r.mask(34, 24), 0) << "one pass only: no labelled neighbour";
+  MaskOptions four;
+  four.gapNeighbours = 4;
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, depth, k, Pose::Identity(), {box}, four).mask(33, 24), 0)
+      << "three labelled neighbours: one short of four";
   // A lone labelled pixel gives its gap neighbours too few votes.
   auto lone = backProjectToWorld(Image<float>(k.width, k.height, 0.0f), k, Pose::Identity());
   lone(32, 24) = fusion::Float3{0.0f, 0.0f, 2.0f};
@@ -186,6 +192,132 @@ TEST(Mask, GapsWithFewLabelledNeighboursOrOutsideTheBoxStayBackground) {
   const MaskResult cut = renderMask(Device::cpu(), edge, edgeLive, k, Pose::Identity(), {box});
   EXPECT_EQ(cut.mask(42, 24), 1);
   EXPECT_EQ(cut.mask(43, 24), 0);
+}
+
+// The fused model is wider than the object where no measurement carved free space: in
+// the projector's shadow beside it and against background beyond the sensor's range.
+TEST(Mask, AModelHitWhereTheFrameHasNoDepthNeedsALivePointOfTheBoxNextToIt) {
+  const Intrinsics k = smallCamera();
+  const auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());  // the model: all inside
+  Image<float> live = constantDepth(k, 2.0f);
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 31; u < k.width; ++u) live(u, v) = 0.0f;  // the sensor saw nothing right of column 30
+  for (int v = 9; v <= 11; ++v)
+    for (int u = 23; u <= 25; ++u) live(u, v) = 3.0f;  // background behind the box around (24, 10)...
+  live(24, 10) = 0.0f;                                   // ...which has no depth
+  live(26, 24) = 0.0f;                                   // a dropout amid the object
+  for (int v = 20; v <= 28; ++v)
+    for (int u = 21; u <= 23; ++u) live(u, v) = 0.0f;  // no depth left of the object: the projector's shadow
+  const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);  // pixels 22..41
+  MaskOptions options;
+  options.fillGaps = false;
+  const MaskResult r = renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options);
+  EXPECT_EQ(r.mask(30, 24), 1) << "live point in the box";
+  EXPECT_EQ(r.mask(31, 24), 1) << "no depth, a live point of the box next to it: a dropout at the edge";
+  EXPECT_EQ(r.mask(32, 24), 0) << "no depth and no live point of the box within a pixel";
+  EXPECT_EQ(r.mask(40, 24), 0);
+  EXPECT_EQ(r.mask(26, 24), 1);
+  EXPECT_EQ(r.mask(24, 10), 0) << "live points next to it, but behind the box";
+  EXPECT_EQ(r.mask(23, 24), 0) << "the object's live points lie right of it only: the projector's (+x) shadow";
+  options.projectorSide = -1;
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(23, 24), 1);
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(31, 24), 0);
+  options.projectorSide = 1;
+  options.liveSupportRadius = 0;  // the model alone, as before
+  const MaskResult old = renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options);
+  EXPECT_EQ(old.mask(32, 24), 1);
+  EXPECT_EQ(old.mask(40, 24), 1);
+  options.liveSupportRadius = 3;
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(33, 24), 1);
+  // Without any live depth image there is nothing to check against: the model decides.
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, {}, k, Pose::Identity(), {box}).mask(40, 24), 1);
+}
+
+TEST(Mask, AModelHitWithTheLiveSurfaceWellBehindItIsNotTheObject) {
+  const Intrinsics k = smallCamera();
+  const auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());  // the model: all inside
+  Image<float> live = constantDepth(k, 2.0f);
+  live(30, 24) = 3.0f;   // the wall behind: the model is wider than the object here
+  live(31, 24) = 2.02f;  // within the margin (3 cm): the object
+  live(32, 24) = 2.07f;  // behind the hit by more than the margin, but inside the box: its live point labels it
+  const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
+  MaskOptions options;
+  const MaskResult r = renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options);
+  EXPECT_EQ(r.mask(30, 24), 0);
+  EXPECT_EQ(r.mask(31, 24), 1);
+  EXPECT_EQ(r.mask(32, 24), 1);
+  options.labelLivePoints = false;
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(32, 24), 0);
+  options.liveBehindMargin = 0.0f;  // off: the model decides, as before
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(30, 24), 1);
+}
+
+TEST(Mask, APixelWithoutLiveDepthWhoseModelHitIsBehindTheBoxIsAGap) {
+  const Intrinsics k = smallCamera();
+  auto vertices = backProjectToWorld(constantDepth(k, 2.0f), k, Pose::Identity());
+  Image<float> live = constantDepth(k, 2.0f);
+  // The object's edge where the sensor dropped the depth and the TSDF eroded the surface:
+  // the model shows the wall behind the box.
+  vertices(32, 24) = fusion::Float3{vertices(32, 24).x * 1.5f, vertices(32, 24).y * 1.5f, 3.0f};
+  live(32, 24) = 0.0f;
+  // An occluder's edge in front of the box, without live depth: not a gap.
+  vertices(28, 24) = fusion::Float3{vertices(28, 24).x * 0.5f, vertices(28, 24).y * 0.5f, 1.0f};
+  live(28, 24) = 0.0f;
+  const WorldBox box = facingBox(1, 0.0f, 0.0f, 2.1f, 0.8f, 0.8f, 0.2f);
+  MaskOptions options;
+  const MaskResult r = renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options);
+  EXPECT_EQ(r.mask(32, 24), 1);
+  EXPECT_EQ(r.mask(28, 24), 0);
+  options.fillGapsOverModel = false;  // a model hit is evidence, as before
+  EXPECT_EQ(renderMask(Device::cpu(), vertices, live, k, Pose::Identity(), {box}, options).mask(32, 24), 0);
+}
+
+// The failure the live-depth checks are for, end to end: the sensor's depth (hf synth's
+// Kinect model: projector shadow, edge dropouts, lateral noise) and a model that, as a
+// TSDF does, extends near surfaces into the pixels no measurement carved (here: where the
+// sensor has no depth, the nearest surface within 3 px). The checks must bring the masks
+// clearly closer to the generator's instance masks.
+TEST(Mask, TheLiveDepthChecksKeepAWidenedModelOutOfTheShadowOnTheSensorsDepth) {
+  const test::TinyScene scene(320, 240);
+  const synth::KinectNoiseModel sensor(synth::KinectNoiseParameters{}, 7);
+  MaskOptions old;
+  old.liveSupportRadius = 0;
+  old.liveBehindMargin = 0.0f;
+  old.fillGapsOverModel = false;
+  MaskRenderer checked(Device::cpu()), before(Device::cpu(), old);
+  double iouChecked = 0.0, iouBefore = 0.0;
+  int pairs = 0;
+  for (float azimuth : {-20.0f, 40.0f, 100.0f, 200.0f}) {
+    const Pose pose = test::TinyScene::viewFrom(azimuth, 1.6f);
+    const synth::RenderResult truth = scene.render(pose);
+    Image<float> live;
+    sensor.applyDepth(truth, scene.camera(), std::int64_t(azimuth), live);
+    Image<float> model = truth.depth;
+    const int w = model.width(), h = model.height();
+    for (int v = 0; v < h; ++v)
+      for (int u = 0; u < w; ++u) {
+        if (live(u, v) > 0.0f) continue;
+        for (int dv = -3; dv <= 3; ++dv)
+          for (int du = -3; du <= 3; ++du) {
+            const int nu = u + du, nv = v + dv;
+            if (nu < 0 || nv < 0 || nu >= w || nv >= h || !(truth.depth(nu, nv) > 0.0f)) continue;
+            if (!(model(u, v) > 0.0f) || truth.depth(nu, nv) < model(u, v)) model(u, v) = truth.depth(nu, nv);
+          }
+      }
+    const MaskResult a = checked.renderFromDepth(model, live, scene.camera(), pose, scene.boxes);
+    const MaskResult b = before.renderFromDepth(model, live, scene.camera(), pose, scene.boxes);
+    for (const WorldBox& box : scene.boxes) {
+      std::int64_t truePixels = 0;
+      for (std::int64_t i = 0; i < truth.instanceId.pixelCount(); ++i) truePixels += truth.instanceId.data()[i] == box.id;
+      if (truePixels < 100) continue;
+      iouChecked += test::maskIou(a.mask, truth.instanceId, box.id);
+      iouBefore += test::maskIou(b.mask, truth.instanceId, box.id);
+      ++pairs;
+    }
+  }
+  ASSERT_GT(pairs, 4);
+  iouChecked /= pairs, iouBefore /= pairs;
+  EXPECT_GT(iouChecked, iouBefore + 0.02) << "mean IoU with the checks " << iouChecked << ", without " << iouBefore;
 }
 
 TEST(Mask, FirstBoxInTheListWinsWhereBoxesOverlap) {
@@ -214,6 +346,20 @@ TEST(Mask, BadInputIsAnError) {
   MaskOptions options;
   options.depthTolerance = -1.0f;
   EXPECT_THROW(MaskRenderer(Device::cpu(), options), Error);
+  for (int n : {0, 9}) {
+    MaskOptions gaps;
+    gaps.gapNeighbours = n;
+    EXPECT_THROW(MaskRenderer(Device::cpu(), gaps), Error) << n;
+  }
+  MaskOptions support;
+  support.liveSupportRadius = -1;
+  EXPECT_THROW(MaskRenderer(Device::cpu(), support), Error);
+  support = MaskOptions{};
+  support.liveBehindMargin = std::nanf("");
+  EXPECT_THROW(MaskRenderer(Device::cpu(), support), Error);
+  support = MaskOptions{};
+  support.projectorSide = 2;
+  EXPECT_THROW(MaskRenderer(Device::cpu(), support), Error);
 }
 
 TEST(Mask, NoBoxesGiveAnEmptyMask) {
