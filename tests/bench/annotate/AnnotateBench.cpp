@@ -228,7 +228,8 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
           meta << "frame " << frame.index;
           dumpPose(meta, dumped.at(i).pose);
           meta << "\n";
-          const std::string stem = "f" + std::to_string(frame.index);
+          std::string stem = std::to_string(frame.index);
+          stem.insert(0, 1, 'f');  // not "f" + ...: GCC 12 -Wrestrict false positive
           dumpRaw(dir / (stem + ".model.f32"), dumped.at(i).modelDepth);
           dumpRaw(dir / (stem + ".live.f32"), source.frame(i).depth);
           dumpRaw(dir / (stem + ".ours.u16"), frame.mask);
