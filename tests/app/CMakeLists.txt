@@ -87,6 +87,8 @@ hf_cli_test(annotate.no_boxes --exit 2 --one-line-stderr --expect "no boxes" -- 
             -wtd ${_tmp}/never-annotated)
 hf_cli_test(annotate.bad_click --exit 2 --one-line-stderr --expect "--click: 'middle' is not a pixel"
             -- ${_hf} annotate -if ${_tinyOrbit} -wtd ${_tmp}/never-annotated --click middle)
+hf_cli_test(annotate.bad_gap_neighbours --exit 2 --one-line-stderr --expect "--gap-neighbours"
+            -- ${_hf} annotate -if ${_tinyOrbit} -wtd ${_tmp}/never-annotated --gap-neighbours 9)
 hf_cli_test(annotate.missing_boxes --exit 1 --one-line-stderr --expect "/nonexistent/boxes.json"
             -- ${_hf} annotate -if ${_tinyOrbit} -wtd ${_tmp}/never-annotated --boxes /nonexistent/boxes.json)
 hf_cli_test(annotate.tiny --fresh ${_tmp}/annotated-tiny --expect "^annotated 3 frames \\([0-9]+ objects, 0 lost\\)"
@@ -100,7 +102,7 @@ hf_cli_test(export_bop.tiny --fresh ${_tmp}/annotated-tiny-bop --expect "^export
             -- ${_hf} export-bop ${_tmp}/annotated-tiny ${_tmp}/annotated-tiny-bop)
 hf_cli_test(export_bop.not_a_dataset --fresh ${_tmp}/never-exported --exit 1 --one-line-stderr
             --expect "not a dataset folder" -- ${_hf} export-bop ${CMAKE_CURRENT_SOURCE_DIR} ${_tmp}/never-exported)
-set_tests_properties(hf.annotate.no_boxes hf.annotate.bad_click hf.annotate.missing_boxes hf.annotate.tiny
+set_tests_properties(hf.annotate.no_boxes hf.annotate.bad_click hf.annotate.bad_gap_neighbours hf.annotate.missing_boxes hf.annotate.tiny
                      PROPERTIES FIXTURES_REQUIRED hf_synth_tiny)
 set_tests_properties(hf.annotate.tiny PROPERTIES FIXTURES_SETUP hf_annotated_tiny)
 set_tests_properties(hf.annotate.refuses_existing PROPERTIES FIXTURES_REQUIRED "hf_synth_tiny;hf_annotated_tiny")

@@ -76,6 +76,9 @@ void declareAnnotate(ArgParser& parser) {
       .flag({"--no-live-points"}, "label from the model only, not also from live depth points inside a box")
       .flag({"--live-points"}, "also label pixels whose live depth point lies inside a box (the default)")
       .flag({"--no-fill-gaps"}, "leave pixels without model or live depth unlabelled (default: their neighbours' label)")
+      .option({"--gap-neighbours"}, "N", "labelled neighbours (of 8) a gap needs to take their label, 1 to 8", "3")
+      .flag({"--no-live-support"},
+            "let model hits label pixels the live depth contradicts (the masks before session 5; docs/annotate.md)")
       .option({"--min-visible"}, "F", "leave out objects with a smaller visible fraction, 0..1", "0.1")
       .flag({"--append"}, "add the frames to an existing dataset with the same camera")
       .option({"--threads"}, "T", "writer threads (0: one per core)", "0")
@@ -116,6 +119,9 @@ int runAnnotate(const VerbContext& context) {
   if (args.flag("--live-points")) project.mask.labelLivePoints = true;
   if (args.flag("--no-live-points")) project.mask.labelLivePoints = false;
   if (args.flag("--no-fill-gaps")) project.mask.fillGaps = false;
+  if (args.given("--gap-neighbours") || !projectPath)
+    project.mask.gapNeighbours = int(args.integer("--gap-neighbours", 1, 8));
+  if (args.flag("--no-live-support")) project.mask.liveSupport = false;
   if (args.given("--every") || !projectPath) project.every = int(args.integer("--every", 1, 1000000));
   if (args.given("--depth-tolerance") || !projectPath)
     project.mask.depthTolerance = float(args.number("--depth-tolerance", 0.0, 10.0));
