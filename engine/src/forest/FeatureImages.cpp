@@ -145,11 +145,18 @@ DeviceFeatureImages computeFeatureImagesOnDevice(const Device& device, ImageView
   return result;
 }
 
-Image<float> depthMetresFromMillimetres(const Image<std::uint16_t>& depthMm, double metresPerUnit) {
-  Image<float> out(depthMm.width(), depthMm.height());
+namespace detail {
+void depthMetresInto(const Image<std::uint16_t>& depthMm, double metresPerUnit, Image<float>& out) {
+  if (!out.sameSize(depthMm)) out.resize(depthMm.width(), depthMm.height());  // every pixel is written below
   const float scale = float(metresPerUnit);
   const std::int64_t n = depthMm.pixelCount();
   for (std::int64_t i = 0; i < n; ++i) out.data()[i] = depthMm.data()[i] ? float(depthMm.data()[i]) * scale : 0.0f;
+}
+}  // namespace detail
+
+Image<float> depthMetresFromMillimetres(const Image<std::uint16_t>& depthMm, double metresPerUnit) {
+  Image<float> out;
+  detail::depthMetresInto(depthMm, metresPerUnit, out);
   return out;
 }
 

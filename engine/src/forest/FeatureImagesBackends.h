@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "hf/core/Image.h"
 #include "hf/core/PixelTypes.h"
 
 namespace hf::forest::detail {
@@ -13,5 +14,7 @@ void featurePlanesCuda(const Rgb8* color, const float* depthIn, float* depthOut,
                        const float* linear, int w, int h, bool lab, bool fill);
 /// The 256-entry sRGB → linear table the CIELab conversion uses (host memory).
 const float* srgbLinearTable();
+/// depthMetresFromMillimetres into `out` (resized; its memory is reused when the size matches).
+void depthMetresInto(const Image<std::uint16_t>& depthMm, double metresPerUnit, Image<float>& out);
 
 }  // namespace hf::forest::detail

@@ -1,10 +1,12 @@
 #include "forest/ImageStore.h"
 
 #include <algorithm>
+#include <chrono>
 #include <exception>
 #include <utility>
 #include <set>
 
+#include "forest/FeatureImagesBackends.h"
 #include "hf/core/Error.h"
 
 namespace hf::forest::detail {
@@ -34,6 +36,118 @@ std::vector<std::vector<std::int64_t>> ImageStore::batches(const std::vector<std
   return out;
 }
 
+std::unique_ptr<CachedImage> ImageStore::newImage(std::int64_t frame, io::DatasetFrame& raw) const {
+  auto image = std::make_unique<CachedImage>();
+  image->frame = frame;
+  image->intrinsics = reader_.info(reader_.sequenceOf(frame)).intrinsics;
+  image->mask = std::move(raw.mask);
+  image->objects = std::move(raw.objects);
+  image->bytes = estimatedBytes(frame);
+  return image;
+}
+
+std::vector<std::unique_ptr<CachedImage>> ImageStore::loadForHost(const std::vector<std::int64_t>& missing) {
+  // One pass per frame: decode, depth in metres, planes. The frame's decoded colour and
+  // depth are still in cache when the planes read them, and its temporaries (~2.7 MB a
+  // frame) are freed before the thread's next frame, so malloc hands the same memory out
+  // again; reading the whole batch first kept ~0.8 GB of them alive per 300 frames, all
+  // fresh pages (page faults and kernel zeroing were ~10 % of a 1-tree profile).
+  std::vector<std::unique_ptr<CachedImage>> loaded(missing.size());
+  std::vector<std::exception_ptr> errors(missing.size());
+  const long n = long(missing.size());
+  double loadingSeconds = 0, planeSeconds = 0;  // summed over the threads
+  const auto start = std::chrono::steady_clock::now();
+#pragma omp parallel reduction(+ : loadingSeconds, planeSeconds)
+  {
+    Image<float> depth;  // the thread's depth in metres, reused from frame to frame
+#pragma omp for schedule(dynamic, 1)
+    for (long i = 0; i < n; ++i) {
+      try {
+        const std::size_t k = std::size_t(i);
+        const auto t0 = std::chrono::steady_clock::now();
+        io::DatasetFrame raw = reader_.read(missing[k]);
+        const auto t1 = std::chrono::steady_clock::now();
+        depthMetresInto(raw.depthMm, reader_.info(reader_.sequenceOf(missing[k])).depthUnitMetres, depth);
+        auto image = newImage(missing[k], raw);
+        image->host = computeFeatureImages(raw.color.view(), depth.view(), options_);
+        loaded[k] = std::move(image);
+        const auto t2 = std::chrono::steady_clock::now();
+        loadingSeconds += std::chrono::duration<double>(t1 - t0).count();
+        planeSeconds += std::chrono::duration<double>(t2 - t1).count();
+      } catch (...) {
+        errors[std::size_t(i)] = std::current_exception();
+      }
+    }
+  }
+  if (timings_) {  // the pass's wall time, split between the two stages as the threads spent it
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double sum = loadingSeconds + planeSeconds;
+    const double share = sum > 0 ? loadingSeconds / sum : 0.5;
+    timings_->add("image loading", wall * share);
+    timings_->add("integral images", wall * (1 - share));
+  }
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return loaded;
+}
+
+std::vector<std::unique_ptr<CachedImage>> ImageStore::loadForDevice(const std::vector<std::int64_t>& missing,
+                                                                    std::vector<DeviceFeatureImages> recycled) {
+  std::vector<io::DatasetFrame> raw(missing.size());
+  std::vector<std::unique_ptr<CachedImage>> loaded(missing.size());
+  std::vector<std::exception_ptr> errors(missing.size());
+  {
+    ScopedTimer timer(timings_, "image loading");
+    const long n = long(missing.size());
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long i = 0; i < n; ++i) {
+      try {
+        raw[std::size_t(i)] = reader_.read(missing[std::size_t(i)]);
+      } catch (...) {
+        errors[std::size_t(i)] = std::current_exception();
+      }
+    }
+    for (auto& e : errors)
+      if (e) std::rethrow_exception(e);
+  }
+  ScopedTimer timer(timings_, "integral images");
+  const long n = long(missing.size());
+  // Host work of every frame in parallel (depth in metres), then uploads and planes one
+  // frame after another on the device's stream, one synchronisation for the batch.
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long i = 0; i < n; ++i) {
+    try {
+      const std::size_t k = std::size_t(i);
+      auto image = newImage(missing[k], raw[k]);
+      image->depth = depthMetresFromMillimetres(raw[k].depthMm, reader_.info(reader_.sequenceOf(missing[k])).depthUnitMetres);
+      HF_REQUIRE(raw[k].color.sameSize(image->depth),
+                 reader_.paths(missing[k]).color.string() + ": colour and depth sizes differ");
+      loaded[k] = std::move(image);
+    } catch (...) {
+      errors[std::size_t(i)] = std::current_exception();
+    }
+  }
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  if (!builder_) builder_ = std::make_unique<DeviceFeatureImagesBuilder>(device_);
+  for (std::size_t k = 0; k < loaded.size(); ++k) {
+    CachedImage& image = *loaded[k];
+    DeviceFeatureImages reuse;
+    if (!recycled.empty()) {
+      reuse = std::move(recycled.back());
+      recycled.pop_back();
+    }
+    image.device = builder_->build(raw[k].color.view(), image.depth.view(), options_, std::move(reuse));
+    if (options_.fillDepth) {
+      // Sampling must see the filled depth the planes were built from.
+      const std::vector<float> filled = image.device.depthToHost();
+      std::copy(filled.begin(), filled.end(), image.depth.data());
+    }
+  }
+  synchronize(device_);
+  return loaded;
+}
+
 std::vector<const CachedImage*> ImageStore::acquire(const std::vector<std::int64_t>& frames) {
   const std::set<std::int64_t> wanted(frames.begin(), frames.end());
   std::vector<std::int64_t> missing;
@@ -57,76 +171,8 @@ std::vector<const CachedImage*> ImageStore::acquire(const std::vector<std::int64
     }
   }
   if (!missing.empty()) {
-    std::vector<io::DatasetFrame> raw(missing.size());
-    std::vector<std::unique_ptr<CachedImage>> loaded(missing.size());
-    std::vector<std::exception_ptr> errors(missing.size());
-    {
-      ScopedTimer timer(timings_, "image loading");
-      const long n = long(missing.size());
-#pragma omp parallel for schedule(dynamic, 1)
-      for (long i = 0; i < n; ++i) {
-        try {
-          raw[std::size_t(i)] = reader_.read(missing[std::size_t(i)]);
-        } catch (...) {
-          errors[std::size_t(i)] = std::current_exception();
-        }
-      }
-      for (auto& e : errors)
-        if (e) std::rethrow_exception(e);
-    }
-    {
-      ScopedTimer timer(timings_, "integral images");
-      const long n = long(missing.size());
-      const bool cuda = device_.isCuda();
-      // Host work of every frame in parallel: depth in metres, and on the CPU the planes.
-#pragma omp parallel for schedule(dynamic, 1)
-      for (long i = 0; i < n; ++i) {
-        try {
-          const std::size_t k = std::size_t(i);
-          auto image = std::make_unique<CachedImage>();
-          const int sequence = reader_.sequenceOf(missing[k]);
-          const io::DatasetInfo& info = reader_.info(sequence);
-          image->frame = missing[k];
-          image->intrinsics = info.intrinsics;
-          Image<float> depth = depthMetresFromMillimetres(raw[k].depthMm, info.depthUnitMetres);
-          if (cuda) {
-            HF_REQUIRE(raw[k].color.sameSize(depth), reader_.paths(missing[k]).color.string() +
-                                                         ": colour and depth sizes differ");
-            image->depth = std::move(depth);
-          } else {
-            image->host = computeFeatureImages(raw[k].color.view(), depth.view(), options_);
-          }
-          image->mask = std::move(raw[k].mask);
-          image->objects = std::move(raw[k].objects);
-          image->bytes = estimatedBytes(missing[k]);
-          loaded[k] = std::move(image);
-        } catch (...) {
-          errors[std::size_t(i)] = std::current_exception();
-        }
-      }
-      for (auto& e : errors)
-        if (e) std::rethrow_exception(e);
-      // CUDA: uploads and planes one frame after another on the device's stream, one
-      // synchronisation for the batch.
-      if (cuda) {
-        if (!builder_) builder_ = std::make_unique<DeviceFeatureImagesBuilder>(device_);
-        for (std::size_t k = 0; k < loaded.size(); ++k) {
-          CachedImage& image = *loaded[k];
-          DeviceFeatureImages reuse;
-          if (!recycled.empty()) {
-            reuse = std::move(recycled.back());
-            recycled.pop_back();
-          }
-          image.device = builder_->build(raw[k].color.view(), image.depth.view(), options_, std::move(reuse));
-          if (options_.fillDepth) {
-            // Sampling must see the filled depth the planes were built from.
-            const std::vector<float> filled = image.device.depthToHost();
-            std::copy(filled.begin(), filled.end(), image.depth.data());
-          }
-        }
-        synchronize(device_);
-      }
-    }
+    std::vector<std::unique_ptr<CachedImage>> loaded =
+        device_.isCuda() ? loadForDevice(missing, std::move(recycled)) : loadForHost(missing);
     for (auto& image : loaded) {
       cachedBytes_ += image->bytes;
       const std::int64_t f = image->frame;

@@ -48,6 +48,14 @@ class ImageStore {
   std::vector<const CachedImage*> acquire(const std::vector<std::int64_t>& frames);
 
  private:
+  /// A cache entry for `frame` that takes raw's mask and objects.
+  std::unique_ptr<CachedImage> newImage(std::int64_t frame, io::DatasetFrame& raw) const;
+  /// Reads the frames and builds their host planes (CPU backend).
+  std::vector<std::unique_ptr<CachedImage>> loadForHost(const std::vector<std::int64_t>& missing);
+  /// Reads the frames and builds their planes on the GPU, refilling `recycled` planes.
+  std::vector<std::unique_ptr<CachedImage>> loadForDevice(const std::vector<std::int64_t>& missing,
+                                                          std::vector<DeviceFeatureImages> recycled);
+
   const io::DatasetReader& reader_;
   FeatureImageOptions options_;
   Device device_;

@@ -54,6 +54,12 @@ inline void addSample(const HistogramSample& s, std::int64_t* bin,  // [stride]
   }
 }
 
+/// A pixel's (64×64 tile, row, column) order within an image.
+inline std::uint32_t tileKey(std::int16_t sx, std::int16_t sy) {
+  const std::uint32_t x = std::uint16_t(sx), y = std::uint16_t(sy);
+  return ((y >> 6) << 21) | ((x >> 6) << 12) | ((y & 63) << 6) | (x & 63);
+}
+
 class CpuLevelBackend final : public LevelBackend {
  public:
   CpuLevelBackend(std::size_t responseBudgetBytes, bool simd)
@@ -157,9 +163,7 @@ class CpuLevelBackend final : public LevelBackend {
           const TrainingSample& s = samples[i];
           // (image, 64×64 tile, row, column): a tile's plane neighbourhood (±60 pixels at 1 m)
           // mostly stays in L2 while its samples are evaluated (a harness: ~10 % off phase 1).
-          const std::uint32_t x = std::uint16_t(s.x), y = std::uint16_t(s.y);
-          const std::uint32_t tile = ((y >> 6) << 21) | ((x >> 6) << 12) | ((y & 63) << 6) | (x & 63);
-          const std::uint64_t key = (std::uint64_t(std::uint32_t(s.image - first)) << 32) | tile;
+          const std::uint64_t key = (std::uint64_t(std::uint32_t(s.image - first)) << 32) | tileKey(s.x, s.y);
           order_[k++] = OrderEntry{key, i, p.chunkNode};
         }
       // By image (a counting sort; the image is the key's high half), then each image's
@@ -311,9 +315,12 @@ class CpuLevelBackend final : public LevelBackend {
 
   void splitFlags(const std::vector<std::int32_t>& activeNodeOfSample, const std::vector<Feature>& nodeFeature,
                   const std::vector<float>& nodeThreshold, int imageCount, std::vector<std::uint8_t>& flags) override {
-    // The shared kernel over the samples to split, image by image (a counting sort; in
-    // sample order every node's samples run through every image, so the planes of all
-    // images were fetched again for each node), then the flags back in sample order.
+    // The shared kernel over the samples to split, image by image and in (tile, row,
+    // column) order within an image, as phase 1 walks them (a counting sort by image, then
+    // a parallel sort per image). In sample order every node's samples ran through every
+    // image, and by image alone each node's few samples per image still jumped across its
+    // planes (~180 ns a response in a profile, against ~8 in phase 1). Then the flags go
+    // back in sample order.
     const std::int64_t n = std::int64_t(samples_.size());
     std::vector<std::int64_t> start(std::size_t(imageCount) + 1, 0);
     auto localImage = [&](std::int64_t i) {
@@ -324,20 +331,34 @@ class CpuLevelBackend final : public LevelBackend {
       if (const int local = localImage(i); local >= 0) ++start[std::size_t(local) + 1];
     for (int b = 0; b < imageCount; ++b) start[std::size_t(b) + 1] += start[std::size_t(b)];
     const std::int64_t m = start[std::size_t(imageCount)];
-    std::vector<std::int64_t> index(static_cast<std::size_t>(m));
+    std::vector<SplitEntry> entries(static_cast<std::size_t>(m));
+    {
+      std::vector<std::int64_t> next(start.begin(), start.end() - 1);
+      for (std::int64_t i = 0; i < n; ++i)
+        if (const int local = localImage(i); local >= 0) {
+          const TrainingSample& s = samples_[std::size_t(i)];
+          entries[std::size_t(next[std::size_t(local)]++)] = SplitEntry{tileKey(s.x, s.y), std::int32_t(i)};
+        }
+    }
     std::vector<TrainingSample> sorted(static_cast<std::size_t>(m));
     std::vector<std::int32_t> node(static_cast<std::size_t>(m));
-    for (std::int64_t i = 0; i < n; ++i)
-      if (const int local = localImage(i); local >= 0) {
-        const std::int64_t k = start[std::size_t(local)]++;
-        index[std::size_t(k)] = i;
-        sorted[std::size_t(k)] = samples_[std::size_t(i)];
-        node[std::size_t(k)] = activeNodeOfSample[std::size_t(i)];
+    const long images = long(imageCount);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long b = 0; b < images; ++b) {
+      const auto first = entries.begin() + start[std::size_t(b)], last = entries.begin() + start[std::size_t(b) + 1];
+      std::sort(first, last, [](const SplitEntry& x, const SplitEntry& y) {
+        return x.key != y.key ? x.key < y.key : x.sample < y.sample;
+      });
+      for (auto e = first; e != last; ++e) {
+        const std::size_t k = std::size_t(e - entries.begin());
+        sorted[k] = samples_[std::size_t(e->sample)];
+        node[k] = activeNodeOfSample[std::size_t(e->sample)];
       }
+    }
     std::vector<std::uint8_t> sortedFlags(static_cast<std::size_t>(m));
     splitFlagsImpl<Backend::Cpu>(views_.data(), firstImage_, imageCount, sorted.data(), node.data(), nodeFeature.data(),
                                  nodeThreshold.data(), sortedFlags.data(), m);
-    for (std::int64_t k = 0; k < m; ++k) flags[std::size_t(index[std::size_t(k)])] = sortedFlags[std::size_t(k)];
+    for (std::int64_t k = 0; k < m; ++k) flags[std::size_t(entries[std::size_t(k)].sample)] = sortedFlags[std::size_t(k)];
   }
 
   void traverse(const Tree& tree, const std::vector<TrainingSample>& samples, int imageCount,
@@ -398,6 +419,10 @@ class CpuLevelBackend final : public LevelBackend {
     std::int32_t node;    ///< chunk node
   };
   std::vector<OrderEntry> order_, sorted_;
+  struct SplitEntry {
+    std::uint32_t key;    ///< tileKey within its image
+    std::int32_t sample;  ///< index into the samples
+  };
   std::vector<std::int64_t> rowBegin_, rowOf_;
   std::vector<HistogramSample> rowSample_;
   std::vector<float> responses_;
