@@ -15,6 +15,7 @@
 #include "forest/LevelBackend.h"
 #include "forest/LevelKernelsImpl.h"
 #include "forest/ResponsesSimd.h"
+#include "hf/forest/FeatureImages.h"
 
 namespace hf::forest::detail {
 
@@ -53,6 +54,32 @@ inline void addSample(const HistogramSample& s, std::int64_t* bin,  // [stride]
     o[3] += s.squares;
   }
 }
+
+/// Host memory whose contents are rewritten before they are read: neither zeroed nor
+/// copied when it grows, and in blocks advised for huge pages (allocatePlaneMemory). The
+/// histograms (up to 256 MiB) and response rows (128 MiB) in 4 KB pages, zeroed by the
+/// vector first, were ~30 % of a 1-tree run's page faults.
+template <class T>
+class ScratchBlock {
+ public:
+  /// At least n elements (former contents lost when it grows).
+  T* reserve(std::size_t n) {
+    if (n > capacity_) {
+      memory_.reset();
+      memory_.reset(static_cast<T*>(allocatePlaneMemory(n * sizeof(T))));
+      capacity_ = n;
+    }
+    return memory_.get();
+  }
+  T* data() const { return memory_.get(); }
+
+ private:
+  struct Free {
+    void operator()(T* p) const { freePlaneMemory(p, 0); }
+  };
+  std::unique_ptr<T, Free> memory_;
+  std::size_t capacity_ = 0;
+};
 
 /// A pixel's (64×64 tile, row, column) order within an image.
 inline std::uint32_t tileKey(std::int16_t sx, std::int16_t sy) {
@@ -97,11 +124,7 @@ class CpuLevelBackend final : public LevelBackend {
     // pass (in parallel, and just before it adds to them; a serial memset of up to 256 MiB
     // per chunk, page faults included, was ~10 % of a profile with the other thread idle).
     histSize_ = pairs * std::size_t(settings.thresholds + 1) * std::size_t(settings.stride);
-    if (histSize_ > histCapacity_) {
-      hist_.reset();
-      hist_.reset(new std::int64_t[histSize_]);  // default-initialised: no zeroing, no page touched
-      histCapacity_ = histSize_;
-    }
+    hist_.reserve(histSize_);
     histZeroed_ = false;
     picks_.resize(nodes.size() * std::size_t(settings.thresholds));
     thresholdSamplesImpl<Backend::Cpu>(nodes_.data(), picks_.data(), int(nodes_.size()), settings.thresholds,
@@ -145,7 +168,7 @@ class CpuLevelBackend final : public LevelBackend {
     const Feature* features = features_.data();
     const FeatureImagesView* views = views_.data();
     const float* thresholds = thresholds_.data();
-    std::int64_t* hist = hist_.get();
+    std::int64_t* hist = hist_.data();
     const int first = firstImage_;
     const int A = int(nodes_.size());
 
@@ -224,8 +247,7 @@ class CpuLevelBackend final : public LevelBackend {
           rowSample_[std::size_t(row)] = histogramSample(samples[e.sample], relaxed);
         }
       }
-      responses_.resize(std::size_t(rows) * std::size_t(rowWidth));
-      float* responses = responses_.data();
+      float* responses = responses_.reserve(std::size_t(rows) * std::size_t(rowWidth));
       const std::int64_t blockStride = rows * featureBlock;  // floats between blocks
       const OrderEntry* order = order_.data() + s0;
       const std::int64_t* rowOf = rowOf_.data();
@@ -309,7 +331,7 @@ class CpuLevelBackend final : public LevelBackend {
     const std::int64_t pairs = std::int64_t(nodes_.size()) * settings_.featureCount;
     out.resize(std::size_t(pairs));
     scratch_.resize(std::size_t(pairs) * std::size_t(settings_.thresholds));
-    bestSplitsImpl<Backend::Cpu>(hist_.get(), thresholds_.data(), objective.data(), which, scratch_.data(),
+    bestSplitsImpl<Backend::Cpu>(hist_.data(), thresholds_.data(), objective.data(), which, scratch_.data(),
                                  out.data(), pairs, settings_.featureCount, scoreSettings());
   }
 
@@ -331,7 +353,9 @@ class CpuLevelBackend final : public LevelBackend {
       if (const int local = localImage(i); local >= 0) ++start[std::size_t(local) + 1];
     for (int b = 0; b < imageCount; ++b) start[std::size_t(b) + 1] += start[std::size_t(b)];
     const std::int64_t m = start[std::size_t(imageCount)];
-    std::vector<SplitEntry> entries(static_cast<std::size_t>(m));
+    // Members, so that their memory is not fresh (page faults) at every level.
+    std::vector<SplitEntry>& entries = splitEntries_;
+    entries.resize(std::size_t(m));
     {
       std::vector<std::int64_t> next(start.begin(), start.end() - 1);
       for (std::int64_t i = 0; i < n; ++i)
@@ -340,8 +364,10 @@ class CpuLevelBackend final : public LevelBackend {
           entries[std::size_t(next[std::size_t(local)]++)] = SplitEntry{tileKey(s.x, s.y), std::int32_t(i)};
         }
     }
-    std::vector<TrainingSample> sorted(static_cast<std::size_t>(m));
-    std::vector<std::int32_t> node(static_cast<std::size_t>(m));
+    std::vector<TrainingSample>& sorted = splitSamples_;
+    std::vector<std::int32_t>& node = splitNodes_;
+    sorted.resize(std::size_t(m));
+    node.resize(std::size_t(m));
     const long images = long(imageCount);
 #pragma omp parallel for schedule(dynamic, 1)
     for (long b = 0; b < images; ++b) {
@@ -355,7 +381,8 @@ class CpuLevelBackend final : public LevelBackend {
         node[k] = activeNodeOfSample[std::size_t(e->sample)];
       }
     }
-    std::vector<std::uint8_t> sortedFlags(static_cast<std::size_t>(m));
+    std::vector<std::uint8_t>& sortedFlags = splitFlags_;
+    sortedFlags.resize(std::size_t(m));
     splitFlagsImpl<Backend::Cpu>(views_.data(), firstImage_, imageCount, sorted.data(), node.data(), nodeFeature.data(),
                                  nodeThreshold.data(), sortedFlags.data(), m);
     for (std::int64_t k = 0; k < m; ++k) flags[std::size_t(entries[std::size_t(k)].sample)] = sortedFlags[std::size_t(k)];
@@ -371,7 +398,7 @@ class CpuLevelBackend final : public LevelBackend {
   /// Zeroes the chunk's histograms unless a pass's tasks did.
   void zeroHistograms() {
     if (histZeroed_) return;
-    std::int64_t* hist = hist_.get();
+    std::int64_t* hist = hist_.data();
     const long pieces = long((histSize_ + kZeroPiece - 1) / kZeroPiece);
     const std::size_t size = histSize_;
 #pragma omp parallel for schedule(static)
@@ -408,8 +435,8 @@ class CpuLevelBackend final : public LevelBackend {
   LevelSettings settings_;
   std::vector<std::int64_t> picks_;  ///< [nodes, thresholds] the samples of the thresholds
   std::vector<float> thresholds_;
-  std::unique_ptr<std::int64_t[]> hist_;  ///< [histSize_] of histCapacity_
-  std::size_t histSize_ = 0, histCapacity_ = 0;
+  ScratchBlock<std::int64_t> hist_;  ///< [histSize_]
+  std::size_t histSize_ = 0;
   bool histZeroed_ = true;  ///< the chunk's histograms are zero or hold its sums
   std::vector<double> scratch_;
 
@@ -423,9 +450,13 @@ class CpuLevelBackend final : public LevelBackend {
     std::uint32_t key;    ///< tileKey within its image
     std::int32_t sample;  ///< index into the samples
   };
+  std::vector<SplitEntry> splitEntries_;  ///< splitFlags: the samples by (image, tile)
+  std::vector<TrainingSample> splitSamples_;
+  std::vector<std::int32_t> splitNodes_;
+  std::vector<std::uint8_t> splitFlags_;
   std::vector<std::int64_t> rowBegin_, rowOf_;
   std::vector<HistogramSample> rowSample_;
-  std::vector<float> responses_;
+  ScratchBlock<float> responses_;  ///< a segment's response rows
 };
 
 }  // namespace
