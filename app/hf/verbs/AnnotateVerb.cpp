@@ -76,7 +76,8 @@ void declareAnnotate(ArgParser& parser) {
       .flag({"--no-live-points"}, "label from the model only, not also from live depth points inside a box")
       .flag({"--live-points"}, "also label pixels whose live depth point lies inside a box (the default)")
       .flag({"--no-fill-gaps"}, "leave pixels without model or live depth unlabelled (default: their neighbours' label)")
-      .option({"--gap-neighbours"}, "N", "labelled neighbours (of 8) a gap needs to take their label, 1 to 8", "3")
+      .option({"--gap-neighbours"}, "N", "labelled neighbours (of 8) a gap needs to take their label, 1 to 8",
+              std::to_string(annotate::kDefaultGapNeighbours))
       .flag({"--no-live-support"},
             "let model hits label pixels the live depth contradicts (the masks before session 5; docs/annotate.md)")
       .option({"--min-visible"}, "F", "leave out objects with a smaller visible fraction, 0..1", "0.1")

@@ -41,11 +41,6 @@ struct MaskBox {
   std::uint16_t id = 0;
 };
 
-/// Labelled neighbours (of 8) that give a pixel without evidence their label: 3. On the
-/// long benchmark videos 4 is better by 0.4-1.7 points of IoU, on the main job's 4-frame
-/// videos (a model seen from few views) 3 by 1.1 (docs/annotate.md, "Measured", session 5).
-inline constexpr int kDefaultGapNeighbours = 3;
-
 struct MaskParams {
   Intrinsics intrinsics;
   Rigid3f cameraFromWorld;  ///< T_camera_world of this frame
@@ -54,7 +49,7 @@ struct MaskParams {
   bool fillFromLiveDepth = false;  ///< pixels without a model hit use the live depth's point
   bool labelLivePoints = false;    ///< a live point inside a box labels its pixel too
   bool fillGaps = false;           ///< pass two labels pixels without evidence from their neighbours
-  int gapNeighbours = kDefaultGapNeighbours;  ///< labelled neighbours (of 8) that fill a gap
+  int gapNeighbours = 3;  ///< labelled neighbours (of 8) that fill a gap (MaskOptions::gapNeighbours)
   /// Pixels (Chebyshev radius; 0: off): a model hit where the frame has no depth labels the
   /// pixel only when a live point within this radius lies inside the same box.
   int liveSupportRadius = 0;

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "hf/annotate/BoxesFile.h"
+#include "hf/annotate/Mask.h"
 #include "hf/core/Intrinsics.h"
 #include "hf/core/Pose.h"
 
@@ -53,7 +54,7 @@ struct ProjectMaskSettings {
   float minVisibleFraction = 0.1f;  ///< objects seen less are left out of a frame
   bool labelLivePoints = true;      ///< live points inside a box label their pixels too (MaskOptions)
   bool fillGaps = true;             ///< pixels without evidence take their neighbours' label (MaskOptions)
-  int gapNeighbours = 3;            ///< labelled neighbours (of 8) that fill a gap, 1..8 (MaskOptions)
+  int gapNeighbours = kDefaultGapNeighbours;  ///< labelled neighbours (of 8) that fill a gap, 1..8 (MaskOptions)
   bool liveSupport = true;          ///< the live depth vetoes model hits it contradicts (MaskOptions)
 };
 

@@ -29,6 +29,11 @@
 
 namespace hf::annotate {
 
+/// Labelled neighbours (of 8) that give a pixel without evidence their label: 3. On the
+/// long benchmark videos 4 is better by 0.4-1.7 points of IoU, on the main job's 4-frame
+/// videos (a model seen from few views) 3 by 1.1 (docs/annotate.md, "Measured", session 5).
+inline constexpr int kDefaultGapNeighbours = 3;
+
 struct MaskOptions {
   /// Metres; > 0: a pixel whose live depth is known must agree with the model hit
   /// within this distance to be labelled (pixels without live depth keep the model's
@@ -50,7 +55,7 @@ struct MaskOptions {
   /// takes its id when at least `gapNeighbours` of its 8 neighbours have it: the sensor
   /// drops depth at silhouettes, where the fused surface is eroded by about a pixel.
   bool fillGaps = true;
-  int gapNeighbours = 3;  ///< 1..8 (docs/annotate.md, session 5: 3 or 4)
+  int gapNeighbours = kDefaultGapNeighbours;  ///< 1..8
   /// Pixels (0: off): where the frame has no depth, a model hit labels its pixel only when
   /// a live point within this Chebyshev radius lies inside the same box. The TSDF widens
   /// silhouettes into the projector's shadow and into background beyond the sensor's
