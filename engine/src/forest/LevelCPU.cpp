@@ -87,6 +87,31 @@ inline std::uint32_t tileKey(std::int16_t sx, std::int16_t sy) {
   return ((y >> 6) << 21) | ((x >> 6) << 12) | ((y & 63) << 6) | (x & 63);
 }
 
+/// Sorts `entries` by (image, key, sample): a counting sort by image (`imageOf(entry)` in
+/// [0, images)), then each image's run by (key, sample) in parallel — the order of one
+/// global sort without its serial time. `scratch` is the counting sort's buffer (kept by
+/// the caller so its memory is not fresh at every level). Returns where each image's run
+/// starts, [images + 1].
+template <class Entry, class ImageOf>
+std::vector<std::int64_t> sortByImage(std::vector<Entry>& entries, std::vector<Entry>& scratch, std::size_t images,
+                                      ImageOf imageOf) {
+  std::vector<std::int64_t> start(images + 1, 0);
+  for (const Entry& e : entries) ++start[std::size_t(imageOf(e)) + 1];
+  for (std::size_t b = 0; b < images; ++b) start[b + 1] += start[b];
+  scratch.resize(entries.size());
+  {
+    std::vector<std::int64_t> next(start.begin(), start.end() - 1);
+    for (const Entry& e : entries) scratch[std::size_t(next[std::size_t(imageOf(e))]++)] = e;
+  }
+  entries.swap(scratch);
+  const long count = long(images);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long b = 0; b < count; ++b)
+    std::sort(entries.begin() + start[std::size_t(b)], entries.begin() + start[std::size_t(b) + 1],
+              [](const Entry& x, const Entry& y) { return x.key != y.key ? x.key < y.key : x.sample < y.sample; });
+  return start;
+}
+
 class CpuLevelBackend final : public LevelBackend {
  public:
   CpuLevelBackend(std::size_t responseBudgetBytes, bool simd)
@@ -189,25 +214,7 @@ class CpuLevelBackend final : public LevelBackend {
           const std::uint64_t key = (std::uint64_t(std::uint32_t(s.image - first)) << 32) | tileKey(s.x, s.y);
           order_[k++] = OrderEntry{key, i, p.chunkNode};
         }
-      // By image (a counting sort; the image is the key's high half), then each image's
-      // entries sorted in parallel: the order of one global sort, without its serial time.
-      const std::size_t images = views_.size();
-      std::vector<std::int64_t> start(images + 1, 0);
-      for (const OrderEntry& e : order_) ++start[std::size_t(e.key >> 32) + 1];
-      for (std::size_t b = 0; b < images; ++b) start[b + 1] += start[b];
-      sorted_.resize(order_.size());
-      {
-        std::vector<std::int64_t> next(start.begin(), start.end() - 1);
-        for (const OrderEntry& e : order_) sorted_[std::size_t(next[std::size_t(e.key >> 32)]++)] = e;
-      }
-      order_.swap(sorted_);
-      const long imageCount = long(images);
-#pragma omp parallel for schedule(dynamic, 1)
-      for (long b = 0; b < imageCount; ++b)
-        std::sort(order_.begin() + start[std::size_t(b)], order_.begin() + start[std::size_t(b) + 1],
-                  [](const OrderEntry& x, const OrderEntry& y) {
-                    return x.key != y.key ? x.key < y.key : x.sample < y.sample;
-                  });
+      sortByImage(order_, sorted_, views_.size(), [](const OrderEntry& e) { return e.key >> 32; });
     }
 
     // Two phases per segment of the ordered samples, so the response rows fit a budget.
@@ -344,43 +351,31 @@ class CpuLevelBackend final : public LevelBackend {
     // planes (~180 ns a response in a profile, against ~8 in phase 1). Then the flags go
     // back in sample order.
     const std::int64_t n = std::int64_t(samples_.size());
-    std::vector<std::int64_t> start(std::size_t(imageCount) + 1, 0);
-    auto localImage = [&](std::int64_t i) {
-      const int local = samples_[std::size_t(i)].image - firstImage_;
-      return activeNodeOfSample[std::size_t(i)] >= 0 && local >= 0 && local < imageCount ? local : -1;
-    };
-    for (std::int64_t i = 0; i < n; ++i)
-      if (const int local = localImage(i); local >= 0) ++start[std::size_t(local) + 1];
-    for (int b = 0; b < imageCount; ++b) start[std::size_t(b) + 1] += start[std::size_t(b)];
-    const std::int64_t m = start[std::size_t(imageCount)];
     // Members, so that their memory is not fresh (page faults) at every level.
     std::vector<SplitEntry>& entries = splitEntries_;
-    entries.resize(std::size_t(m));
-    {
-      std::vector<std::int64_t> next(start.begin(), start.end() - 1);
-      for (std::int64_t i = 0; i < n; ++i)
-        if (const int local = localImage(i); local >= 0) {
-          const TrainingSample& s = samples_[std::size_t(i)];
-          entries[std::size_t(next[std::size_t(local)]++)] = SplitEntry{tileKey(s.x, s.y), std::int32_t(i)};
-        }
+    entries.clear();
+    for (std::int64_t i = 0; i < n; ++i) {
+      const TrainingSample& s = samples_[std::size_t(i)];
+      const int local = s.image - firstImage_;
+      if (activeNodeOfSample[std::size_t(i)] >= 0 && local >= 0 && local < imageCount)
+        entries.push_back(SplitEntry{tileKey(s.x, s.y), std::int32_t(i)});
     }
+    const std::int64_t m = std::int64_t(entries.size());
+    const std::vector<std::int64_t> start =
+        sortByImage(entries, splitScratch_, std::size_t(imageCount),
+                    [&](const SplitEntry& e) { return samples_[std::size_t(e.sample)].image - firstImage_; });
     std::vector<TrainingSample>& sorted = splitSamples_;
     std::vector<std::int32_t>& node = splitNodes_;
     sorted.resize(std::size_t(m));
     node.resize(std::size_t(m));
     const long images = long(imageCount);
 #pragma omp parallel for schedule(dynamic, 1)
-    for (long b = 0; b < images; ++b) {
-      const auto first = entries.begin() + start[std::size_t(b)], last = entries.begin() + start[std::size_t(b) + 1];
-      std::sort(first, last, [](const SplitEntry& x, const SplitEntry& y) {
-        return x.key != y.key ? x.key < y.key : x.sample < y.sample;
-      });
-      for (auto e = first; e != last; ++e) {
-        const std::size_t k = std::size_t(e - entries.begin());
-        sorted[k] = samples_[std::size_t(e->sample)];
-        node[k] = activeNodeOfSample[std::size_t(e->sample)];
+    for (long b = 0; b < images; ++b)
+      for (std::int64_t k = start[std::size_t(b)]; k < start[std::size_t(b) + 1]; ++k) {
+        const std::int32_t sample = entries[std::size_t(k)].sample;
+        sorted[std::size_t(k)] = samples_[std::size_t(sample)];
+        node[std::size_t(k)] = activeNodeOfSample[std::size_t(sample)];
       }
-    }
     std::vector<std::uint8_t>& sortedFlags = splitFlags_;
     sortedFlags.resize(std::size_t(m));
     splitFlagsImpl<Backend::Cpu>(views_.data(), firstImage_, imageCount, sorted.data(), node.data(), nodeFeature.data(),
@@ -450,7 +445,7 @@ class CpuLevelBackend final : public LevelBackend {
     std::uint32_t key;    ///< tileKey within its image
     std::int32_t sample;  ///< index into the samples
   };
-  std::vector<SplitEntry> splitEntries_;  ///< splitFlags: the samples by (image, tile)
+  std::vector<SplitEntry> splitEntries_, splitScratch_;  ///< splitFlags: the samples by (image, tile)
   std::vector<TrainingSample> splitSamples_;
   std::vector<std::int32_t> splitNodes_;
   std::vector<std::uint8_t> splitFlags_;
