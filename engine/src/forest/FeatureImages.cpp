@@ -1,7 +1,5 @@
 #include "hf/forest/FeatureImages.h"
 
-#include <sys/mman.h>
-
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +10,7 @@
 #include "forest/FeatureImagesBackends.h"
 #include "hf/Config.h"
 #include "hf/core/Error.h"
+#include "hf/core/HugePages.h"
 
 namespace hf::forest {
 
@@ -29,7 +28,7 @@ const float* srgbLinearTable() {
 }
 
 void* allocatePlaneMemory(std::size_t bytes) {
-  constexpr std::size_t kHugePage = std::size_t(2) << 20;
+  constexpr std::size_t kHugePage = kHugePageBytes;
   if (bytes < 2 * kHugePage) {
     if (void* p = std::malloc(bytes ? bytes : 1)) return p;
     throw std::bad_alloc();
@@ -38,7 +37,7 @@ void* allocatePlaneMemory(std::size_t bytes) {
   // round the block up to the next 2 MiB of memory.
   void* p = std::aligned_alloc(kHugePage, (bytes + kHugePage - 1) / kHugePage * kHugePage);
   if (!p) throw std::bad_alloc();
-  madvise(p, bytes / kHugePage * kHugePage, MADV_HUGEPAGE);  // a hint: ignored where THP is off
+  adviseHugePages(p, bytes);
   return p;
 }
 

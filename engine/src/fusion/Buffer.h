@@ -9,13 +9,11 @@
 #include <memory>
 #include <string>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
 
 #include "hf/core/Device.h"
 #include "hf/core/DeviceBuffer.h"
 #include "hf/core/Error.h"
+#include "hf/core/HugePages.h"
 
 namespace hf::fusion::detail {
 
@@ -45,7 +43,7 @@ class Buffer {
                   std::to_string(physical >> 20) + " MiB of memory");
     host_.reset(static_cast<T*>(std::calloc(count, sizeof(T))));
     if (!host_) throw Error(what + ": could not allocate " + std::to_string(bytes >> 20) + " MiB of host memory");
-    adviseHugePages(host_.get(), bytes);
+    if (bytes >= 4 * kHugePageBytes) adviseHugePages(host_.get(), bytes);  // volumes, not small images
   }
 
   T* data() { return device_.isCuda() ? gpu_.data() : host_.get(); }
@@ -79,19 +77,6 @@ class Buffer {
   }
 
  private:
-  /// Asks Linux to back a large buffer (a volume) with 2 MiB pages: integration walks
-  /// voxel columns n^2 voxels apart and rays jump through the volume, so with 4 KiB
-  /// pages nearly every voxel access is a TLB miss. A hint only; errors are ignored.
-  static void adviseHugePages([[maybe_unused]] void* data, [[maybe_unused]] std::uint64_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
-    if (bytes < 4 * kHuge) return;
-    const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
-    const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
-    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#endif
-  }
-
   Device device_;
   std::size_t size_ = 0;
   std::unique_ptr<T, FreeDeleter> host_;
