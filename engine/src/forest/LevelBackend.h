@@ -95,8 +95,10 @@ class LevelBackend {
 };
 
 /// Bytes of response rows the CPU histogram pass holds at a time (a pass over more
-/// samples runs in segments of this size; any size gives the same histograms).
-inline constexpr std::size_t kCpuResponseBudgetBytes = std::size_t(128) << 20;
+/// samples runs in segments of this size; any size gives the same histograms). When a
+/// level's rows fit (Fast: 600,000 samples × 256 features, 614 MB), they are kept until
+/// its split flags, which read the chosen feature's response back instead of computing it.
+inline constexpr std::size_t kCpuResponseBudgetBytes = std::size_t(1) << 30;
 
 /// `simd`: phase 1 in AVX2 where the CPU has it (bit-identical; false forces the scalar kernel, for tests).
 std::unique_ptr<LevelBackend> makeCpuLevelBackend(std::size_t responseBudgetBytes = kCpuResponseBudgetBytes,

@@ -119,14 +119,21 @@ class CpuLevelBackend final : public LevelBackend {
   std::size_t histogramBudgetBytes() const override { return std::size_t(256) << 20; }
   std::int64_t maxPieceSamples() const override { return std::int64_t(1) << 40; }
   void setXlnxTable(const std::vector<double>& table) override { xlnx_ = table; }
-  void setSamples(const std::vector<TrainingSample>& samples) override { samples_ = samples; }
+  void setSamples(const std::vector<TrainingSample>& samples) override {
+    samples_ = samples;
+    rowPass_.assign(samples_.size(), -1);
+    rowAt_.resize(samples_.size());
+    forgetRows();
+  }
   void permuteSamples(const std::vector<std::int32_t>& source) override {
     // The same kernel as the CUDA backend's, so the trainer's permutation is checked here too.
     permuted_.resize(samples_.size());
     permuteSamplesImpl<Backend::Cpu>(samples_.data(), source.data(), permuted_.data(), std::int64_t(samples_.size()));
     samples_.swap(permuted_);
+    forgetRows();  // rowAt_ is indexed by the former sample order
   }
   void setFeatures(const std::vector<Feature>& features) override {
+    forgetRows();  // a new level: the kept rows hold the former features' responses
     features_ = features;
     if (simd_) lanes_ = makeFeatureLanes(features);
     maxPixelMetres_ = 0;
@@ -235,29 +242,43 @@ class CpuLevelBackend final : public LevelBackend {
       featureBlock /= 2;
     const int blocks = (F + featureBlock - 1) / featureBlock;
     const std::int64_t rowWidth = std::int64_t(blocks) * featureBlock;  // floats per row, padded
-    const std::int64_t segment =
-        std::max<std::int64_t>(1, std::int64_t(responseBudgetBytes_ / (sizeof(float) * std::size_t(rowWidth))));
+    const std::int64_t capacity = reserveRows();
+    const std::int64_t segment = std::max<std::int64_t>(1, capacity / rowWidth);
     for (std::int64_t s0 = 0; s0 < n; s0 += segment) {
       const std::int64_t s1 = std::min(n, s0 + segment), rows = s1 - s0;
-      // Rows grouped by node: rowBegin_[a] .. rowBegin_[a + 1].
+      // The segment's rows follow the level's earlier passes (kept for the split flags);
+      // when they do not fit, they overwrite them from the start.
+      if (rowsUsed_ + rows * rowWidth > capacity) forgetRows();
+      const std::int64_t base = rowsUsed_;
+      rowsUsed_ += rows * rowWidth;
+      const std::int64_t blockStride = rows * featureBlock;  // floats between blocks
+      const std::int64_t pass = firstPass_ + std::int64_t(passes_.size());
+      passes_.push_back(RowPass{featureBlock, blockStride});
+      // Rows grouped by node: rowBegin_[a] .. rowBegin_[a + 1]; sample i's row (block 0)
+      // starts at rowAt_[i].
       rowBegin_.assign(std::size_t(A) + 1, 0);
       for (std::int64_t k = s0; k < s1; ++k) ++rowBegin_[std::size_t(order_[std::size_t(k)].node) + 1];
       for (int a = 0; a < A; ++a) rowBegin_[std::size_t(a) + 1] += rowBegin_[std::size_t(a)];
-      rowOf_.resize(std::size_t(rows));
       rowSample_.resize(std::size_t(rows));
       {
         std::vector<std::int64_t> next(rowBegin_.begin(), rowBegin_.end() - 1);
-        for (std::int64_t k = s0; k < s1; ++k) {
-          const OrderEntry& e = order_[std::size_t(k)];
-          const std::int64_t row = next[std::size_t(e.node)]++;
-          rowOf_[std::size_t(k - s0)] = row;
-          rowSample_[std::size_t(row)] = histogramSample(samples[e.sample], relaxed);
+        auto place = [&](std::int32_t i, std::int32_t node) {
+          const std::int64_t row = next[std::size_t(node)]++;
+          rowAt_[std::size_t(i)] = base + row * featureBlock;
+          rowPass_[std::size_t(i)] = pass;
+          rowSample_[std::size_t(row)] = histogramSample(samples[i], relaxed);
+        };
+        if (rows == n) {  // the whole pass: a node's rows in sample order, as the split flags read them
+          for (const HistogramPiece& p : pieces)
+            for (std::int32_t i = p.begin; i < p.end; ++i) place(i, p.chunkNode);
+        } else {
+          for (std::int64_t k = s0; k < s1; ++k) place(order_[std::size_t(k)].sample, order_[std::size_t(k)].node);
         }
       }
-      float* responses = responses_.reserve(std::size_t(rows) * std::size_t(rowWidth));
-      const std::int64_t blockStride = rows * featureBlock;  // floats between blocks
+      float* responses = responses_.data() + base;
       const OrderEntry* order = order_.data() + s0;
-      const std::int64_t* rowOf = rowOf_.data();
+      const std::int64_t* rowAt = rowAt_.data();
+      float* allRows = responses_.data();
       // Every feature field is an integer in [-M, M] (M = boxRadius, 60 for the thesis), so
       // a table of scaleByDepth over [-M, M] per sample replaces 8 conversions per feature.
       const int M = maxPixelMetres_;
@@ -273,7 +294,7 @@ class CpuLevelBackend final : public LevelBackend {
           const TrainingSample& s = samples[order[k].sample];
           const FeatureImagesView& view = views[s.image - first];
           const float inverseDepth = exact::div(1.0f, s.depth);  // as featureResponse computes it
-          float* out = responses + rowOf[k] * featureBlock;  // feature f at out[(f / fb) · blockStride + f % fb]
+          float* out = allRows + rowAt[order[k].sample];  // feature f at out[(f / fb) · blockStride + f % fb]
           if (simd) {  // the same bits, 8 features at a time (ResponsesSimd.h)
             sampleResponsesSimd(lanes, view, s.x, s.y, inverseDepth, out, featureBlock, blockStride);
             continue;
@@ -350,15 +371,50 @@ class CpuLevelBackend final : public LevelBackend {
     // image, and by image alone each node's few samples per image still jumped across its
     // planes (~180 ns a response in a profile, against ~8 in phase 1). Then the flags go
     // back in sample order.
+    //
+    // Most samples need none of that: their responses to every feature of the level are
+    // still in the histogram pass's rows (when the level's rows fit the response budget),
+    // so the chosen feature's response is read back — the same bits as the kernel's, as
+    // phase 1 computes the kernel's responses. Only samples without a kept row, or nodes
+    // whose feature is not one of the level's, go through the kernel.
     const std::int64_t n = std::int64_t(samples_.size());
+    const int A = int(nodeFeature.size());
+    std::vector<int> featureOf(static_cast<std::size_t>(A), -1);  // index in features_, −1: none
+    for (int a = 0; a < A; ++a)
+      for (int f = 0; f < int(features_.size()); ++f)
+        if (features_[std::size_t(f)] == nodeFeature[std::size_t(a)]) {
+          featureOf[std::size_t(a)] = f;
+          break;
+        }
+    const float* kept = responses_.data();
+    // The kept response of sample i's feature, or null (i active, its image in the batch).
+    auto keptResponse = [&](std::int64_t i) -> const float* {
+      const int f = featureOf[std::size_t(activeNodeOfSample[std::size_t(i)])];
+      const std::int64_t pass = rowPass_[std::size_t(i)];
+      if (f < 0 || pass < firstPass_) return nullptr;
+      const RowPass& r = passes_[std::size_t(pass - firstPass_)];
+      return kept + rowAt_[std::size_t(i)] + std::int64_t(f / r.featureBlock) * r.blockStride + f % r.featureBlock;
+    };
+    auto inBatch = [&](std::int64_t i) {
+      const int local = samples_[std::size_t(i)].image - firstImage_;
+      return activeNodeOfSample[std::size_t(i)] >= 0 && local >= 0 && local < imageCount;
+    };
+    std::int64_t recompute = 0;
+#pragma omp parallel for schedule(static) reduction(+ : recompute)
+    for (std::int64_t i = 0; i < n; ++i) {
+      if (!inBatch(i)) continue;
+      if (const float* theta = keptResponse(i))
+        flags[std::size_t(i)] = goesLeft(*theta, nodeThreshold[std::size_t(activeNodeOfSample[std::size_t(i)])]) ? 1 : 0;
+      else
+        ++recompute;
+    }
+    if (recompute == 0) return;
     // Members, so that their memory is not fresh (page faults) at every level.
     std::vector<SplitEntry>& entries = splitEntries_;
     entries.clear();
     for (std::int64_t i = 0; i < n; ++i) {
       const TrainingSample& s = samples_[std::size_t(i)];
-      const int local = s.image - firstImage_;
-      if (activeNodeOfSample[std::size_t(i)] >= 0 && local >= 0 && local < imageCount)
-        entries.push_back(SplitEntry{tileKey(s.x, s.y), std::int32_t(i)});
+      if (inBatch(i) && !keptResponse(i)) entries.push_back(SplitEntry{tileKey(s.x, s.y), std::int32_t(i)});
     }
     const std::int64_t m = std::int64_t(entries.size());
     const std::vector<std::int64_t> start =
@@ -390,6 +446,25 @@ class CpuLevelBackend final : public LevelBackend {
   }
 
  private:
+  /// Floats of response rows the current level may keep, reserved at its first pass:
+  /// every sample's row when they fit the budget (each sample is in at most one pass
+  /// of a level), else the budget (at least one row).
+  std::int64_t reserveRows() {
+    if (rowCapacity_ > 0) return rowCapacity_;
+    const std::int64_t widest = (std::int64_t(settings_.featureCount) + kFeatureBlock - 1) / kFeatureBlock * kFeatureBlock;
+    rowCapacity_ = std::max(widest, std::min(std::int64_t(responseBudgetBytes_ / sizeof(float)),
+                                             std::int64_t(samples_.size()) * widest));
+    responses_.reserve(std::size_t(rowCapacity_));
+    return rowCapacity_;
+  }
+  /// No kept row is valid any more (a new level, new samples, or rows overwritten); the
+  /// next pass reserves again (a no-op unless more rows are needed).
+  void forgetRows() {
+    firstPass_ += std::int64_t(passes_.size());
+    passes_.clear();
+    rowsUsed_ = 0;
+    rowCapacity_ = 0;
+  }
   /// Zeroes the chunk's histograms unless a pass's tasks did.
   void zeroHistograms() {
     if (histZeroed_) return;
@@ -449,9 +524,20 @@ class CpuLevelBackend final : public LevelBackend {
   std::vector<TrainingSample> splitSamples_;
   std::vector<std::int32_t> splitNodes_;
   std::vector<std::uint8_t> splitFlags_;
-  std::vector<std::int64_t> rowBegin_, rowOf_;
+  std::vector<std::int64_t> rowBegin_;
   std::vector<HistogramSample> rowSample_;
-  ScratchBlock<float> responses_;  ///< a segment's response rows
+  /// The level's response rows, pass after pass: [block, row, featureBlock] per pass.
+  ScratchBlock<float> responses_;
+  std::int64_t rowCapacity_ = 0;  ///< floats of responses_ this level uses (0: not reserved yet)
+  std::int64_t rowsUsed_ = 0;     ///< floats written by the level's kept passes
+  struct RowPass {
+    int featureBlock;
+    std::int64_t blockStride;  ///< floats between the pass's blocks
+  };
+  std::vector<RowPass> passes_;  ///< the kept passes, numbered from firstPass_
+  std::int64_t firstPass_ = 0;   ///< numbers below it are forgotten
+  std::vector<std::int64_t> rowPass_;  ///< [samples] number of the pass that holds the sample's row
+  std::vector<std::int64_t> rowAt_;    ///< [samples] where that row's block 0 starts in responses_
 };
 
 }  // namespace

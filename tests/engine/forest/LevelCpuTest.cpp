@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <string>
 #include <random>
 #include <vector>
 
@@ -145,8 +148,9 @@ std::vector<SplitCandidate> definitionSplits(const Level& level) {
   return out;
 }
 
-std::vector<SplitCandidate> backendSplits(const Level& level, std::size_t responseBudgetBytes, bool simd) {
-  const std::unique_ptr<LevelBackend> backend = makeCpuLevelBackend(responseBudgetBytes, simd);
+/// A backend after the level's histogram pass (thresholds and histograms of every node).
+std::unique_ptr<LevelBackend> accumulatedBackend(const Level& level, std::size_t responseBudgetBytes, bool simd) {
+  std::unique_ptr<LevelBackend> backend = makeCpuLevelBackend(responseBudgetBytes, simd);
   backend->setXlnxTable(level.xlnx);
   backend->setSamples(level.samples);
   backend->setFeatures(level.features);
@@ -160,6 +164,11 @@ std::vector<SplitCandidate> backendSplits(const Level& level, std::size_t respon
     pieces.push_back(HistogramPiece{a, std::int32_t(node.begin), std::int32_t(node.begin + node.count)});
   }
   backend->accumulate(pieces);
+  return backend;
+}
+
+std::vector<SplitCandidate> backendSplits(const Level& level, std::size_t responseBudgetBytes, bool simd) {
+  const std::unique_ptr<LevelBackend> backend = accumulatedBackend(level, responseBudgetBytes, simd);
   std::vector<SplitCandidate> out;
   backend->bestSplits(level.objective, kClassObjective, out);
   backend->bestSplits(level.objective, kOffsetObjective, out);
@@ -198,6 +207,64 @@ TEST(LevelCpu, HistogramsInManySegmentsEqualTheDefinition) {
     expectSameSplits(definitionSplits(level), backendSplits(level, rows, simd));
     expectSameSplits(definitionSplits(level), backendSplits(level, 1, simd));  // one row at a time
   }
+}
+
+/// Expects the flags of the definition (flag 2: not split) and some samples on each side.
+void expectDefinitionFlags(const Level& level, const std::vector<std::int32_t>& active,
+                           const std::vector<Feature>& nodeFeature, const std::vector<float>& nodeThreshold,
+                           const std::vector<std::uint8_t>& flags) {
+  int left = 0, right = 0;
+  for (std::size_t i = 0; i < level.samples.size(); ++i) {
+    const TrainingSample& s = level.samples[i];
+    std::uint8_t expected = 2;
+    if (active[i] >= 0)
+      expected = goesLeft(featureResponse(level.views[std::size_t(s.image)], nodeFeature[std::size_t(active[i])], s.x,
+                                          s.y, s.depth),
+                          nodeThreshold[std::size_t(active[i])])
+                     ? 1
+                     : 0;
+    EXPECT_EQ(flags[i], expected) << "sample " << i;
+    left += expected == 1;
+    right += expected == 0;
+  }
+  EXPECT_GT(left, 0);
+  EXPECT_GT(right, 0);
+}
+
+TEST(LevelCpu, SplitFlagsFromTheHistogramRowsEqualTheDefinition) {
+  // After the histogram pass the backend reads the chosen features' responses back from
+  // its rows (all of them kept, or only the last segments' with a small budget); a node
+  // whose feature is not one of the level's goes through the kernel.
+  const Level level = randomLevel(false, 7);
+  const std::size_t row = level.features.size() * sizeof(float);
+  for (const std::size_t budget : {kCpuResponseBudgetBytes, 5 * row, std::size_t(1)})
+    for (const bool simd : {true, false}) {
+      const std::unique_ptr<LevelBackend> backend = accumulatedBackend(level, budget, simd);
+      const int A = int(level.nodes.size());
+      std::vector<std::int32_t> active(level.samples.size(), -1);
+      std::vector<Feature> nodeFeature;
+      std::vector<float> nodeThreshold;
+      for (int a = 0; a < A; ++a) {
+        const NodeSegment& node = level.nodes[std::size_t(a)];
+        for (std::int64_t i = node.begin; i < node.begin + node.count; ++i) active[std::size_t(i)] = a;
+        Feature f = level.features[std::size_t(7 * a + 2)];
+        if (a == 3) f.offset1x = std::int16_t(f.offset1x + 1);  // not a feature of the level
+        // A threshold in the middle of the node's responses: both sides get samples.
+        std::vector<float> theta;
+        for (std::int64_t i = node.begin; i < node.begin + node.count; ++i) {
+          const TrainingSample& s = level.samples[std::size_t(i)];
+          const float r = featureResponse(level.views[std::size_t(s.image)], f, s.x, s.y, s.depth);
+          if (!std::isnan(r)) theta.push_back(r);
+        }
+        std::sort(theta.begin(), theta.end());
+        nodeFeature.push_back(f);
+        nodeThreshold.push_back(theta.empty() ? 0.0f : theta[theta.size() / 2]);
+      }
+      std::vector<std::uint8_t> flags(level.samples.size(), 2);
+      backend->splitFlags(active, nodeFeature, nodeThreshold, int(level.views.size()), flags);
+      SCOPED_TRACE("budget " + std::to_string(budget) + (simd ? ", simd" : ", scalar"));
+      expectDefinitionFlags(level, active, nodeFeature, nodeThreshold, flags);
+    }
 }
 
 TEST(LevelCpu, SplitFlagsEqualTheDefinition) {
