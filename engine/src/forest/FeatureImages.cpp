@@ -1,5 +1,6 @@
 #include "hf/forest/FeatureImages.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -33,11 +34,12 @@ void* allocatePlaneMemory(std::size_t bytes) {
     if (void* p = std::malloc(bytes ? bytes : 1)) return p;
     throw std::bad_alloc();
   }
-  // Aligned to a huge page; only the whole huge pages are advised, so the tail does not
-  // round the block up to the next 2 MiB of memory.
-  void* p = std::aligned_alloc(kHugePage, (bytes + kHugePage - 1) / kHugePage * kHugePage);
+  // Aligned to and rounded up to huge pages, all of them advised: the tail of a block
+  // (a frame's planes are 5.9 MiB) in 4 KiB pages took most of a frame's page faults.
+  const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+  void* p = std::aligned_alloc(kHugePage, rounded);
   if (!p) throw std::bad_alloc();
-  adviseHugePages(p, bytes);
+  adviseHugePages(p, rounded);
   return p;
 }
 
@@ -55,8 +57,32 @@ void checkSizes(ImageView<const Rgb8> color, ImageView<const float> depth) {
 float colourScaleOf(bool lab) { return lab ? 1.0f / float(kLabFixedPointScale) : 1.0f; }
 }  // namespace
 
+void FeatureImages::allocate(int width, int height) {
+  width_ = width;
+  height_ = height;
+  const std::size_t depthAt = (planeCount() * 4 + 63) / 64 * 64;
+  block_.reset(static_cast<std::byte*>(detail::allocatePlaneMemory(depthAt + pixelCount() * sizeof(float))));
+  planes_ = reinterpret_cast<std::uint32_t*>(block_.get());
+  depth_ = reinterpret_cast<float*>(block_.get() + depthAt);
+}
+
+FeatureImages::FeatureImages(const FeatureImages& other) { *this = other; }
+
+FeatureImages& FeatureImages::operator=(const FeatureImages& other) {
+  if (this == &other) return *this;
+  if (!other.block_) {
+    *this = FeatureImages();
+    return *this;
+  }
+  allocate(other.width_, other.height_);
+  cieLab_ = other.cieLab_;
+  std::copy(other.planes_, other.planes_ + planeCount(), planes_);
+  std::copy(other.depth_, other.depth_ + pixelCount(), depth_);
+  return *this;
+}
+
 FeatureImagesView FeatureImages::view() const {
-  return FeatureImagesView{planes_.data(), depth_.data(), width_, height_, colourScaleOf(cieLab_)};
+  return FeatureImagesView{planes_, depth_, width_, height_, colourScaleOf(cieLab_)};
 }
 
 FeatureImagesView DeviceFeatureImages::view() const {
@@ -67,14 +93,10 @@ FeatureImages computeFeatureImages(ImageView<const Rgb8> color, ImageView<const 
                                    const FeatureImageOptions& options) {
   checkSizes(color, depth);
   FeatureImages result;
-  result.width_ = color.width;
-  result.height_ = color.height;
+  result.allocate(color.width, color.height);  // every plane element and depth pixel is written below
   result.cieLab_ = options.useCIELab;
-  result.planes_.resize(std::size_t(color.width + 1) * std::size_t(color.height + 1) * kFeaturePlaneCount);
-  result.depth_.resize(color.width, color.height);
-  detail::featurePlanesCpu(color.data, depth.data, result.depth_.data(), result.planes_.data(),
-                           detail::srgbLinearTable(), color.width, color.height, options.useCIELab,
-                           options.fillDepth);
+  detail::featurePlanesCpu(color.data, depth.data, result.depth_, result.planes_, detail::srgbLinearTable(),
+                           color.width, color.height, options.useCIELab, options.fillDepth);
   return result;
 }
 

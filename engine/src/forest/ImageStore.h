@@ -32,7 +32,7 @@ struct CachedImage {
   FeatureImagesView view() const { return device.width() > 0 ? device.view() : host.view(); }
   /// The query depth in metres (filled if enabled), on the host for sampling; the CPU
   /// backend's planes hold it already, so it is not copied.
-  const Image<float>& queryDepth() const { return host.width() > 0 ? host.depth() : depth; }
+  ImageView<const float> queryDepth() const { return host.width() > 0 ? host.depth() : depth.view(); }
 };
 
 class ImageStore {

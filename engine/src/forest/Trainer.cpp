@@ -99,8 +99,8 @@ void sampleImage(const detail::CachedImage& image, int localImage, int count, co
     info.q = quaternionXyzwPositive(o.cameraFromObject.linear());
     objects[o.id] = info;
   }
-  const Image<float>& depth = image.queryDepth();
-  const int w = depth.width(), h = depth.height();
+  const ImageView<const float> depth = image.queryDepth();
+  const int w = depth.width, h = depth.height;
   HF_REQUIRE(image.mask.sameSize(w, h), where + ": the mask is missing or has the wrong size");
   std::vector<std::vector<std::int32_t>> byClass(static_cast<std::size_t>(classCount));
   std::vector<std::int32_t> all;
@@ -257,6 +257,12 @@ class TreeTrainer {
       }
       for (auto& e : errors)
         if (e) std::rethrow_exception(e);
+      // One allocation each: growing by doubling copied the samples into fresh memory
+      // again and again (~60 MB of page faults per tree).
+      std::size_t total = samples_.size();
+      for (const auto& v : perImage) total += v.size();
+      samples_.reserve(total);
+      quats_.reserve(total);
       for (std::size_t i = 0; i < images.size(); ++i) {
         samples_.insert(samples_.end(), perImage[i].begin(), perImage[i].end());
         quats_.insert(quats_.end(), perImageQ[i].begin(), perImageQ[i].end());

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -132,6 +133,26 @@ TEST(FeatureResponse, DepthFillingFillsHolesFromTheRow) {
   EXPECT_EQ(images.depth()(0, 0), 1.0f);
   EXPECT_EQ(images.depth()(3, 0), 2.0f);  // tie between 1 m and 2 m: the farther
   EXPECT_EQ(images.depth()(7, 0), 2.0f);
+}
+
+TEST(FeatureResponse, FeatureImagesCopyTheirBlock) {
+  // Planes and depth share one block: a copy owns its own, with the same contents.
+  const Frame f = randomFrame(23, 17, 9);
+  FeatureImages images = computeFeatureImages(f.color.view(), f.depth.view(), {true, false});
+  const FeatureImages copy = images;
+  ASSERT_EQ(copy.planes().size(), std::size_t(24 * 18 * kFeaturePlaneCount));
+  EXPECT_NE(copy.planes().data(), images.planes().data());
+  EXPECT_TRUE(std::equal(copy.planes().begin(), copy.planes().end(), images.planes().begin()));
+  EXPECT_NE(copy.depth().data, images.depth().data);
+  for (int y = 0; y < 17; ++y)
+    for (int x = 0; x < 23; ++x) ASSERT_EQ(copy.depth()(x, y), f.depth(x, y));
+  EXPECT_TRUE(copy.useCIELab());
+  EXPECT_EQ(copy.sizeBytes(), images.sizeBytes());
+  const FeatureImages moved = std::move(images);
+  EXPECT_TRUE(std::equal(copy.planes().begin(), copy.planes().end(), moved.planes().begin()));
+  images = FeatureImages();
+  EXPECT_TRUE(images.planes().empty());
+  EXPECT_EQ(images.view().planes, nullptr);
 }
 
 TEST(FeatureResponse, CpuRowWalkGivesThePlanesOfTheCudaPasses) {

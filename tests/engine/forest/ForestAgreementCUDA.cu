@@ -33,7 +33,7 @@ TEST(ForestAgreementCuda, FeaturePlanesAreIdentical) {
       const std::vector<std::uint32_t> host(cpu.planes().begin(), cpu.planes().end());
       EXPECT_EQ(gpu.planesToHost(), host) << "lab " << lab << " fill " << fill;
       const std::vector<float> d = gpu.depthToHost();
-      EXPECT_TRUE(std::equal(d.begin(), d.end(), cpu.depth().data())) << "lab " << lab << " fill " << fill;
+      EXPECT_TRUE(std::equal(d.begin(), d.end(), cpu.depth().data)) << "lab " << lab << " fill " << fill;
     }
 }
 

@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -55,28 +56,45 @@ struct PlaneAllocator {
 };
 }  // namespace detail
 
-/// Host feature planes of one image (value type).
+/// Host feature planes of one image (value type). The planes and the query depth share
+/// one block of plane memory (allocatePlaneMemory: whole huge pages, not zeroed), so a
+/// frame's first touch costs a few page faults instead of ~800 (a fresh page costs
+/// ~10 µs on a VM).
 class FeatureImages {
  public:
   FeatureImages() = default;
+  FeatureImages(const FeatureImages& other);
+  FeatureImages& operator=(const FeatureImages& other);
+  FeatureImages(FeatureImages&&) noexcept = default;
+  FeatureImages& operator=(FeatureImages&&) noexcept = default;
   int width() const { return width_; }
   int height() const { return height_; }
   bool useCIELab() const { return cieLab_; }
   /// [height+1, width+1, kFeaturePlaneCount] interleaved integral planes.
-  std::span<const std::uint32_t> planes() const { return planes_; }
+  std::span<const std::uint32_t> planes() const { return {planes_, planeCount()}; }
   /// [height, width] depth in metres used for queries (filled if fillDepth), 0 = none.
-  const Image<float>& depth() const { return depth_; }
+  ImageView<const float> depth() const { return ImageView<const float>{depth_, width_, height_, width_}; }
   /// A view for CPU code (host pointers).
   FeatureImagesView view() const;
   /// Bytes held (planes + depth).
-  std::size_t sizeBytes() const { return planes_.size() * 4 + depth_.sizeBytes(); }
+  std::size_t sizeBytes() const { return planeCount() * 4 + pixelCount() * sizeof(float); }
 
  private:
   friend FeatureImages computeFeatureImages(ImageView<const Rgb8>, ImageView<const float>, const FeatureImageOptions&);
+  std::size_t planeCount() const {
+    return width_ > 0 ? std::size_t(width_ + 1) * std::size_t(height_ + 1) * kFeaturePlaneCount : 0;
+  }
+  std::size_t pixelCount() const { return std::size_t(width_) * std::size_t(height_); }
+  /// Allocates the block for width × height (contents undefined).
+  void allocate(int width, int height);
+  struct Free {
+    void operator()(std::byte* p) const { detail::freePlaneMemory(p, 0); }
+  };
   int width_ = 0, height_ = 0;
   bool cieLab_ = false;
-  std::vector<std::uint32_t, detail::PlaneAllocator<std::uint32_t>> planes_;
-  Image<float> depth_;
+  std::unique_ptr<std::byte, Free> block_;  ///< planes, then the depth (64-byte aligned)
+  std::uint32_t* planes_ = nullptr;
+  float* depth_ = nullptr;
 };
 
 class DeviceFeatureImagesBuilder;
