@@ -1,6 +1,7 @@
 #include "forest/BinsSimd.h"
 
 #include <limits>
+#include <string>
 
 #include "hf/core/Error.h"
 
@@ -81,7 +82,33 @@ HF_AVX2 void responseBinsSimd(const TransposedThresholds& t, const float* theta,
   }
 }
 
+#define HF_AVX512 __attribute__((target("avx512f")))
+
+HF_AVX512 void addBinsWide(const std::int64_t* delta, int stride, std::int64_t* hist, std::int64_t featureStride,
+                           const int* bins, int n) {
+  HF_REQUIRE(stride >= 1 && stride <= kWideBinStride, "addBinsWide: bins of " + std::to_string(stride) + " entries");
+  if (stride == kWideBinStride) {  // whole registers: stores forward to the next row's load of the same bin
+    const __m512i d = _mm512_loadu_si512(delta);
+    for (int j = 0; j < n; ++j) {
+      std::int64_t* bin = hist + j * featureStride + std::int64_t(bins[j]) * kWideBinStride;
+      _mm512_storeu_si512(bin, _mm512_add_epi64(_mm512_loadu_si512(bin), d));
+    }
+    return;
+  }
+  // Narrower bins: the lanes past `stride` belong to the next bin, maybe another task's.
+  const __mmask8 m = __mmask8((1u << stride) - 1);
+  const __m512i d = _mm512_maskz_loadu_epi64(m, delta);
+  for (int j = 0; j < n; ++j) {
+    std::int64_t* bin = hist + j * featureStride + std::int64_t(bins[j]) * stride;
+    _mm512_mask_storeu_epi64(bin, m, _mm512_add_epi64(_mm512_maskz_loadu_epi64(m, bin), d));
+  }
+}
+
 #else
+
+void addBinsWide(const std::int64_t*, int, std::int64_t*, std::int64_t, const int*, int) {
+  throw Error("addBinsWide: this build has no AVX-512 code");
+}
 
 bool cpuHasSimdBins() { return false; }
 

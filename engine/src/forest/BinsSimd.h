@@ -6,6 +6,7 @@
 // load. Bins are integers from the same compares, so the histograms are those of the
 // scalar kernel (BinsSimdTest compares them); without AVX2 the caller uses responseBin.
 
+#include <cstdint>
 #include <vector>
 
 namespace hf::forest::detail {
@@ -31,5 +32,17 @@ bool cpuHasWideBins();
 /// theta[0, t.n) only. Throws hf::Error in builds without AVX2 code.
 void responseBinsSimd(const TransposedThresholds& t, const float* theta,  // [t.n]
                       int* bins);                                         // [t.padded]
+
+/// The widest histogram bin addBinsWide handles (int64 entries: one AVX-512 register).
+inline constexpr int kWideBinStride = 8;
+
+/// Adds `delta` [stride] to bin bins[j] of n consecutive features' histograms:
+/// hist[j · featureStride + bins[j] · stride + k] += delta[k], k < stride — the sums of
+/// addToHistogram (a sample's class count and offset moments) as one 8-lane integer add
+/// per feature instead of up to five scalar ones. Integer adds: the same histograms in
+/// any order. AVX-512F only (cpuHasWideBins()), stride ≤ kWideBinStride; entries past
+/// `stride` are neither read nor written. Throws hf::Error in builds without it.
+void addBinsWide(const std::int64_t* delta, int stride, std::int64_t* hist, std::int64_t featureStride,
+                 const int* bins, int n);
 
 }  // namespace hf::forest::detail

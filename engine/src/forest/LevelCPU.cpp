@@ -55,6 +55,18 @@ inline void addSample(const HistogramSample& s, std::int64_t* bin,  // [stride]
   }
 }
 
+/// addSample's sums as one bin's entries [stride] (zero elsewhere), for addBinsWide.
+inline void sampleDelta(const HistogramSample& s, int classCount, std::int64_t* delta) {
+  delta[s.label] = 1;
+  if (s.group >= 0) {
+    std::int64_t* o = delta + classCount + 4 * s.group;
+    o[0] = s.x;
+    o[1] = s.y;
+    o[2] = s.z;
+    o[3] = s.squares;
+  }
+}
+
 /// Host memory whose contents are rewritten before they are read: neither zeroed nor
 /// copied when it grows, and in blocks advised for huge pages (allocatePlaneMemory). The
 /// histograms (up to 256 MiB) and response rows (128 MiB) in 4 KB pages, zeroed by the
@@ -208,19 +220,28 @@ class CpuLevelBackend final : public LevelBackend {
     // image's integral planes (and the pixels around the current samples) stay in cache
     // while phase 1 walks the samples. The histograms are integer sums, so the order
     // changes no bit of the result.
-    std::int64_t n = 0;
-    for (const HistogramPiece& p : pieces) n += p.end - p.begin;
+    // Where each piece's samples start in the pass (the pieces' order), for the parallel loops below.
+    const long pieceCount = long(pieces.size());
+    pieceAt_.resize(pieces.size() + 1);
+    pieceAt_[0] = 0;
+    for (std::size_t p = 0; p < pieces.size(); ++p) pieceAt_[p + 1] = pieceAt_[p] + (pieces[p].end - pieces[p].begin);
+    const std::int64_t n = pieceAt_.back();
+    const std::int64_t* pieceAt = pieceAt_.data();
     order_.resize(std::size_t(n));
     {
-      std::size_t k = 0;
-      for (const HistogramPiece& p : pieces)
-        for (std::int32_t i = p.begin; i < p.end; ++i) {
+      OrderEntry* order = order_.data();
+#pragma omp parallel for schedule(dynamic, 1)
+      for (long p = 0; p < pieceCount; ++p) {
+        const HistogramPiece& piece = pieces[std::size_t(p)];
+        std::int64_t k = pieceAt[p];
+        for (std::int32_t i = piece.begin; i < piece.end; ++i) {
           const TrainingSample& s = samples[i];
           // (image, 64×64 tile, row, column): a tile's plane neighbourhood (±60 pixels at 1 m)
           // mostly stays in L2 while its samples are evaluated (a harness: ~10 % off phase 1).
           const std::uint64_t key = (std::uint64_t(std::uint32_t(s.image - first)) << 32) | tileKey(s.x, s.y);
-          order_[k++] = OrderEntry{key, i, p.chunkNode};
+          order[k++] = OrderEntry{key, i, piece.chunkNode};
         }
+      }
       sortByImage(order_, sorted_, views_.size(), [](const OrderEntry& e) { return e.key >> 32; });
     }
 
@@ -257,7 +278,10 @@ class CpuLevelBackend final : public LevelBackend {
       // Rows grouped by node: rowBegin_[a] .. rowBegin_[a + 1]; sample i's row (block 0)
       // starts at rowAt_[i].
       rowBegin_.assign(std::size_t(A) + 1, 0);
-      for (std::int64_t k = s0; k < s1; ++k) ++rowBegin_[std::size_t(order_[std::size_t(k)].node) + 1];
+      if (rows == n)
+        for (const HistogramPiece& p : pieces) rowBegin_[std::size_t(p.chunkNode) + 1] += p.end - p.begin;
+      else
+        for (std::int64_t k = s0; k < s1; ++k) ++rowBegin_[std::size_t(order_[std::size_t(k)].node) + 1];
       for (int a = 0; a < A; ++a) rowBegin_[std::size_t(a) + 1] += rowBegin_[std::size_t(a)];
       rowSample_.resize(std::size_t(rows));
       {
@@ -269,8 +293,26 @@ class CpuLevelBackend final : public LevelBackend {
           rowSample_[std::size_t(row)] = histogramSample(samples[i], relaxed);
         };
         if (rows == n) {  // the whole pass: a node's rows in sample order, as the split flags read them
-          for (const HistogramPiece& p : pieces)
-            for (std::int32_t i = p.begin; i < p.end; ++i) place(i, p.chunkNode);
+          // Piece p's rows start where the node's earlier pieces end; then a piece per task.
+          pieceRow_.resize(pieces.size());
+          for (std::size_t p = 0; p < pieces.size(); ++p) {
+            pieceRow_[p] = next[std::size_t(pieces[p].chunkNode)];
+            next[std::size_t(pieces[p].chunkNode)] += pieces[p].end - pieces[p].begin;
+          }
+          const std::int64_t* pieceRow = pieceRow_.data();
+          std::int64_t* rowAtOut = rowAt_.data();
+          std::int64_t* rowPassOut = rowPass_.data();
+          HistogramSample* rowSampleOut = rowSample_.data();
+#pragma omp parallel for schedule(dynamic, 1)
+          for (long p = 0; p < pieceCount; ++p) {
+            const HistogramPiece& piece = pieces[std::size_t(p)];
+            for (std::int32_t i = piece.begin; i < piece.end; ++i) {
+              const std::int64_t row = pieceRow[p] + (i - piece.begin);
+              rowAtOut[i] = base + row * featureBlock;
+              rowPassOut[i] = pass;
+              rowSampleOut[row] = histogramSample(samples[i], relaxed);
+            }
+          }
         } else {
           for (std::int64_t k = s0; k < s1; ++k) place(order_[std::size_t(k)].sample, order_[std::size_t(k)].node);
         }
@@ -314,6 +356,7 @@ class CpuLevelBackend final : public LevelBackend {
 
       const std::int64_t* rowBegin = rowBegin_.data();
       const HistogramSample* rowSample = rowSample_.data();
+      const bool wideAdds = simd && stride <= kWideBinStride && cpuHasWideBins();
       const bool zero = !histZeroed_;  // the tasks cover every (node, feature): all entries
       histZeroed_ = true;
 #pragma omp parallel
@@ -331,9 +374,16 @@ class CpuLevelBackend final : public LevelBackend {
                       std::int64_t(0));
           if (simd) {  // the same bins, 8 features at a time (BinsSimd.h)
             transposed.assign(thresholds + (pairBase + f0) * T, f1 - f0, T);
+            std::int64_t* blockHist = hist + (pairBase + f0) * (T + 1) * stride;
             for (std::int64_t row = rowBegin[a]; row < rowBegin[a + 1]; ++row) {
               responseBinsSimd(transposed, blockResponses + row * featureBlock, bins.data());
               const HistogramSample& hs = rowSample[row];
+              if (wideAdds) {  // the same sums, one 8-lane add per feature
+                std::int64_t delta[kWideBinStride] = {};
+                sampleDelta(hs, C, delta);
+                addBinsWide(delta, stride, blockHist, std::int64_t(T + 1) * stride, bins.data(), f1 - f0);
+                continue;
+              }
               for (int f = f0; f < f1; ++f)
                 addSample(hs, hist + ((pairBase + f) * (T + 1) + bins[std::size_t(f - f0)]) * stride, C);
             }
@@ -525,6 +575,7 @@ class CpuLevelBackend final : public LevelBackend {
   std::vector<std::int32_t> splitNodes_;
   std::vector<std::uint8_t> splitFlags_;
   std::vector<std::int64_t> rowBegin_;
+  std::vector<std::int64_t> pieceAt_, pieceRow_;  ///< accumulate: each piece's first order entry / row
   std::vector<HistogramSample> rowSample_;
   /// The level's response rows, pass after pass: [block, row, featureBlock] per pass.
   ScratchBlock<float> responses_;

@@ -392,7 +392,9 @@ class TreeTrainer {
       }
 
       // Split flags and partition.
-      std::vector<std::int32_t> activeOfSample(samples_.size(), -1);
+      // Per-level arrays are members, so that their memory is not fresh at every level.
+      std::vector<std::int32_t>& activeOfSample = activeOfSample_;
+      activeOfSample.assign(samples_.size(), -1);
       std::vector<Feature> nodeFeature(active.size());
       std::vector<float> nodeThreshold(active.size(), 0.0f);
       for (std::size_t a = 0; a < active.size(); ++a) {
@@ -403,7 +405,8 @@ class TreeTrainer {
         std::fill(activeOfSample.begin() + begin_[std::size_t(node)],
                   activeOfSample.begin() + begin_[std::size_t(node)] + count_[std::size_t(node)], std::int32_t(a));
       }
-      std::vector<std::uint8_t> flags(samples_.size(), 0);
+      std::vector<std::uint8_t>& flags = flags_;
+      flags.assign(samples_.size(), 0);
       {
         ScopedTimer timer(timings_, "feature responses");
         for (std::size_t b = 0; b < batches_.size(); ++b) {
@@ -414,7 +417,8 @@ class TreeTrainer {
       }
       // Stable partition of each split node's samples (left, then right, each in order),
       // as a permutation that the host arrays and the backend's copy both apply.
-      std::vector<std::int32_t> source(samples_.size());
+      std::vector<std::int32_t>& source = source_;
+      source.resize(samples_.size());
       for (std::size_t i = 0; i < source.size(); ++i) source[i] = std::int32_t(i);
       std::vector<int> next;
       for (std::size_t a = 0; a < active.size(); ++a) {
@@ -444,20 +448,23 @@ class TreeTrainer {
           next.push_back(int(nodes_.size()) - 1);
         }
       }
-      permute(samples_, source);
-      permute(quats_, source);
+      permute(samples_, source, samplesScratch_);
+      permute(quats_, source, quatsScratch_);
       backend_.permuteSamples(source);
       current = std::move(next);
     }
     progress_.update(1.0);
   }
 
-  /// v[i] = former v[source[i]].
+  /// v[i] = former v[source[i]], through `scratch` (kept, so its memory is not fresh at
+  /// every level), on all threads (serial, the other thread waited).
   template <class T>
-  static void permute(std::vector<T>& v, const std::vector<std::int32_t>& source) {
-    std::vector<T> out(v.size());
-    for (std::size_t i = 0; i < v.size(); ++i) out[i] = v[std::size_t(source[i])];
-    v.swap(out);
+  static void permute(std::vector<T>& v, const std::vector<std::int32_t>& source, std::vector<T>& scratch) {
+    scratch.resize(v.size());
+    const long n = long(v.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) scratch[std::size_t(i)] = v[std::size_t(source[std::size_t(i)])];
+    v.swap(scratch);
   }
 
   /// Per-node pieces of samples whose images are in [first, last) (samples of a node are sorted by image).
@@ -594,8 +601,10 @@ class TreeTrainer {
 
   std::vector<std::int64_t> frames_;
   std::vector<std::vector<std::int64_t>> batches_;
-  std::vector<TrainingSample> samples_;
-  std::vector<Quaternion> quats_;
+  std::vector<TrainingSample> samples_, samplesScratch_;
+  std::vector<Quaternion> quats_, quatsScratch_;
+  std::vector<std::int32_t> activeOfSample_, source_;  ///< grow(): per level
+  std::vector<std::uint8_t> flags_;
   std::vector<TreeNode> nodes_;
   std::vector<std::int64_t> begin_, count_;
   std::vector<int> parent_;

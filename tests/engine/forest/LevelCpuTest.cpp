@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <random>
 #include <vector>
 
@@ -33,10 +34,10 @@ struct Level {
   std::vector<double> xlnx;
 };
 
-Level randomLevel(bool relaxed, unsigned seed, bool wideOffsets = false) {
+Level randomLevel(bool relaxed, unsigned seed, bool wideOffsets = false, int classes = 3) {
   std::mt19937 rng(seed);
   Level level;
-  const int w = 48, h = 36, imageCount = 3, classes = 3;
+  const int w = 48, h = 36, imageCount = 3;
   for (int i = 0; i < imageCount; ++i) {
     Image<Rgb8> color(w, h);
     Image<float> depth(w, h);
@@ -197,6 +198,17 @@ TEST(LevelCpu, HistogramsWithoutTheOffsetTableEqualTheDefinition) {
   const Level level = randomLevel(false, 5, true);
   for (const bool simd : {true, false})
     expectSameSplits(definitionSplits(level), backendSplits(level, kCpuResponseBudgetBytes, simd));
+}
+
+TEST(LevelCpu, HistogramsOfEveryBinWidthEqualTheDefinition) {
+  // Bins of 8 entries (4 classes, one offset group: whole AVX-512 adds), 6 (2 classes,
+  // relaxed: masked adds), besides the 7 and 11 of the tests around.
+  for (const auto& [classes, relaxed] : {std::pair{4, false}, std::pair{2, true}}) {
+    const Level level = randomLevel(relaxed, 11, false, classes);
+    SCOPED_TRACE("stride " + std::to_string(level.settings.stride));
+    for (const bool simd : {true, false})
+      expectSameSplits(definitionSplits(level), backendSplits(level, kCpuResponseBudgetBytes, simd));
+  }
 }
 
 TEST(LevelCpu, HistogramsInManySegmentsEqualTheDefinition) {
