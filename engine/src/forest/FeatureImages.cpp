@@ -81,6 +81,10 @@ FeatureImages& FeatureImages::operator=(const FeatureImages& other) {
   return *this;
 }
 
+// Out of line: nvcc warns (#554) about ImageView<const float>'s conversion operator
+// wherever a header instantiates that class.
+ImageView<const float> FeatureImages::depth() const { return ImageView<const float>{depth_, width_, height_, width_}; }
+
 FeatureImagesView FeatureImages::view() const {
   return FeatureImagesView{planes_, depth_, width_, height_, colourScaleOf(cieLab_)};
 }

@@ -73,7 +73,7 @@ class FeatureImages {
   /// [height+1, width+1, kFeaturePlaneCount] interleaved integral planes.
   std::span<const std::uint32_t> planes() const { return {planes_, planeCount()}; }
   /// [height, width] depth in metres used for queries (filled if fillDepth), 0 = none.
-  ImageView<const float> depth() const { return ImageView<const float>{depth_, width_, height_, width_}; }
+  ImageView<const float> depth() const;
   /// A view for CPU code (host pointers).
   FeatureImagesView view() const;
   /// Bytes held (planes + depth).
