@@ -504,7 +504,10 @@ class CpuLevelBackend final : public LevelBackend {
     const std::int64_t widest = (std::int64_t(settings_.featureCount) + kFeatureBlock - 1) / kFeatureBlock * kFeatureBlock;
     rowCapacity_ = std::max(widest, std::min(std::int64_t(responseBudgetBytes_ / sizeof(float)),
                                              std::int64_t(samples_.size()) * widest));
-    responses_.reserve(std::size_t(rowCapacity_));
+    // Grown in steps of 32 MiB, so that a tree with a few more samples than the last one
+    // does not allocate (and fault in) the whole block again.
+    constexpr std::int64_t kStep = (std::int64_t(32) << 20) / std::int64_t(sizeof(float));
+    responses_.reserve(std::size_t((rowCapacity_ + kStep - 1) / kStep * kStep));
     return rowCapacity_;
   }
   /// No kept row is valid any more (a new level, new samples, or rows overwritten); the
