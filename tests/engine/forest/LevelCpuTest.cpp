@@ -294,20 +294,7 @@ TEST(LevelCpu, SplitFlagsEqualTheDefinition) {
   const std::vector<float> nodeThreshold = {0.01f, 0.0f, -3.0f, 5.0f};
   std::vector<std::uint8_t> flags(level.samples.size(), 2);
   backend->splitFlags(active, nodeFeature, nodeThreshold, int(level.views.size()), flags);
-  int left = 0;
-  for (std::size_t i = 0; i < level.samples.size(); ++i) {
-    const TrainingSample& s = level.samples[i];
-    std::uint8_t expected = 2;
-    if (active[i] >= 0)
-      expected = goesLeft(featureResponse(level.views[std::size_t(s.image)], nodeFeature[std::size_t(active[i])], s.x,
-                                          s.y, s.depth),
-                          nodeThreshold[std::size_t(active[i])])
-                     ? 1
-                     : 0;
-    EXPECT_EQ(flags[i], expected) << "sample " << i;
-    left += expected == 1;
-  }
-  EXPECT_GT(left, 0);
+  expectDefinitionFlags(level, active, nodeFeature, nodeThreshold, flags);
 }
 
 }  // namespace
