@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <cstdlib>
 #include <filesystem>
@@ -134,6 +135,32 @@ class MemorySource : public io::FrameSource {
   std::string location_;
 };
 
+// HF_BENCH_ANNOTATE_TRACE: one line per frame on stderr, the tracker's evidence beside
+// its pose error against the generator's exact camera pose (where tracking drifts
+// without being reported lost, docs/fusion.md "Far chair video").
+void traceFrame(std::size_t sequence, const annotate::AnnotatedFrame& frame, const MemorySource& source) {
+  const io::Frame& input = source.frame(std::size_t(frame.sourceIndex));
+  double trueStep = -1.0, errorCm = -1.0, errorDeg = -1.0;
+  if (input.groundTruthPose && frame.sourceIndex > 0) {
+    const io::Frame& before = source.frame(std::size_t(frame.sourceIndex - 1));
+    if (before.groundTruthPose)
+      trueStep = 100.0 * double((before.groundTruthPose->translation() - input.groundTruthPose->translation()).norm());
+  }
+  if (input.groundTruthPose) {
+    const Pose error = input.groundTruthPose->inverse() * frame.worldFromCamera;
+    errorCm = 100.0 * double(error.translation().norm());
+    errorDeg = double(Eigen::AngleAxisf(error.linear()).angle()) * 180.0 / 3.14159265;
+  }
+  const fusion::TrackingResult& t = frame.tracking;
+  std::fprintf(stderr,
+               "trace s%zu f%lld %s%s%s inliers %d/%d (%.1f%%) residual %.2f mm motion %.1f cm %.2f deg (true %.1f cm) "
+               "error %.2f cm %.2f deg\n",
+               sequence, (long long)frame.sourceIndex, fusion::toString(t.state).c_str(), t.good() ? "" : " ",
+               t.good() ? "" : fusion::toString(t.reason).c_str(), t.inliers, t.validPixels,
+               t.validPixels > 0 ? 100.0 * t.inliers / t.validPixels : 0.0, 1e3 * t.residualRms,
+               100.0 * t.motionTranslation, t.motionRotation * 180.0 / 3.14159265, trueStep, errorCm, errorDeg);
+}
+
 // HF_BENCH_ANNOTATE_DEVICE: cpu, cuda, cuda:N or auto (default: the GPU when present).
 Device benchDevice() {
   const char* text = std::getenv("HF_BENCH_ANNOTATE_DEVICE");
@@ -188,12 +215,14 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
       };
       std::map<std::size_t, Dumped> dumped;  // HF_BENCH_ANNOTATE_DUMP only
       const bool dumping = std::getenv("HF_BENCH_ANNOTATE_DUMP") != nullptr;
+      const bool tracing = std::getenv("HF_BENCH_ANNOTATE_TRACE") != nullptr;
       double callbackSeconds = 0.0;
       annotate::AnnotationRun run;
       run.onFrame = [&](const annotate::AnnotatedFrame& frame) {
         const auto start = std::chrono::steady_clock::now();
         ++processed;
         if (frame.annotated) results.push_back({frame.sourceIndex, frame.mask.mask, frame.objects});
+        if (tracing) traceFrame(s, frame, source);
         if (frame.annotated && dumping) dumped[std::size_t(frame.sourceIndex)] = {frame.worldFromCamera, frame.model.depth};
         callbackSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       };
