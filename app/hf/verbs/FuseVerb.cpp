@@ -70,6 +70,12 @@ void declareFuse(ArgParser& parser) {
       .option({"--icp-huber"}, "M", "pairs with a residual beyond M weigh M / residual (0: off)", "0.01")
       .option({"--normal-span"}, "N", "model normals by central differences over +-N voxels (1-4)", "2")
       .option({"--max-depth"}, "M", "ignore depth beyond this (metres)", "5")
+      .option({"--max-pose-std"}, "M",
+              "a frame whose pose std along its weakest direction exceeds M metres is lost (degenerate; 0: off)",
+              "0.00035")
+      .option({"--min-constraint"}, "F",
+              "a frame whose weakest direction holds under F of the normals' information is lost (degenerate; 0: off)",
+              "0.0025")
       .option({"--reset-after"}, "K", "clear the model after K consecutive lost frames (0: never)", "0")
       .flag({"--start-at-ground-truth"}, "start at the source's first ground-truth pose (world = its world frame)")
       .option({"--intrinsics"}, "FILE", "intrinsics of a TUM folder: a camera.json or one line `fx fy cx cy`")
@@ -103,6 +109,8 @@ int runFuse(const VerbContext& context) {
   options.icpHuber = float(args.number("--icp-huber", 0.0, 1.0));
   options.normalSpan = int(args.integer("--normal-span", 1, 4));
   options.maxDepth = float(args.number("--max-depth", 0.5, 100.0));
+  options.maxPoseStd = float(args.number("--max-pose-std", 0.0, 1.0));
+  options.minConstraint = float(args.number("--min-constraint", 0.0, 1.0 / 3.0));
   options.resetAfterLostFrames = int(args.integer("--reset-after", 0, 1000000));
   options.profile = args.flag("--profile");
   const std::vector<double> offset = numberList("--render-offset", args.value("--render-offset"), 3);
@@ -141,10 +149,11 @@ int runFuse(const VerbContext& context) {
     ++processed;
     if (args.flag("--verbose")) {
       char text[256];
-      std::snprintf(text, sizeof text, "frame %lld %s: %d valid, %d inliers, rms %.2f mm, moved %.1f mm %.2f deg\n",
+      std::snprintf(text, sizeof text, "frame %lld %s: %d valid, %d inliers, rms %.2f mm, moved %.1f mm %.2f deg, pose std %.4f mm %.5f deg, weakest %.3f%%\n",
                     (long long)result.frameIndex, fusion::toString(result.state).c_str(), result.validPixels,
                     result.inliers, 1e3 * result.residualRms, 1e3 * result.motionTranslation,
-                    result.motionRotation * 180.0 / M_PI);
+                    result.motionRotation * 180.0 / M_PI, 1e3 * result.poseStdTranslation,
+                    result.poseStdRotation * 180.0 / M_PI, 100.0 * result.weakestConstraint);
       context.err << text;
     }
     if (result.state == fusion::TrackingState::Lost) {

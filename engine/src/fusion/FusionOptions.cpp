@@ -48,6 +48,8 @@ void FusionOptions::validate() const {
   require(minInlierFraction >= 0.0f && minInlierFraction <= 1.0f, "minInlierFraction must be in [0, 1]");
   require(minInliers >= 6, "minInliers must be at least 6 (six unknowns)");
   require(maxResidual > 0.0f && maxTranslation > 0.0f && maxRotation > 0.0f, "failure limits must be positive");
+  require(std::isfinite(maxPoseStd) && maxPoseStd >= 0.0f, "maxPoseStd must be >= 0 metres (0: off)");
+  require(minConstraint >= 0.0f && minConstraint <= 1.0f / 3.0f, "minConstraint must be in [0, 1/3] (0: off)");
   require(resetAfterLostFrames >= 0, "resetAfterLostFrames must be >= 0");
   require(raycastStepFactor > 0.0f && raycastStepFactor <= 1.0f, "raycastStepFactor must be in (0, 1]");
   require(normalSpan >= 1 && normalSpan <= 4, "normalSpan must be 1 to 4 voxels, got " + std::to_string(normalSpan));

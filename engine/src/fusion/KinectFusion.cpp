@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <unistd.h>
@@ -37,6 +38,58 @@ constexpr int kLevels = 3;
 constexpr double kConvergedMetres = 5e-5, kConvergedRadians = 5e-5;
 
 std::string frameName(std::int64_t index) { return "frame " + std::to_string(index); }
+
+// Standard deviations of the pose that the final ICP system leaves (and weakestShare), as in
+// TrackingResult::poseStdTranslation / poseStdRotation. A = sum w J^T J with the twist
+// (omega, t) about the world origin (IcpKernels.h); with constant weights w the
+// least-squares covariance is sigma^2 (J^T J)^-1 = sigma^2 w A^-1, so with the depth and
+// Huber weights the mean weight (the trace of A's translation block over the pair count:
+// the normals are unit) stands in for w. The twist is then moved to the camera centre c
+// (t_c = t + omega x c), so the translation figure does not grow with the distance from
+// the world origin and a turn about a far point shows as its sideways lever.
+constexpr std::int64_t kReferencePixels = 640 * 480;  // the resolution FusionOptions::maxPoseStd is for
+
+struct PoseConstraint {
+  float translationStd = std::numeric_limits<float>::infinity();
+  float rotationStd = std::numeric_limits<float>::infinity();
+  float weakestShare = 0.0f;
+};
+
+// The share of the pairs' (weighted) normal information along the least constrained
+// translation direction: the smallest eigenvalue of A's translation block, sum w n n^T,
+// over its trace (unit normals). 1/3 when the normals are spread evenly, 0 for a single
+// plane; free of the noise level, the pair count and the reference point, unlike the std.
+float weakestShare(const Eigen::Matrix<double, 6, 6>& A) {
+  const Eigen::Matrix3d normals = A.bottomRightCorner<3, 3>();
+  const double trace = normals.trace();
+  if (!(trace > 0.0) || !normals.allFinite()) return 0.0f;
+  const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(normals, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  return float(std::max(0.0, smallest) / trace);
+}
+
+PoseConstraint poseConstraint(const Eigen::Matrix<double, 6, 6>& A, double pairs, double sumSquares,
+                              const Eigen::Vector3d& cameraCentre) {
+  PoseConstraint singular;  // infinite std
+  if (!(pairs > 6.0) || !A.allFinite()) return singular;
+  singular.weakestShare = weakestShare(A);
+  const double meanWeight = A.bottomRightCorner<3, 3>().trace() / pairs;
+  const double variance = sumSquares / (pairs - 6.0) * meanWeight;
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(A);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || !(ldlt.vectorD().minCoeff() > 0.0))
+    return singular;
+  Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Identity();
+  M.bottomLeftCorner<3, 3>() << 0.0, cameraCentre.z(), -cameraCentre.y(),  //
+      -cameraCentre.z(), 0.0, cameraCentre.x(),                               //
+      cameraCentre.y(), -cameraCentre.x(), 0.0;                               // omega x c = -[c]x omega
+  const Eigen::Matrix<double, 6, 6> covariance =
+      variance * M * ldlt.solve(Eigen::Matrix<double, 6, 6>::Identity()) * M.transpose();
+  if (!covariance.allFinite()) return singular;
+  using Solver = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>;
+  const double t = Solver(covariance.bottomRightCorner<3, 3>(), Eigen::EigenvaluesOnly).eigenvalues()(2);
+  const double r = Solver(covariance.topLeftCorner<3, 3>(), Eigen::EigenvaluesOnly).eigenvalues()(2);
+  if (!(t >= 0.0) || !(r >= 0.0)) return singular;
+  return {float(std::sqrt(t)), float(std::sqrt(r)), singular.weakestShare};
+}
 
 /// exp of a twist (omega, t) as a rigid transform (rotation by Rodrigues, translation as is:
 /// the small-step update of point-to-plane ICP).
@@ -289,9 +342,19 @@ struct KinectFusion::State {
     const Pose motion = pose.inverse() * estimate;
     result.motionTranslation = motion.translation().norm();
     result.motionRotation = Eigen::AngleAxisf(motion.linear()).angle();
+    if (evaluatedFinest && inliers >= options.minInliers) {
+      const PoseConstraint c = poseConstraint(lastA, inliers, lastSums[28], estimate.translation().cast<double>());
+      result.poseStdTranslation = c.translationStd;
+      result.poseStdRotation = c.rotationStd;
+      result.weakestConstraint = c.weakestShare;
+    }
 
     const double needed = std::max<double>(options.minInliers, options.minInlierFraction * result.validPixels);
     const std::int64_t framesSinceGood = std::max<std::int64_t>(1, result.frameIndex - lastGoodIndex);
+    // The formal std falls as 1 / sqrt(pairs): the limit is for 640x480 and grows as
+    // sqrt(640 * 480 / pixels) for smaller images.
+    const float poseStdLimit =
+        options.maxPoseStd * std::sqrt(float(kReferencePixels) / float(std::int64_t(intrinsics.width) * intrinsics.height));
     char text[200];
     if (!evaluatedFinest || inliers < needed) {
       std::snprintf(text, sizeof text, "too few inliers (%d < %.0f)", result.inliers, needed);
@@ -305,17 +368,18 @@ struct KinectFusion::State {
       std::snprintf(text, sizeof text, "implausible motion (%.3f m, %.1f deg in %lld frames)", result.motionTranslation,
                     result.motionRotation * 180.0 / M_PI, (long long)framesSinceGood);
       result.reason = LostReason::ImplausibleMotion;
+    } else if (!std::isfinite(result.poseStdTranslation) || result.weakestConstraint < options.minConstraint ||
+               (options.maxPoseStd > 0.0f && result.poseStdTranslation > poseStdLimit)) {
+      std::snprintf(text, sizeof text,
+                    "degenerate geometry (weakest direction %.2f%% of the constraint, limit %.2f%%; pose std %.3f mm, "
+                    "limit %.3f mm; %.4f deg)",
+                    100.0 * result.weakestConstraint, 100.0 * options.minConstraint, 1e3 * result.poseStdTranslation,
+                    1e3 * poseStdLimit, result.poseStdRotation * 180.0 / M_PI);
+      result.reason = LostReason::Degenerate;
     } else {
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(lastA, Eigen::EigenvaluesOnly);
-      const double smallest = eigen.eigenvalues()(0), largest = eigen.eigenvalues()(5);
-      if (!(largest > 0.0) || smallest < 1e-7 * largest) {
-        std::snprintf(text, sizeof text, "degenerate geometry (ICP condition %.1e)", largest > 0 ? smallest / largest : 0.0);
-        result.reason = LostReason::Degenerate;
-      } else {
-        result.state = TrackingState::Tracked;
-        result.pose = estimate;
-        return;
-      }
+      result.state = TrackingState::Tracked;
+      result.pose = estimate;
+      return;
     }
     result.state = TrackingState::Lost;
     result.pose = pose;

@@ -154,11 +154,12 @@ void traceFrame(std::size_t sequence, const annotate::AnnotatedFrame& frame, con
   const fusion::TrackingResult& t = frame.tracking;
   std::fprintf(stderr,
                "trace s%zu f%lld %s%s%s inliers %d/%d (%.1f%%) residual %.2f mm motion %.1f cm %.2f deg (true %.1f cm) "
-               "error %.2f cm %.2f deg\n",
+               "pose std %.4f mm %.5f deg weakest %.3f%% error %.2f cm %.2f deg\n",
                sequence, (long long)frame.sourceIndex, fusion::toString(t.state).c_str(), t.good() ? "" : " ",
                t.good() ? "" : fusion::toString(t.reason).c_str(), t.inliers, t.validPixels,
                t.validPixels > 0 ? 100.0 * t.inliers / t.validPixels : 0.0, 1e3 * t.residualRms,
-               100.0 * t.motionTranslation, t.motionRotation * 180.0 / 3.14159265, trueStep, errorCm, errorDeg);
+               100.0 * t.motionTranslation, t.motionRotation * 180.0 / 3.14159265, trueStep,
+               1e3 * t.poseStdTranslation, t.poseStdRotation * 180.0 / 3.14159265, 100.0 * t.weakestConstraint, errorCm, errorDeg);
 }
 
 // HF_BENCH_ANNOTATE_DEVICE: cpu, cuda, cuda:N or auto (default: the GPU when present).

@@ -62,6 +62,16 @@ struct FusionOptions {
   /// frames allow more): more is implausible motion.
   float maxTranslation = 0.20f;
   float maxRotation = 0.35f;         ///< radians per frame (20 deg), counted the same way
+  /// Metres at 640x480 (the limit grows as sqrt(640 * 480 / pixels) for smaller images:
+  /// the formal std falls as 1 / sqrt(pairs)): a frame whose pose standard deviation along
+  /// the weakest translation direction (TrackingResult::poseStdTranslation) exceeds it is
+  /// Lost (Degenerate); 0: off (only a singular system is). Chosen from the chair videos
+  /// and 7-Scenes (docs/fusion.md "Far chair video"); it depends on the sensor's noise.
+  float maxPoseStd = 0.00035f;
+  /// A frame whose least constrained translation direction holds less than this share of
+  /// the pairs' normal information (TrackingResult::weakestConstraint; 1/3 = even) is Lost
+  /// (Degenerate): a single plane. 0: off.
+  float minConstraint = 0.0025f;
   /// Consecutive lost frames after which the volume is cleared and fusion restarts at
   /// the last good pose (state Reset); 0 never resets automatically.
   int resetAfterLostFrames = 0;
