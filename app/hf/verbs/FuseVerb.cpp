@@ -71,8 +71,8 @@ void declareFuse(ArgParser& parser) {
       .option({"--normal-span"}, "N", "model normals by central differences over +-N voxels (1-4)", "2")
       .option({"--max-depth"}, "M", "ignore depth beyond this (metres)", "5")
       .option({"--max-pose-std"}, "M",
-              "a frame whose pose std along its weakest direction exceeds M metres is lost (degenerate; 0: off)",
-              "0.00035")
+              "a frame whose pose std along its weakest direction exceeds M metres (at 640x480) is lost (degenerate; 0: off)",
+              "0")
       .option({"--min-constraint"}, "F",
               "a frame whose weakest direction holds under F of the normals' information is lost (degenerate; 0: off)",
               "0.0025")

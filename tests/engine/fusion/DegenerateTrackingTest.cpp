@@ -65,7 +65,7 @@ TEST(DegenerateTracking, AWellConstrainedViewIsTrackedWithASmallPoseStd) {
     EXPECT_EQ(result.state, TrackingState::Tracked) << "frame " << i << ": " << result.message;
     EXPECT_GT(result.weakestConstraint, 10.0f * options.minConstraint) << "frame " << i;
     EXPECT_GT(result.poseStdTranslation, 0.0f);
-    EXPECT_LT(result.poseStdTranslation, 4.0f * options.maxPoseStd) << "frame " << i;  // the limit at 160x120
+    EXPECT_LT(result.poseStdTranslation, 0.004f) << "frame " << i;  // a few mm at 160x120
     EXPECT_GT(result.poseStdRotation, 0.0f);
     EXPECT_TRUE(std::isfinite(result.poseStdRotation));
   }

@@ -65,9 +65,11 @@ struct FusionOptions {
   /// Metres at 640x480 (the limit grows as sqrt(640 * 480 / pixels) for smaller images:
   /// the formal std falls as 1 / sqrt(pairs)): a frame whose pose standard deviation along
   /// the weakest translation direction (TrackingResult::poseStdTranslation) exceeds it is
-  /// Lost (Degenerate); 0: off (only a singular system is). Chosen from the chair videos
-  /// and 7-Scenes (docs/fusion.md "Far chair video"); it depends on the sensor's noise.
-  float maxPoseStd = 0.00035f;
+  /// Lost (Degenerate); 0: off (only a singular system is). Off by default: it scales
+  /// with the depth noise, and at 160x120 Kinect-like depth a well-tracked frame's std is
+  /// 3.4 mm. 0.00035 at 640x480 flags the far chair video from frame 9 and no frame of
+  /// the near one or 7-Scenes redkitchen (docs/fusion.md "Far chair video").
+  float maxPoseStd = 0.0f;
   /// A frame whose least constrained translation direction holds less than this share of
   /// the pairs' normal information (TrackingResult::weakestConstraint; 1/3 = even) is Lost
   /// (Degenerate): a single plane. 0: off.
