@@ -39,14 +39,6 @@ constexpr double kConvergedMetres = 5e-5, kConvergedRadians = 5e-5;
 
 std::string frameName(std::int64_t index) { return "frame " + std::to_string(index); }
 
-// Standard deviations of the pose that the final ICP system leaves (and weakestShare), as in
-// TrackingResult::poseStdTranslation / poseStdRotation. A = sum w J^T J with the twist
-// (omega, t) about the world origin (IcpKernels.h); with constant weights w the
-// least-squares covariance is sigma^2 (J^T J)^-1 = sigma^2 w A^-1, so with the depth and
-// Huber weights the mean weight (the trace of A's translation block over the pair count:
-// the normals are unit) stands in for w. The twist is then moved to the camera centre c
-// (t_c = t + omega x c), so the translation figure does not grow with the distance from
-// the world origin and a turn about a far point shows as its sideways lever.
 constexpr std::int64_t kReferencePixels = 640 * 480;  // the resolution FusionOptions::maxPoseStd is for
 
 struct PoseConstraint {
@@ -67,6 +59,14 @@ float weakestShare(const Eigen::Matrix<double, 6, 6>& A) {
   return float(std::max(0.0, smallest) / trace);
 }
 
+// Standard deviations of the pose that the final ICP system leaves, as in
+// TrackingResult::poseStdTranslation / poseStdRotation (and weakestShare). A = sum w J^T J with the twist
+// (omega, t) about the world origin (IcpKernels.h); with constant weights w the
+// least-squares covariance is sigma^2 (J^T J)^-1 = sigma^2 w A^-1, so with the depth and
+// Huber weights the mean weight (the trace of A's translation block over the pair count:
+// the normals are unit) stands in for w. The twist is then moved to the camera centre c
+// (t_c = t + omega x c), so the translation figure does not grow with the distance from
+// the world origin and a turn about a far point shows as its sideways lever.
 PoseConstraint poseConstraint(const Eigen::Matrix<double, 6, 6>& A, double pairs, double sumSquares,
                               const Eigen::Vector3d& cameraCentre) {
   PoseConstraint singular;  // infinite std
