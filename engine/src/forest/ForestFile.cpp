@@ -4,9 +4,10 @@
 
 #include <algorithm>
 #include <cstring>
-#include <regex>
+#include <optional>
 
 #include "hf/core/Error.h"
+#include "hf/core/NumberedName.h"
 #include "hf/io/AtomicFile.h"
 #include "hf/io/Json.h"
 
@@ -297,12 +298,10 @@ std::vector<Tree> readForest(const std::vector<std::filesystem::path>& filesOrFo
   std::vector<std::filesystem::path> files;
   for (const auto& p : filesOrFolder) {
     if (std::filesystem::is_directory(p)) {
-      static const std::regex pattern(R"(tree-(\d+)\.json\.gz)");
-      std::vector<std::pair<long, std::filesystem::path>> found;
+      std::vector<std::pair<long long, std::filesystem::path>> found;
       for (const auto& e : std::filesystem::directory_iterator(p)) {
-        std::smatch m;
-        const std::string n = e.path().filename().string();
-        if (std::regex_match(n, m, pattern)) found.emplace_back(std::stol(m[1]), e.path());
+        const std::optional<long long> n = numberInName(e.path().filename().string(), "tree-", ".json.gz");
+        if (n) found.emplace_back(*n, e.path());
       }
       HF_REQUIRE(!found.empty(), p.string() + ": no tree-<n>.json.gz files in this folder");
       std::sort(found.begin(), found.end());

@@ -3,10 +3,11 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
-#include <regex>
+#include <optional>
 #include <string>
 
 #include "hf/core/Error.h"
+#include "hf/core/NumberedName.h"
 #include "hf/io/AtomicFile.h"
 #include "hf/io/SevenScenesSource.h"
 
@@ -87,14 +88,13 @@ io::TumTrajectory readTrajectory(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw Error("trajectory " + path.string() + " does not exist");
   if (!std::filesystem::is_directory(path, ec)) return io::readTumTrajectory(path);
-  static const std::regex poseName(R"(frame-(\d+)\.pose\.txt)");
   io::TumTrajectory trajectory;
   for (const auto& entry : std::filesystem::directory_iterator(path)) {
     const std::string name = entry.path().filename().string();
-    std::smatch match;
-    if (!std::regex_match(name, match, poseName)) continue;
+    const std::optional<long long> index = numberInName(name, "frame-", ".pose.txt");
+    if (!index) continue;
     io::TimedPose timed;
-    timed.timestamp = double(std::stoll(match[1].str())) / 30.0;
+    timed.timestamp = double(*index) / 30.0;
     timed.pose = io::parseSevenScenesPose(io::readFileText(entry.path()), entry.path().string());
     trajectory.push_back(timed);
   }
