@@ -29,21 +29,20 @@ const float* srgbLinearTable() {
 }
 
 void* allocatePlaneMemory(std::size_t bytes) {
-  constexpr std::size_t kHugePage = kHugePageBytes;
-  if (bytes < 2 * kHugePage) {
+  if (bytes < 2 * kHugePageBytes) {
     if (void* p = std::malloc(bytes ? bytes : 1)) return p;
     throw std::bad_alloc();
   }
   // Aligned to and rounded up to huge pages, all of them advised: the tail of a block
   // (a frame's planes are 5.9 MiB) in 4 KiB pages took most of a frame's page faults.
-  const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-  void* p = std::aligned_alloc(kHugePage, rounded);
+  const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+  void* p = std::aligned_alloc(kHugePageBytes, rounded);
   if (!p) throw std::bad_alloc();
   adviseHugePages(p, rounded);
   return p;
 }
 
-void freePlaneMemory(void* p, std::size_t) { std::free(p); }
+void freePlaneMemory(void* p) { std::free(p); }
 
 }  // namespace detail
 

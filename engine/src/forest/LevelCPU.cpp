@@ -87,7 +87,7 @@ class ScratchBlock {
 
  private:
   struct Free {
-    void operator()(T* p) const { freePlaneMemory(p, 0); }
+    void operator()(T* p) const { freePlaneMemory(p); }
   };
   std::unique_ptr<T, Free> memory_;
   std::size_t capacity_ = 0;

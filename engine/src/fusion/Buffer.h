@@ -9,7 +9,6 @@
 #include <memory>
 #include <string>
 
-
 #include "hf/core/Device.h"
 #include "hf/core/DeviceBuffer.h"
 #include "hf/core/Error.h"

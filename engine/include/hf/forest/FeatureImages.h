@@ -29,31 +29,12 @@ struct FeatureImageOptions {
 };
 
 namespace detail {
-/// Raw host memory for PlaneAllocator (FeatureImages.cpp); throws std::bad_alloc.
+/// Host memory for feature planes (FeatureImages.cpp): not zeroed (every element is
+/// written once), and large blocks are aligned to, rounded up to and advised for
+/// transparent huge pages, so the first touch of a frame's ~6 MB costs a few page faults
+/// instead of ~1500. Throws std::bad_alloc.
 void* allocatePlaneMemory(std::size_t bytes);
-void freePlaneMemory(void* p, std::size_t bytes);
-
-/// Host memory for feature planes: elements are not zeroed on allocation (every one is
-/// written once), and large blocks are aligned to and advised for transparent huge pages,
-/// so the first touch of a frame's ~6 MB costs a few page faults instead of ~1500.
-template <class T>
-struct PlaneAllocator {
-  using value_type = T;
-  PlaneAllocator() = default;
-  template <class U>
-  PlaneAllocator(const PlaneAllocator<U>&) {}
-  T* allocate(std::size_t n) { return static_cast<T*>(allocatePlaneMemory(n * sizeof(T))); }
-  void deallocate(T* p, std::size_t n) { freePlaneMemory(p, n * sizeof(T)); }
-  template <class U>
-  void construct(U* p) {
-    ::new (static_cast<void*>(p)) U;  // default-initialised: no zeroing
-  }
-  template <class U, class... A>
-  void construct(U* p, A&&... args) {
-    ::new (static_cast<void*>(p)) U(static_cast<A&&>(args)...);
-  }
-  friend bool operator==(const PlaneAllocator&, const PlaneAllocator&) { return true; }
-};
+void freePlaneMemory(void* p);
 }  // namespace detail
 
 /// Host feature planes of one image (value type). The planes and the query depth share
@@ -88,7 +69,7 @@ class FeatureImages {
   /// Allocates the block for width × height (contents undefined).
   void allocate(int width, int height);
   struct Free {
-    void operator()(std::byte* p) const { detail::freePlaneMemory(p, 0); }
+    void operator()(std::byte* p) const { detail::freePlaneMemory(p); }
   };
   int width_ = 0, height_ = 0;
   bool cieLab_ = false;
