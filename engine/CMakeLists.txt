@@ -14,6 +14,13 @@ foreach(module ${HF_ENGINE_MODULES})
   endif()
 endforeach()
 
+if(HF_HAVE_CUDA)
+  # Object masks must equal the CPU's bit for bit (ids, counts, visible fractions): no
+  # fused multiply-adds in that kernel, as the host's x86-64 baseline has none either
+  # (a contracted box-face test flipped a few pixels on an H100).
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/annotate/MaskCUDA.cu PROPERTIES COMPILE_OPTIONS "--fmad=false")
+endif()
+
 add_library(hf_engine STATIC ${_sources})
 add_library(hf::engine ALIAS hf_engine)
 hf_target_defaults(hf_engine)
