@@ -72,6 +72,10 @@ void declareAnnotate(ArgParser& parser) {
       .flag({"--use-gt-poses"}, "use the source's ground-truth camera poses instead of tracking")
       .option({"--every", "-k"}, "N", "annotate every N-th frame of the source", "1")
       .option({"--frames", "-n"}, "N", "read at most N source frames (required for a live sensor)")
+      .option({"--photometric"}, "W",
+              "tracking also aligns the colour images' intensities, weight W (0: depth alone, for colour not registered "
+              "to depth)",
+              "0.01")
       .option({"--depth-tolerance"}, "M", "metres: label only where the live depth agrees with the model (0: off)", "0")
       .flag({"--no-live-points"}, "label from the model only, not also from live depth points inside a box")
       .flag({"--live-points"}, "also label pixels whose live depth point lies inside a box (the default)")
@@ -123,6 +127,8 @@ int runAnnotate(const VerbContext& context) {
   if (args.given("--gap-neighbours") || !projectPath)
     project.mask.gapNeighbours = int(args.integer("--gap-neighbours", 1, 8));
   if (args.flag("--no-live-support")) project.mask.liveSupport = false;
+  if (args.given("--photometric") || !projectPath)
+    project.tracking.photometricWeight = float(args.number("--photometric", 0.0, 1000.0));
   if (args.given("--every") || !projectPath) project.every = int(args.integer("--every", 1, 1000000));
   if (args.given("--depth-tolerance") || !projectPath)
     project.mask.depthTolerance = float(args.number("--depth-tolerance", 0.0, 10.0));

@@ -68,6 +68,10 @@ void declareFuse(ArgParser& parser) {
       .option({"--icp-angle"}, "DEG", "reject point pairs whose normals differ by more than this (degrees)", "20")
       .flag({"--icp-equal-weights"}, "weigh every point pair the same (default: by (1 m / depth)^3)")
       .option({"--icp-huber"}, "M", "pairs with a residual beyond M weigh M / residual (0: off)", "0.01")
+      .option({"--photometric"}, "W",
+              "also align the colour images' intensities, weight W m^2 per intensity^2 (0.01 is a good start; needs "
+              "colour registered to depth; 0: depth alone)",
+              "0")
       .option({"--normal-span"}, "N", "model normals by central differences over +-N voxels (1-4)", "2")
       .option({"--max-depth"}, "M", "ignore depth beyond this (metres)", "5")
       .option({"--max-pose-std"}, "M",
@@ -107,6 +111,7 @@ int runFuse(const VerbContext& context) {
   options.icpAngleThreshold = float(args.number("--icp-angle", 0.1, 180.0) * M_PI / 180.0);
   options.icpDepthWeights = !args.flag("--icp-equal-weights");
   options.icpHuber = float(args.number("--icp-huber", 0.0, 1.0));
+  options.photometricWeight = float(args.number("--photometric", 0.0, 1000.0));
   options.normalSpan = int(args.integer("--normal-span", 1, 4));
   options.maxDepth = float(args.number("--max-depth", 0.5, 100.0));
   options.maxPoseStd = float(args.number("--max-pose-std", 0.0, 1.0));

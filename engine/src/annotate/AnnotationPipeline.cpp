@@ -166,6 +166,7 @@ AnnotatorOptions annotatorOptionsFor(const AnnotationProject& project, const std
   AnnotatorOptions options;
   options.fusion.volumeSize = project.volume.size;
   options.fusion.voxelsPerSide = project.volume.voxels;
+  options.fusion.photometricWeight = project.tracking.photometricWeight;
   options.useGroundTruthPoses = project.useGroundTruthPoses;
   options.mask.depthTolerance = project.mask.depthTolerance;
   options.mask.floorMargin = project.mask.floorMargin;

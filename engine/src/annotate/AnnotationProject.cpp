@@ -54,6 +54,8 @@ void AnnotationProject::validate(const std::string& context) const {
     throw Error(context + ": mask depth tolerance and floor margin must be >= 0");
   if (!(mask.minVisibleFraction >= 0.0f && mask.minVisibleFraction <= 1.0f))
     throw Error(context + ": mask min visible fraction must be in [0, 1]");
+  if (!(tracking.photometricWeight >= 0.0f) || !std::isfinite(tracking.photometricWeight))
+    throw Error(context + ": tracking photometric weight must be >= 0");
   if (every < 1) throw Error(context + ": every must be >= 1");
   for (std::size_t i = 0; i < edits.size(); ++i) {
     const BoxEdit& e = edits[i];
@@ -99,6 +101,10 @@ std::string projectToJson(const AnnotationProject& p) {
   w.field("gap_neighbours", p.mask.gapNeighbours);
   w.field("live_support", p.mask.liveSupport);
   w.endObject();
+  w.key("tracking");
+  w.beginObject();
+  w.field("photometric", p.tracking.photometricWeight);
+  w.endObject();
   w.field("every", p.every);
   w.key("edits");
   w.beginArray();
@@ -122,7 +128,7 @@ AnnotationProject parseProjectJson(std::string_view text, const std::string& nam
   const io::JsonDocument document = io::JsonDocument::parse(text, name);
   const io::JsonValue root = document.root();
   root.requireObject();
-  root.requireOnlyKeys({"version", "source", "intrinsics", "volume", "poses", "mask", "every", "edits"});
+  root.requireOnlyKeys({"version", "source", "intrinsics", "volume", "poses", "mask", "tracking", "every", "edits"});
   if (root.field("version").int32() != 1) root.field("version").fail("must be 1");
   AnnotationProject p;
   p.source = root.field("source").string();
@@ -167,6 +173,13 @@ AnnotationProject parseProjectJson(std::string_view text, const std::string& nam
     }
     for (const char* key : {"depth_tolerance", "floor_margin"})
       if (auto v = mask->optionalField(key); v && v->number() < 0.0) v->fail("must be >= 0");
+  }
+  if (auto tracking = root.optionalField("tracking")) {
+    tracking->requireOnlyKeys({"photometric"});
+    if (auto v = tracking->optionalField("photometric")) {
+      if (!(v->number() >= 0.0)) v->fail("must be >= 0");
+      p.tracking.photometricWeight = float(v->number());
+    }
   }
   if (auto every = root.optionalField("every")) p.every = every->int32(1, 1000000);
   if (auto edits = root.optionalField("edits")) {

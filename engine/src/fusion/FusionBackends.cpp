@@ -61,6 +61,15 @@ void vertexNormalMap(const Device& device, const float* depth, Float3* vertices,
                      vertexNormalMapCuda(depth, vertices, normals, w, h, fx, fy, cx, cy, depthJump));
 }
 
+void intensity(const Device& device, const Rgb8* color, float* out, int w, int h) {
+  HF_FUSION_DISPATCH("intensity", intensityCpu(color, out, w, h), intensityCuda(color, out, w, h));
+}
+
+void downsampleIntensity(const Device& device, const float* intensity, float* out, int w, int h) {
+  HF_FUSION_DISPATCH("downsampleIntensity", downsampleIntensityCpu(intensity, out, w, h),
+                     downsampleIntensityCuda(intensity, out, w, h));
+}
+
 void integrate(const Device& device, const IntegrateParams& params, const float* depth, const Rgb8* color,
                TsdfVoxel* tsdf, ColorVoxel* colors) {
   HF_FUSION_DISPATCH("integrate", integrateCpu(params, depth, color, tsdf, colors),

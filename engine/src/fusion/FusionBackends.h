@@ -18,6 +18,8 @@ void bilateralFilterCpu(const float* depth, float* out, int w, int h, float sigm
 void downsampleCpu(const float* depth, float* out, int w, int h, float sigmaDepth);
 void vertexNormalMapCpu(const float* depth, Float3* vertices, Float3* normals, int w, int h, float fx, float fy,
                        float cx, float cy, float depthJump);
+void intensityCpu(const Rgb8* color, float* out, int w, int h);
+void downsampleIntensityCpu(const float* intensity, float* out, int w, int h);
 void integrateCpu(const IntegrateParams& params, const float* depth, const Rgb8* color, TsdfVoxel* tsdf,
                  ColorVoxel* colors);
 void raycastCpu(const RaycastParams& params, const TsdfVoxel* tsdf, const ColorVoxel* colors,
@@ -31,6 +33,8 @@ void bilateralFilterCuda(const float* depth, float* out, int w, int h, float sig
 void downsampleCuda(const float* depth, float* out, int w, int h, float sigmaDepth);
 void vertexNormalMapCuda(const float* depth, Float3* vertices, Float3* normals, int w, int h, float fx, float fy,
                        float cx, float cy, float depthJump);
+void intensityCuda(const Rgb8* color, float* out, int w, int h);
+void downsampleIntensityCuda(const float* intensity, float* out, int w, int h);
 void integrateCuda(const IntegrateParams& params, const float* depth, const Rgb8* color, TsdfVoxel* tsdf,
                  ColorVoxel* colors);
 void raycastCuda(const RaycastParams& params, const TsdfVoxel* tsdf, const ColorVoxel* colors,
@@ -48,6 +52,9 @@ void bilateralFilter(const Device& device, const float* depth, float* out, int w
 void downsample(const Device& device, const float* depth, float* out, int w, int h, float sigmaDepth);
 void vertexNormalMap(const Device& device, const float* depth, Float3* vertices, Float3* normals, int w, int h,
                      float fx, float fy, float cx, float cy, float depthJump);
+/// Grey intensity (5x5 binomial) of a colour image, and its low-passed next pyramid level.
+void intensity(const Device& device, const Rgb8* color, float* out, int w, int h);
+void downsampleIntensity(const Device& device, const float* intensity, float* out, int w, int h);
 void integrate(const Device& device, const IntegrateParams& params, const float* depth, const Rgb8* color,
                TsdfVoxel* tsdf, ColorVoxel* colors);
 void raycast(const Device& device, const RaycastParams& params, const TsdfVoxel* tsdf, const ColorVoxel* colors,

@@ -44,6 +44,13 @@ void FusionOptions::validate() const {
   require(icpIterations[0] + icpIterations[1] + icpIterations[2] > 0, "icpIterations must not all be 0");
   require(icpDistanceThreshold > 0.0f, "icpDistanceThreshold must be positive");
   require(std::isfinite(icpHuber) && icpHuber >= 0.0f, "icpHuber must be >= 0 metres (0: off)");
+  require(std::isfinite(photometricWeight) && photometricWeight >= 0.0f,
+          "photometricWeight must be >= 0 (0: off), got " + std::to_string(photometricWeight));
+  require(std::isfinite(photometricHuber) && photometricHuber >= 0.0f, "photometricHuber must be >= 0 (0: off)");
+  for (std::size_t i = 0; i < photometricIterations.size(); ++i)
+    require(photometricIterations[i] >= 0 && photometricIterations[i] <= 100,
+            "photometricIterations[" + std::to_string(i) + "] must be in [0, 100], got " +
+                std::to_string(photometricIterations[i]));
   require(icpAngleThreshold > 0.0f && icpAngleThreshold <= 3.1416f, "icpAngleThreshold must be in (0, pi]");
   require(minInlierFraction >= 0.0f && minInlierFraction <= 1.0f, "minInlierFraction must be in [0, 1]");
   require(minInliers >= 6, "minInliers must be at least 6 (six unknowns)");

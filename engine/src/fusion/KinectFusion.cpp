@@ -33,7 +33,15 @@ using namespace detail;
 
 namespace {
 
-constexpr int kLevels = 3;
+// Pyramid levels: the geometric ICP runs on the finest three (FusionOptions::icpIterations),
+// the photometric term also on a fourth (80x60 at 640x480), whose blurred intensities
+// reach across a fast frame's step of several centimetres at 2-3 m.
+constexpr int kLevels = 4;
+constexpr int kGeometricLevels = 3;
+constexpr int kMinPhotometricWidth = 64;
+// The photometric refinement is undone when it leaves fewer than this share of the depth
+// pairs, or a depth residual RMS above growth * before + slack (metres).
+constexpr double kPhotometricInlierShare = 0.9, kPhotometricResidualGrowth = 1.25, kPhotometricResidualSlack = 0.0005;
 // An ICP level stops early once an update moves less than this.
 constexpr double kConvergedMetres = 5e-5, kConvergedRadians = 5e-5;
 
@@ -131,6 +139,11 @@ struct KinectFusion::State {
   std::array<Buffer<float>, kLevels> depthLevels;
   std::array<Buffer<Float3>, kLevels> liveVertices, liveNormals;
   std::array<Intrinsics, kLevels> levelIntrinsics;
+  // Grey-intensity pyramids of the photometric term (FusionOptions::photometricWeight):
+  // this frame's, and that of the frame the model maps were rendered at (swapped in
+  // after each raycast, so the pair always describes one camera).
+  std::array<Buffer<float>, kLevels> liveIntensity, modelIntensity;
+  bool liveHasIntensity = false, modelHasIntensity = false;
   // The model maps at modelPose (world frame; depth: camera z), raycast after each
   // integrated frame: the next frame's ICP target and modelView()'s source.
   Buffer<Float3> modelVertices, modelNormals;
@@ -192,9 +205,17 @@ struct KinectFusion::State {
   void uploadAndPreprocess(const io::Frame& frame) {
     timed("preprocess", [&] {
       rawDepth.upload(frame.depth.data());
-      const bool withColor = options.colorVolume && !frame.color.empty();
+      const bool photometric = options.photometricWeight > 0.0f;
+      const bool withColor = (options.colorVolume || photometric) && !frame.color.empty();
       if (withColor) colorImage.upload(frame.color.data());
       const int w = intrinsics.width, h = intrinsics.height;
+      liveHasIntensity = photometric && withColor;
+      if (liveHasIntensity) {
+        detail::intensity(device, colorImage.data(), liveIntensity[0].data(), w, h);
+        for (int level = 1; level < kLevels; ++level)
+          downsampleIntensity(device, liveIntensity[level - 1].data(), liveIntensity[level].data(),
+                              levelIntrinsics[level - 1].width, levelIntrinsics[level - 1].height);
+      }
       detail::cleanDepth(device, rawDepth.data(), cleanDepth.data(), std::int64_t(w) * h, options.minDepth,
                          options.maxDepth);
       bilateralFilter(device, cleanDepth.data(), depthLevels[0].data(), w, h, options.bilateralSigmaSpace,
@@ -262,6 +283,14 @@ struct KinectFusion::State {
     viewParts = 0;
   }
 
+  /// After raycastModel at this frame's pose: this frame's intensity describes the new
+  /// model maps (the next frame's photometric target).
+  void keepIntensityForModel() {
+    std::swap(liveIntensity, modelIntensity);
+    modelHasIntensity = liveHasIntensity;
+    liveHasIntensity = false;
+  }
+
   /// Brings the model-map parts asked for to the host (once per frame) and empties the
   /// parts that are not current.
   const RaycastImages& modelView(unsigned parts) const {
@@ -287,17 +316,36 @@ struct KinectFusion::State {
     return view;
   }
 
-  /// ICP of the live pyramid against the model maps, from the last good pose.
+  /// ICP of the live pyramid against the model maps, from the last good pose; then, with
+  /// the photometric term on and both intensities at hand, the joint refinement.
   void track(TrackingResult& result) {
     ScopedTimer timer(&timings, "track");
     Pose estimate = pose;
     const Pose modelFromWorld = modelPose.inverse();
     double lastSums[kIcpTerms] = {};
-    Eigen::Matrix<double, 6, 6> lastA = Eigen::Matrix<double, 6, 6>::Zero();
-    bool evaluatedFinest = false;
+    // The final full-resolution systems: geometric (the pose std) and, when the
+    // photometric term ran, joint (the weakest share: texture constrains too).
+    Eigen::Matrix<double, 6, 6> lastA = Eigen::Matrix<double, 6, 6>::Zero(), jointA = lastA;
+    bool evaluatedFinest = false, evaluatedJoint = false;
+    const bool photometric = options.photometricWeight > 0.0f && liveHasIntensity && modelHasIntensity;
+    float gain = 1.0f;  // exposure of the live frame relative to the model's, re-estimated each iteration
+    // Stage 0: depth alone, from the last pose (its basin is wide); stage 1, with colour:
+    // depth and intensity together from there (the intensity's basin is a few pixels).
+    Pose geometricEstimate = estimate;
+    double geometricSums[kIcpTerms] = {};
+    for (int stage = 0; stage < (photometric ? 2 : 1); ++stage) {
+    if (stage == 1) {
+      geometricEstimate = estimate;
+      std::copy(lastSums, lastSums + kIcpTerms, geometricSums);
+    }
     for (int level = kLevels - 1; level >= 0; --level) {
       const Intrinsics& k = levelIntrinsics[level];
-      for (int iteration = 0; iteration < options.icpIterations[level]; ++iteration) {
+      const int geometric = level < kGeometricLevels ? options.icpIterations[std::size_t(level)] : 0;
+      // Levels under kMinPhotometricWidth pixels across hold too few pairs for the intensity term.
+      const int photometricIterations =
+          k.width >= kMinPhotometricWidth ? options.photometricIterations[std::size_t(level)] : 0;
+      const int iterations = stage == 0 ? geometric : photometricIterations;
+      for (int iteration = 0; iteration < iterations; ++iteration) {
         IcpParams p;
         p.worldFromLive = Rigid3f::fromPose(estimate);
         p.modelFromWorld = Rigid3f::fromPose(modelFromWorld);
@@ -313,6 +361,19 @@ struct KinectFusion::State {
         p.cosAngleThreshold = std::cos(options.icpAngleThreshold);
         p.depthWeights = options.icpDepthWeights;
         p.huber = options.icpHuber;
+        if (stage == 1) {
+          p.liveIntensity = liveIntensity[level].data();
+          p.modelIntensity = modelIntensity[level].data();
+          p.levelFx = k.fx;
+          p.levelFy = k.fy;
+          p.levelCx = k.cx;
+          p.levelCy = k.cy;
+          p.photometricWeight = options.photometricWeight;
+          p.photometricHuber = options.photometricHuber;
+          p.photometricGain = gain;
+          p.liveSupport = 2;
+          p.modelSupport = (2 << level) + 1;
+        }
         double sums[kIcpTerms];
         icpReduce(device, p, liveVertices[level].data(), liveNormals[level].data(), modelVertices.data(),
                   modelNormals.data(), icpScratch.data(), sums);
@@ -324,14 +385,35 @@ struct KinectFusion::State {
         for (int i = 0; i < 6; ++i) b(i) = sums[21 + i];
         if (level == 0) {
           std::copy(sums, sums + kIcpTerms, lastSums);
-          lastA = A;
+          if (stage == 0) lastA = A;
+          if (stage == 1) {
+            jointA = A;
+            evaluatedJoint = true;
+          }
           evaluatedFinest = true;
+        }
+        if (stage == 1 && sums[31] > 100.0 && sums[30] > 0.0) {
+          const float g = float(sums[29] / sums[30]);
+          if (std::isfinite(g) && g > 0.25f && g < 4.0f) gain = g;
         }
         if (sums[27] < 6.0) break;  // nothing to solve at this level
         const Eigen::Matrix<double, 6, 1> xi = A.ldlt().solve(b);
         if (!xi.allFinite()) break;
         estimate = orthonormalised(twistToPose(xi) * estimate);
         if (xi.head<3>().norm() < kConvergedRadians && xi.tail<3>().norm() < kConvergedMetres) break;
+      }
+    }
+    }
+    // The intensities may pull the pose where the depth no longer fits (a wrong minimum of
+    // the texture, colour not registered to depth): then the depth's estimate stands.
+    if (photometric && evaluatedJoint && geometricSums[27] > 0.0) {
+      const double before = std::sqrt(geometricSums[28] / geometricSums[27]);
+      const double after = lastSums[27] > 0.0 ? std::sqrt(lastSums[28] / lastSums[27]) : HUGE_VAL;
+      if (lastSums[27] < kPhotometricInlierShare * geometricSums[27] ||
+          after > kPhotometricResidualGrowth * before + kPhotometricResidualSlack) {
+        estimate = geometricEstimate;
+        std::copy(geometricSums, geometricSums + kIcpTerms, lastSums);
+        evaluatedJoint = false;
       }
     }
     timer.stop();
@@ -346,7 +428,7 @@ struct KinectFusion::State {
       const PoseConstraint c = poseConstraint(lastA, inliers, lastSums[28], estimate.translation().cast<double>());
       result.poseStdTranslation = c.translationStd;
       result.poseStdRotation = c.rotationStd;
-      result.weakestConstraint = c.weakestShare;
+      result.weakestConstraint = evaluatedJoint ? float(weakestShare(jointA)) : c.weakestShare;
     }
 
     const double needed = std::max<double>(options.minInliers, options.minInlierFraction * result.validPixels);
@@ -436,13 +518,18 @@ KinectFusion::KinectFusion(const Intrinsics& intrinsics, const FusionOptions& op
   const std::size_t pixels = std::size_t(intrinsics.width) * intrinsics.height;
   s.rawDepth = Buffer<float>(device, pixels);
   s.cleanDepth = Buffer<float>(device, pixels);
-  if (options.colorVolume) s.colorImage = Buffer<Rgb8>(device, pixels);
+  const bool photometric = options.photometricWeight > 0.0f;
+  if (options.colorVolume || photometric) s.colorImage = Buffer<Rgb8>(device, pixels);
   for (int level = 0; level < kLevels; ++level) {
     s.levelIntrinsics[level] = intrinsics.pyramidLevel(level);
     const std::size_t n = std::size_t(s.levelIntrinsics[level].width) * s.levelIntrinsics[level].height;
     s.depthLevels[level] = Buffer<float>(device, n);
     s.liveVertices[level] = Buffer<Float3>(device, n);
     s.liveNormals[level] = Buffer<Float3>(device, n);
+    if (photometric) {
+      s.liveIntensity[level] = Buffer<float>(device, n);
+      s.modelIntensity[level] = Buffer<float>(device, n);
+    }
   }
   s.modelVertices = Buffer<Float3>(device, pixels);
   s.modelNormals = Buffer<Float3>(device, pixels);
@@ -502,6 +589,7 @@ TrackingResult KinectFusion::processFrame(const io::Frame& frame) {
   result.pose = s.pose;
   s.integrateAt(s.pose, withColor);
   s.raycastModel(s.pose);
+  s.keepIntensityForModel();
   s.empty = false;
   result.integrated = true;
   return result;
@@ -523,6 +611,7 @@ TrackingResult KinectFusion::integrateAtPose(const io::Frame& frame, const Pose&
   result.pose = T_world_camera;
   s.integrateAt(T_world_camera, s.options.colorVolume && !frame.color.empty());
   s.raycastModel(T_world_camera);
+  s.keepIntensityForModel();
   s.empty = false;
   s.lostRun = 0;
   s.lastGoodIndex = frame.index;
@@ -540,6 +629,7 @@ void KinectFusion::reset() {
   s.lostRun = 0;
   s.hasModelView = false;
   s.viewParts = 0;
+  s.modelHasIntensity = false;
 }
 
 Pose KinectFusion::pose() const { return state_->pose; }

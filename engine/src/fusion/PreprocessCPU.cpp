@@ -17,4 +17,9 @@ void vertexNormalMapCpu(const float* depth, Float3* vertices, Float3* normals, i
   vertexNormalMapImpl<Backend::Cpu>(depth, vertices, normals, w, h, fx, fy, cx, cy, depthJump);
 }
 
+void intensityCpu(const Rgb8* color, float* out, int w, int h) { intensityImpl<Backend::Cpu>(color, out, w, h); }
+void downsampleIntensityCpu(const float* intensity, float* out, int w, int h) {
+  downsampleIntensityImpl<Backend::Cpu>(intensity, out, w, h);
+}
+
 }  // namespace hf::fusion::detail

@@ -17,4 +17,9 @@ void vertexNormalMapCuda(const float* depth, Float3* vertices, Float3* normals, 
   vertexNormalMapImpl<Backend::Cuda>(depth, vertices, normals, w, h, fx, fy, cx, cy, depthJump);
 }
 
+void intensityCuda(const Rgb8* color, float* out, int w, int h) { intensityImpl<Backend::Cuda>(color, out, w, h); }
+void downsampleIntensityCuda(const float* intensity, float* out, int w, int h) {
+  downsampleIntensityImpl<Backend::Cuda>(intensity, out, w, h);
+}
+
 }  // namespace hf::fusion::detail

@@ -51,4 +51,20 @@ void vertexNormalMapImpl(const float* depth,  // [h, w]
   });
 }
 
+template <Backend B>
+void intensityImpl(const Rgb8* color,  // [h, w]
+                   float* out,         // [h, w]
+                   int w, int h) {
+  parallelFor<B>(std::int64_t(w) * h, [=] HF_HD(std::int64_t i) { out[i] = intensityPixel(color, w, h, int(i % w), int(i / w)); });
+}
+
+template <Backend B>
+void downsampleIntensityImpl(const float* intensity,  // [h, w]
+                             float* out,              // [h / 2, w / 2]
+                             int w, int h) {
+  const int ow = w / 2, oh = h / 2;
+  parallelFor<B>(std::int64_t(ow) * oh,
+                 [=] HF_HD(std::int64_t i) { out[i] = downsampleIntensityPixel(intensity, w, h, int(i % ow), int(i / ow)); });
+}
+
 }  // namespace hf::fusion::detail

@@ -1,13 +1,15 @@
 #pragma once
 // Per-pixel maths of depth preprocessing, shared by the CPU and CUDA backends:
-// depth clean-up, bilateral filter, 2x2 pyramid downsampling, vertex and normal maps.
-// Depth is metres with 0 = none; vertices and normals are camera-frame Float3 with
-// x = NaN where invalid.
+// depth clean-up, bilateral filter, 2x2 pyramid downsampling, vertex and normal maps,
+// and the intensity pyramid of the photometric term. Depth is metres with 0 = none;
+// vertices and normals are camera-frame Float3 with x = NaN where invalid; intensity is
+// grey in [0, 1].
 
 #include <cmath>
 
 #include "fusion/KernelMath.h"
 #include "hf/core/HostDevice.h"
+#include "hf/core/PixelTypes.h"
 #include "hf/fusion/Float3.h"
 
 namespace hf::fusion::detail {
@@ -105,6 +107,47 @@ HF_HD_INLINE Float3 normalPixel(const Float3* vertices,  // [h, w]
   n = (1.0f / len) * n;
   if (dot(n, c) > 0.0f) n = -1.0f * n;
   return n;
+}
+
+/// Grey intensity in [0, 1] at pixel (x, y), smoothed by a 5x5 binomial (sigma 1 px,
+/// clamped at the border). The photometric term interpolates and differentiates it
+/// between pixel centres, which only holds for a band-limited image: on sharp or
+/// aliased texture the cost favours whole-pixel alignment, i.e. the last pose, and a
+/// moving camera's tracked motion lags (measured: docs/fusion.md).
+HF_HD_INLINE float intensityPixel(const Rgb8* color,  // [h, w]
+                                  int w, int h, int x, int y) {
+  const float kernel[5] = {1.0f / 16, 4.0f / 16, 6.0f / 16, 4.0f / 16, 1.0f / 16};
+  float sum = 0.0f;
+  for (int dy = -2; dy <= 2; ++dy) {
+    const int yy = y + dy < 0 ? 0 : (y + dy >= h ? h - 1 : y + dy);
+    float row = 0.0f;
+    for (int dx = -2; dx <= 2; ++dx) {
+      const int xx = x + dx < 0 ? 0 : (x + dx >= w ? w - 1 : x + dx);
+      const Rgb8 c = color[yy * w + xx];
+      row += kernel[dx + 2] * (0.299f * float(c.r) + 0.587f * float(c.g) + 0.114f * float(c.b));
+    }
+    sum += kernel[dy + 2] * row;
+  }
+  return sum * (1.0f / 255.0f);
+}
+
+/// One pixel of the next intensity level: a 4x4 binomial (1 3 3 1) / 8 per axis about
+/// the 2x2 block's centre (clamped at the border), so the centre moves as
+/// Intrinsics::pyramidLevel's does and the level is low-passed before it is decimated.
+HF_HD_INLINE float downsampleIntensityPixel(const float* intensity,  // [h, w] finer level
+                                            int w, int h, int x, int y) {
+  const float kernel[4] = {0.125f, 0.375f, 0.375f, 0.125f};
+  float sum = 0.0f;
+  for (int dy = 0; dy < 4; ++dy) {
+    const int yy = 2 * y - 1 + dy < 0 ? 0 : (2 * y - 1 + dy >= h ? h - 1 : 2 * y - 1 + dy);
+    float row = 0.0f;
+    for (int dx = 0; dx < 4; ++dx) {
+      const int xx = 2 * x - 1 + dx < 0 ? 0 : (2 * x - 1 + dx >= w ? w - 1 : 2 * x - 1 + dx);
+      row += kernel[dx] * intensity[yy * w + xx];
+    }
+    sum += kernel[dy] * row;
+  }
+  return sum;
 }
 
 }  // namespace hf::fusion::detail

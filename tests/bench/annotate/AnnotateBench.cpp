@@ -20,7 +20,10 @@
 // sequences are generated once into $TMPDIR/hf-bench-annotate-<frames>. For experiments:
 // HF_BENCH_ANNOTATE_ONLY=s runs sequence s alone, HF_BENCH_ANNOTATE_FLOOR_MARGIN (metres)
 // HF_BENCH_ANNOTATE_FILL_GAPS (0/1), _GAP_NEIGHBOURS (1..8) and _LIVE_SUPPORT (0/1) override
-// the project's mask settings (the masks before session 5: _GAP_NEIGHBOURS=3 _LIVE_SUPPORT=0).
+// the project's mask settings (the masks before session 5: _GAP_NEIGHBOURS=3 _LIVE_SUPPORT=0);
+// HF_BENCH_ANNOTATE_PHOTOMETRIC the tracking's photometric weight (0: depth alone, as before
+// session 7); HF_BENCH_ANNOTATE_NOISE=none|depth|colour renders the sequences with the
+// Kinect model off, or with only its depth or only its colour effects.
 // BM_MaskKernel times the mask alone (three boxes, 640x480, from a model depth: upload of
 // the model and live depth, both passes, download of the mask) on each device present.
 
@@ -63,8 +66,12 @@ int envInt(const char* name, int fallback) {
 // scene, alternating near and far), generated once.
 std::vector<fs::path> syntheticSequences(int frames, int sequences) {
   const char* tmp = std::getenv("TMPDIR");
+  // HF_BENCH_ANNOTATE_NOISE (experiments): "none" renders without the Kinect model,
+  // "depth" keeps only its depth effects, "colour" only its colour effects.
+  const char* noiseText = std::getenv("HF_BENCH_ANNOTATE_NOISE");
+  const std::string noise = noiseText ? noiseText : "";
   const fs::path root = fs::path(tmp ? tmp : "/tmp") / ("hf-bench-annotate-" + std::to_string(frames) + "-" +
-                                                       std::to_string(sequences));
+                                                       std::to_string(sequences) + (noise.empty() ? "" : "-" + noise));
   synth::PresetOptions options;
   options.frames = frames;
   const fs::path models = fs::path(HF_SHARED_DATA) / "models";
@@ -79,6 +86,20 @@ std::vector<fs::path> syntheticSequences(int frames, int sequences) {
     chosen.push_back(scene);
   }
   set.scenes = chosen;
+  const synth::KinectNoiseParameters none = synth::KinectNoiseParameters::none();
+  if (noise == "none") set.noise = none;
+  if (noise == "depth") {
+    set.noise.colourNoise = none.colourNoise;
+    set.noise.blur = none.blur;
+    set.noise.exposure = none.exposure;
+  }
+  if (noise == "colour") {
+    synth::KinectNoiseParameters colour = none;
+    colour.colourNoise = set.noise.colourNoise;
+    colour.blur = set.noise.blur;
+    colour.exposure = set.noise.exposure;
+    set.noise = colour;
+  }
   std::vector<fs::path> folders;
   for (const synth::Scene& scene : set.scenes) folders.push_back(root / "tum" / synth::sequenceFolderName(scene, scene.sequences[0]));
   if (!fs::exists(root / "scene.json")) {
@@ -199,6 +220,7 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
       if (const char* gaps = std::getenv("HF_BENCH_ANNOTATE_FILL_GAPS")) project.mask.fillGaps = std::atoi(gaps) != 0;
       if (const char* n = std::getenv("HF_BENCH_ANNOTATE_GAP_NEIGHBOURS")) project.mask.gapNeighbours = std::atoi(n);
       if (const char* support = std::getenv("HF_BENCH_ANNOTATE_LIVE_SUPPORT")) project.mask.liveSupport = std::atoi(support) != 0;
+      if (const char* w = std::getenv("HF_BENCH_ANNOTATE_PHOTOMETRIC")) project.tracking.photometricWeight = float(std::atof(w));
       project.mask.labelLivePoints = state.range(2) == 1;
       for (const annotate::WorldBox& box : annotate::readBoxesFile(tum / "boxes.json")) project.setBox(0, box);
       MemorySource source(*io::openFrameSource(project.source));

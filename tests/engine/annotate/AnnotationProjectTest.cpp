@@ -46,6 +46,7 @@ TEST(AnnotationProject, WriteThenReadGivesTheSameProject) {
   p.mask.fillGaps = false;
   p.mask.gapNeighbours = 6;  // default 3
   p.mask.liveSupport = false;  // default true
+  p.tracking.photometricWeight = 0.0f;  // default 0.01
   p.every = 3;
   p.setBox(0, box(1, 0.0f));
   p.removeBox(7, 1);
@@ -65,6 +66,7 @@ TEST(AnnotationProject, WriteThenReadGivesTheSameProject) {
   EXPECT_FALSE(q.mask.fillGaps);
   EXPECT_EQ(q.mask.gapNeighbours, 6);
   EXPECT_FALSE(q.mask.liveSupport);
+  EXPECT_EQ(q.tracking.photometricWeight, 0.0f);
   EXPECT_EQ(q.every, 3);
   ASSERT_EQ(q.edits.size(), 2u);
   EXPECT_EQ(q.edits[1].kind, BoxEdit::Kind::Remove);
@@ -100,6 +102,12 @@ TEST(AnnotationProject, BadInputNamesTheFileAndTheField) {
   EXPECT_NE(errorOf(R"({"version":1,"source":"x","mask":{"gap_neighbours":9}})").find("gap_neighbours"), std::string::npos);
   EXPECT_NE(errorOf(R"({"version":1,"source":"x","mask":{"gap_neighbours":0}})").find("gap_neighbours"), std::string::npos);
   EXPECT_NE(errorOf(R"({"version":1,"source":"x","mask":{"live_support":1}})").find("live_support"), std::string::npos);
+  EXPECT_NE(errorOf(R"({"version":1,"source":"x","tracking":{"photometric":-1}})").find("photometric"), std::string::npos);
+  EXPECT_NE(errorOf(R"({"version":1,"source":"x","tracking":{"icp":1}})").find("icp"), std::string::npos);
+  EXPECT_EQ(parseProjectJson(R"({"version":1,"source":"x"})", "p.json").tracking.photometricWeight, 0.01f);
+  EXPECT_EQ(parseProjectJson(R"({"version":1,"source":"x","tracking":{"photometric":0.5}})", "p.json")
+                .tracking.photometricWeight,
+            0.5f);
   EXPECT_NE(errorOf(R"({"version":1,"source":"x","edits":[{"first_frame":0}]})").find("exactly one"), std::string::npos);
   const std::string badBox =
       errorOf(R"({"version":1,"source":"x","edits":[{"first_frame":0,"box":{"id":1,"class":0,"pose":[0,0,0,0,0,0,1],"size":[1,1,1]}}]})");

@@ -143,7 +143,8 @@ TEST(FusionAgreementCuda, IcpSumsAgree) {
   HF_REQUIRE_CUDA();
   KinectFusion cpu(kCamera, test::testOptions(96), Device::cpu());
   const synth::RenderScene scene = test::makeTestScene();
-  const std::vector<Pose> poses = test::orbitPoses(3);
+  // Two frames 4 degrees apart along the orbit (most pixels pair).
+  const std::vector<Pose> poses = test::orbitPoses(30);
   const io::Frame model = test::renderFrame(scene, kCamera, poses[0], 0);
   const io::Frame live = test::renderFrame(scene, kCamera, poses[2], 2);
   // Model maps: a raycast of the CPU volume; live maps: the CPU preprocessing.
@@ -182,6 +183,58 @@ TEST(FusionAgreementCuda, IcpSumsAgree) {
   double again[kIcpTerms];
   icpReduce(Device::cuda(), p, glv.data(), gln.data(), gmv.data(), gmn.data(), scratch.data(), again);
   for (int k = 0; k < kIcpTerms; ++k) EXPECT_EQ(again[k], gpuSums[k]) << "term " << k;
+
+  // With the photometric term: the intensities from each backend's kernel, and the sums.
+  std::vector<float> liveIntensity(pixels), modelIntensity(pixels);
+  intensity(Device::cpu(), live.color.data(), liveIntensity.data(), kCamera.width, kCamera.height);
+  intensity(Device::cpu(), model.color.data(), modelIntensity.data(), kCamera.width, kCamera.height);
+  DeviceBuffer<Rgb8> gColor(pixels);
+  gColor.upload(live.color.data(), pixels);
+  DeviceBuffer<float> gli(pixels), gmi(pixels);
+  intensity(Device::cuda(), gColor.data(), gli.data(), kCamera.width, kCamera.height);
+  EXPECT_EQ(gli.toHost(), liveIntensity);
+  gColor.upload(model.color.data(), pixels);
+  intensity(Device::cuda(), gColor.data(), gmi.data(), kCamera.width, kCamera.height);
+  const Intrinsics half = kCamera.pyramidLevel(1);
+  DeviceBuffer<float> gHalf(std::size_t(half.width) * half.height);
+  std::vector<float> cpuHalf(std::size_t(half.width) * half.height);
+  downsampleIntensity(Device::cpu(), liveIntensity.data(), cpuHalf.data(), kCamera.width, kCamera.height);
+  downsampleIntensity(Device::cuda(), gli.data(), gHalf.data(), kCamera.width, kCamera.height);
+  EXPECT_EQ(gHalf.toHost(), cpuHalf);
+  p.liveIntensity = liveIntensity.data();
+  p.modelIntensity = modelIntensity.data();
+  p.levelFx = kCamera.fx;
+  p.levelFy = kCamera.fy;
+  p.levelCx = kCamera.cx;
+  p.levelCy = kCamera.cy;
+  p.photometricWeight = 0.01f;
+  p.photometricHuber = 0.1f;
+  p.photometricGain = 1.02f;
+  icpReduce(Device::cpu(), p, lv.data(), ln.data(), maps.vertices.data(), maps.normals.data(), nullptr, cpuSums);
+  p.liveIntensity = gli.data();
+  p.modelIntensity = gmi.data();
+  icpReduce(Device::cuda(), p, glv.data(), gln.data(), gmv.data(), gmn.data(), scratch.data(), gpuSums);
+  ASSERT_GT(cpuSums[31], 1000.0) << "photometric pairs";
+  for (int k = 0; k < kIcpTerms; ++k)
+    EXPECT_NEAR(gpuSums[k], cpuSums[k], 2e-3 * std::abs(cpuSums[k]) + 1e-6) << "photometric, term " << k;
+}
+
+TEST(FusionAgreementCuda, PhotometricTrackingOfAnOrbitAgrees) {
+  HF_REQUIRE_CUDA();
+  const synth::RenderScene scene = test::makeTestScene();
+  const std::vector<Pose> poses = test::orbitPoses(20);
+  FusionOptions options = test::testOptions();
+  options.initialPose = poses[0];
+  options.photometricWeight = 0.01f;
+  KinectFusion cpu(kCamera, options, Device::cpu()), gpu(kCamera, options, Device::cuda());
+  for (int i = 0; i < 12; ++i) {
+    const io::Frame frame = test::renderFrame(scene, kCamera, poses[std::size_t(i)], i);
+    const TrackingResult a = cpu.processFrame(frame), b = gpu.processFrame(frame);
+    ASSERT_EQ(a.state, b.state) << "frame " << i << ": " << a.message << " / " << b.message;
+    EXPECT_LT(test::translationError(a.pose, b.pose), 0.001f) << "frame " << i;
+    EXPECT_LT(test::rotationErrorDegrees(a.pose, b.pose), 0.05f) << "frame " << i;
+    EXPECT_LT(test::translationError(a.pose, poses[std::size_t(i)]), 0.01f) << "frame " << i;
+  }
 }
 
 TEST(FusionAgreementCuda, TrackingAnOrbitAgrees) {

@@ -58,12 +58,20 @@ struct ProjectMaskSettings {
   bool liveSupport = true;          ///< the live depth vetoes model hits it contradicts (MaskOptions)
 };
 
+struct ProjectTrackingSettings {
+  /// FusionOptions::photometricWeight: the colour images' intensities join the depth in
+  /// tracking, which holds an orbit about one object on a floor that depth alone loses
+  /// (docs/fusion.md). 0 for sources whose colour is not registered to depth.
+  float photometricWeight = 0.01f;
+};
+
 struct AnnotationProject {
   std::string source;  ///< path of the source as given (relative paths: to the project's folder)
   std::optional<Intrinsics> intrinsics;  ///< absent: the source's
   VolumeSettings volume;
   bool useGroundTruthPoses = false;  ///< "poses": "ground_truth" instead of "tracked"
   ProjectMaskSettings mask;
+  ProjectTrackingSettings tracking;
   int every = 1;  ///< annotate every n-th frame
   std::vector<BoxEdit> edits;  ///< in the order they were made
 

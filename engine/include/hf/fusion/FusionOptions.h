@@ -53,6 +53,17 @@ struct FusionOptions {
   /// Metres: pairs whose point-to-plane residual exceeds it weigh icpHuber / |r| (Huber);
   /// 0: off.
   float icpHuber = 0.01f;
+  /// Photometric refinement (RGB-D odometry), m^2 per intensity^2: after the geometric
+  /// levels, photometricIterations more Gauss-Newton steps per level (coarse to fine,
+  /// from the geometric estimate) add each pair's grey-intensity residual against the
+  /// frame the model maps were rendered at, with this weight against the metres of the
+  /// point-to-plane rows. It pins the motions depth cannot see (a slide along a floor,
+  /// an orbit about a lone object: docs/fusion.md "Far chair video"). 0: off; frames
+  /// without colour are tracked by depth alone.
+  float photometricWeight = 0.0f;
+  /// Finest level first, as icpIterations, and a fourth, coarser level (80x60 at 640x480).
+  std::array<int, 4> photometricIterations{2, 3, 4, 4};
+  float photometricHuber = 0.1f;  ///< intensity (0-1): |r_I| beyond it weighs photometricHuber / |r_I|; 0: off
 
   // --- tracking failure detection ---
   float minInlierFraction = 0.20f;   ///< inliers / valid live pixels at level 0, below: Lost
