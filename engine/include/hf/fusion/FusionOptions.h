@@ -62,7 +62,7 @@ struct FusionOptions {
   /// without colour are tracked by depth alone.
   float photometricWeight = 0.0f;
   /// Finest level first, as icpIterations, and a fourth, coarser level (80x60 at 640x480).
-  std::array<int, 4> photometricIterations{2, 3, 4, 4};
+  std::array<int, 4> photometricIterations{2, 3, 4, 8};
   float photometricHuber = 0.1f;  ///< intensity (0-1): |r_I| beyond it weighs photometricHuber / |r_I|; 0: off
 
   // --- tracking failure detection ---
