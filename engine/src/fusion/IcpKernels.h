@@ -70,6 +70,26 @@ struct IcpParams {
   float supportDistance = 0.01f, supportDistanceZ2 = 0.004f;
 };
 
+/// The row J = [w x d, d] of a residual that changes by d . dw when the world point w moves
+/// by dw (the twist's omega . (w x d) + t . d).
+HF_HD_INLINE void pointRow(const Float3& w, const Float3& d, float J[6]) {
+  const Float3 c = cross(w, d);
+  J[0] = c.x;
+  J[1] = c.y;
+  J[2] = c.z;
+  J[3] = d.x;
+  J[4] = d.y;
+  J[5] = d.z;
+}
+
+/// Adds weight * J^T J (upper triangle) and -weight * J^T r to the first 27 sums.
+HF_HD_INLINE void addRow(const float J[6], float r, double weight, double sums[kIcpTerms]) {
+  int k = 0;
+  for (int a = 0; a < 6; ++a)
+    for (int b = a; b < 6; ++b) sums[k++] += weight * double(J[a]) * double(J[b]);
+  for (int a = 0; a < 6; ++a) sums[21 + a] -= weight * double(J[a]) * double(r);
+}
+
 /// The Jacobian row and residual of live pixel i; false when it has no valid pair.
 HF_HD_INLINE bool icpPair(const IcpParams& p, std::int64_t i,
                           const Float3* liveVertices,   // [liveHeight, liveWidth] camera frame
@@ -94,13 +114,7 @@ HF_HD_INLINE bool icpPair(const IcpParams& p, std::int64_t i,
   p.worldFromLive.rotate(ln.x, ln.y, ln.z, wn.x, wn.y, wn.z);
   if (dot(wn, mn) < p.cosAngleThreshold) return false;
   r = dot(mn, diff);
-  const Float3 c = cross(w, mn);
-  J[0] = c.x;
-  J[1] = c.y;
-  J[2] = c.z;
-  J[3] = mn.x;
-  J[4] = mn.y;
-  J[5] = mn.z;
+  pointRow(w, mn, J);
   return true;
 }
 
@@ -159,13 +173,7 @@ HF_HD_INLINE bool photometricPair(const IcpParams& p, std::int64_t i, const Floa
                  m[2] * g0 + m[5] * g1 + m[8] * g2};
   r = value - p.photometricGain * p.liveIntensity[i];
   modelValue = value;
-  const Float3 c = cross(w, a);
-  J[0] = c.x;
-  J[1] = c.y;
-  J[2] = c.z;
-  J[3] = a.x;
-  J[4] = a.y;
-  J[5] = a.z;
+  pointRow(w, a, J);
   return true;
 }
 
@@ -179,10 +187,7 @@ HF_HD_INLINE void icpAccumulate(const IcpParams& p, std::int64_t i, const Float3
   double wgt = p.depthWeights ? 1.0 / (z * z * z) : 1.0;
   const double absR = fabs(double(r));
   if (p.huber > 0.0f && absR > double(p.huber)) wgt *= double(p.huber) / absR;
-  int k = 0;
-  for (int a = 0; a < 6; ++a)
-    for (int b = a; b < 6; ++b) sums[k++] += wgt * double(J[a]) * double(J[b]);
-  for (int a = 0; a < 6; ++a) sums[21 + a] -= wgt * double(J[a]) * double(r);
+  addRow(J, r, wgt, sums);
   sums[27] += 1.0;
   sums[28] += double(r) * double(r);
   float modelValue;
@@ -191,10 +196,7 @@ HF_HD_INLINE void icpAccumulate(const IcpParams& p, std::int64_t i, const Float3
     double pw = double(p.photometricWeight);
     const double absI = fabs(double(r));
     if (p.photometricHuber > 0.0f && absI > double(p.photometricHuber)) pw *= double(p.photometricHuber) / absI;
-    k = 0;
-    for (int a = 0; a < 6; ++a)
-      for (int b = a; b < 6; ++b) sums[k++] += pw * double(J[a]) * double(J[b]);
-    for (int a = 0; a < 6; ++a) sums[21 + a] -= pw * double(J[a]) * double(r);
+    addRow(J, r, pw, sums);
     sums[29] += double(modelValue);
     sums[30] += double(p.liveIntensity[i]);
     sums[31] += 1.0;

@@ -219,21 +219,16 @@ TEST(FusionAgreementCuda, IcpSumsAgree) {
     EXPECT_NEAR(gpuSums[k], cpuSums[k], 2e-3 * std::abs(cpuSums[k]) + 1e-6) << "photometric, term " << k;
 }
 
-TEST(FusionAgreementCuda, PhotometricTrackingOfAnOrbitAgrees) {
-  HF_REQUIRE_CUDA();
-  const synth::RenderScene scene = test::makeTestScene();
-  const std::vector<Pose> poses = test::orbitPoses(20);
-  FusionOptions options = test::testOptions();
-  options.initialPose = poses[0];
-  options.photometricWeight = 0.01f;
-  KinectFusion cpu(kCamera, options, Device::cpu()), gpu(kCamera, options, Device::cuda());
-  for (int i = 0; i < 12; ++i) {
-    const io::Frame frame = test::renderFrame(scene, kCamera, poses[std::size_t(i)], i);
+// Tracks the orbit on both backends; every frame's state and pose must agree.
+void expectOrbitTrackingAgrees(const synth::RenderScene& scene, const std::vector<Pose>& poses, KinectFusion& cpu,
+                               KinectFusion& gpu, const char* what) {
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const io::Frame frame = test::renderFrame(scene, kCamera, poses[i], std::int64_t(i));
     const TrackingResult a = cpu.processFrame(frame), b = gpu.processFrame(frame);
-    ASSERT_EQ(a.state, b.state) << "frame " << i << ": " << a.message << " / " << b.message;
-    EXPECT_LT(test::translationError(a.pose, b.pose), 0.001f) << "frame " << i;
-    EXPECT_LT(test::rotationErrorDegrees(a.pose, b.pose), 0.05f) << "frame " << i;
-    EXPECT_LT(test::translationError(a.pose, poses[std::size_t(i)]), 0.01f) << "frame " << i;
+    ASSERT_EQ(a.state, b.state) << what << ", frame " << i << ": " << a.message << " / " << b.message;
+    EXPECT_LT(test::translationError(a.pose, b.pose), 0.001f) << what << ", frame " << i;
+    EXPECT_LT(test::rotationErrorDegrees(a.pose, b.pose), 0.05f) << what << ", frame " << i;
+    EXPECT_LT(test::translationError(a.pose, poses[i]), 0.05f) << what << ", frame " << i;  // sanity: tracking works
   }
 }
 
@@ -243,14 +238,14 @@ TEST(FusionAgreementCuda, TrackingAnOrbitAgrees) {
   const std::vector<Pose> poses = test::orbitPoses(20);
   FusionOptions options = test::testOptions();
   options.initialPose = poses[0];
-  KinectFusion cpu(kCamera, options, Device::cpu()), gpu(kCamera, options, Device::cuda());
-  for (int i = 0; i < 20; ++i) {
-    const io::Frame frame = test::renderFrame(scene, kCamera, poses[std::size_t(i)], i);
-    const TrackingResult a = cpu.processFrame(frame), b = gpu.processFrame(frame);
-    ASSERT_EQ(a.state, b.state) << "frame " << i << ": " << a.message << " / " << b.message;
-    EXPECT_LT(test::translationError(a.pose, b.pose), 0.001f) << "frame " << i;
-    EXPECT_LT(test::rotationErrorDegrees(a.pose, b.pose), 0.05f) << "frame " << i;
+  {
+    FusionOptions photometric = options;
+    photometric.photometricWeight = 0.01f;
+    KinectFusion cpu(kCamera, photometric, Device::cpu()), gpu(kCamera, photometric, Device::cuda());
+    expectOrbitTrackingAgrees(scene, poses, cpu, gpu, "photometric");
   }
+  KinectFusion cpu(kCamera, options, Device::cpu()), gpu(kCamera, options, Device::cuda());
+  expectOrbitTrackingAgrees(scene, poses, cpu, gpu, "depth alone");
   const RaycastImages a = cpu.raycast(poses[10], kCamera), b = gpu.raycast(poses[10], kCamera);
   EXPECT_NEAR(double(a.hitCount()), double(b.hitCount()), 0.01 * double(a.hitCount()));
   const SurfaceMesh ma = cpu.extractMesh(), mb = gpu.extractMesh();
