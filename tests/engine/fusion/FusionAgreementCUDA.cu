@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -192,7 +193,14 @@ TEST(FusionAgreementCuda, IcpSumsAgree) {
   gColor.upload(live.color.data(), pixels);
   DeviceBuffer<float> gli(pixels), gmi(pixels);
   intensity(Device::cuda(), gColor.data(), gli.data(), kCamera.width, kCamera.height);
-  EXPECT_EQ(gli.toHost(), liveIntensity);
+  // To rounding: nvcc fuses the blur's multiply-adds (an H100 differed in the last bits).
+  const auto expectClose = [](const std::vector<float>& gpu, const std::vector<float>& cpu, const char* what) {
+    ASSERT_EQ(gpu.size(), cpu.size()) << what;
+    float worst = 0.0f;
+    for (std::size_t i = 0; i < cpu.size(); ++i) worst = std::max(worst, std::abs(gpu[i] - cpu[i]));
+    EXPECT_LT(worst, 1e-6f) << what;
+  };
+  expectClose(gli.toHost(), liveIntensity, "intensity");
   gColor.upload(model.color.data(), pixels);
   intensity(Device::cuda(), gColor.data(), gmi.data(), kCamera.width, kCamera.height);
   const Intrinsics half = kCamera.pyramidLevel(1);
@@ -200,7 +208,7 @@ TEST(FusionAgreementCuda, IcpSumsAgree) {
   std::vector<float> cpuHalf(std::size_t(half.width) * half.height);
   downsampleIntensity(Device::cpu(), liveIntensity.data(), cpuHalf.data(), kCamera.width, kCamera.height);
   downsampleIntensity(Device::cuda(), gli.data(), gHalf.data(), kCamera.width, kCamera.height);
-  EXPECT_EQ(gHalf.toHost(), cpuHalf);
+  expectClose(gHalf.toHost(), cpuHalf, "half-resolution intensity");
   p.liveIntensity = liveIntensity.data();
   p.modelIntensity = modelIntensity.data();
   p.levelFx = kCamera.fx;
