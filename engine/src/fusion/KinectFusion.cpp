@@ -316,35 +316,24 @@ struct KinectFusion::State {
     return view;
   }
 
-  /// ICP of the live pyramid against the model maps, from the last good pose; then, with
-  /// the photometric term on and both intensities at hand, the joint refinement.
-  void track(TrackingResult& result) {
-    ScopedTimer timer(&timings, "track");
-    Pose estimate = pose;
-    const Pose modelFromWorld = modelPose.inverse();
-    double lastSums[kIcpTerms] = {};
-    // The final full-resolution systems: geometric (the pose std) and, when the
-    // photometric term ran, joint (the weakest share: texture constrains too).
-    Eigen::Matrix<double, 6, 6> lastA = Eigen::Matrix<double, 6, 6>::Zero(), jointA = lastA;
+  /// What the Gauss-Newton levels leave for the failure checks.
+  struct Alignment {
+    double lastSums[kIcpTerms] = {};  ///< the last full-resolution sums
+    Eigen::Matrix<double, 6, 6> geometricA = Eigen::Matrix<double, 6, 6>::Zero();  ///< depth alone: the pose std
+    Eigen::Matrix<double, 6, 6> jointA = Eigen::Matrix<double, 6, 6>::Zero();  ///< with intensity: the weakest share
     bool evaluatedFinest = false, evaluatedJoint = false;
-    const bool photometric = options.photometricWeight > 0.0f && liveHasIntensity && modelHasIntensity;
-    float gain = 1.0f;  // exposure of the live frame relative to the model's, re-estimated each iteration
-    // Stage 0: depth alone, from the last pose (its basin is wide); stage 1, with colour:
-    // depth and intensity together from there (the intensity's basin is a few pixels).
-    Pose geometricEstimate = estimate;
-    double geometricSums[kIcpTerms] = {};
-    for (int stage = 0; stage < (photometric ? 2 : 1); ++stage) {
-    if (stage == 1) {
-      geometricEstimate = estimate;
-      std::copy(lastSums, lastSums + kIcpTerms, geometricSums);
-    }
+    float gain = 1.0f;  ///< exposure of the live frame relative to the model's, re-estimated each iteration
+  };
+
+  /// Coarse-to-fine Gauss-Newton from `estimate`: the depth pairs alone (icpIterations), or
+  /// with the photometric term (photometricIterations, also on the intensity-only level).
+  void align(bool withIntensity, const Pose& modelFromWorld, Pose& estimate, Alignment& out) {
     for (int level = kLevels - 1; level >= 0; --level) {
       const Intrinsics& k = levelIntrinsics[level];
-      const int geometric = level < kGeometricLevels ? options.icpIterations[std::size_t(level)] : 0;
       // Levels under kMinPhotometricWidth pixels across hold too few pairs for the intensity term.
-      const int photometricIterations =
-          k.width >= kMinPhotometricWidth ? options.photometricIterations[std::size_t(level)] : 0;
-      const int iterations = stage == 0 ? geometric : photometricIterations;
+      const int iterations = !withIntensity ? (level < kGeometricLevels ? options.icpIterations[std::size_t(level)] : 0)
+                             : k.width >= kMinPhotometricWidth ? options.photometricIterations[std::size_t(level)]
+                                                               : 0;
       for (int iteration = 0; iteration < iterations; ++iteration) {
         IcpParams p;
         p.worldFromLive = Rigid3f::fromPose(estimate);
@@ -361,7 +350,7 @@ struct KinectFusion::State {
         p.cosAngleThreshold = std::cos(options.icpAngleThreshold);
         p.depthWeights = options.icpDepthWeights;
         p.huber = options.icpHuber;
-        if (stage == 1) {
+        if (withIntensity) {
           p.liveIntensity = liveIntensity[level].data();
           p.modelIntensity = modelIntensity[level].data();
           p.levelFx = k.fx;
@@ -370,7 +359,7 @@ struct KinectFusion::State {
           p.levelCy = k.cy;
           p.photometricWeight = options.photometricWeight;
           p.photometricHuber = options.photometricHuber;
-          p.photometricGain = gain;
+          p.photometricGain = out.gain;
           p.liveSupport = 2;
           p.modelSupport = (2 << level) + 1;
         }
@@ -384,17 +373,13 @@ struct KinectFusion::State {
           for (int j = i; j < 6; ++j) A(i, j) = A(j, i) = sums[t++];
         for (int i = 0; i < 6; ++i) b(i) = sums[21 + i];
         if (level == 0) {
-          std::copy(sums, sums + kIcpTerms, lastSums);
-          if (stage == 0) lastA = A;
-          if (stage == 1) {
-            jointA = A;
-            evaluatedJoint = true;
-          }
-          evaluatedFinest = true;
+          std::copy(sums, sums + kIcpTerms, out.lastSums);
+          (withIntensity ? out.jointA : out.geometricA) = A;
+          (withIntensity ? out.evaluatedJoint : out.evaluatedFinest) = true;
         }
-        if (stage == 1 && sums[31] > 100.0 && sums[30] > 0.0) {
+        if (withIntensity && sums[31] > 100.0 && sums[30] > 0.0) {
           const float g = float(sums[29] / sums[30]);
-          if (std::isfinite(g) && g > 0.25f && g < 4.0f) gain = g;
+          if (std::isfinite(g) && g > 0.25f && g < 4.0f) out.gain = g;
         }
         if (sums[27] < 6.0) break;  // nothing to solve at this level
         const Eigen::Matrix<double, 6, 1> xi = A.ldlt().solve(b);
@@ -403,19 +388,38 @@ struct KinectFusion::State {
         if (xi.head<3>().norm() < kConvergedRadians && xi.tail<3>().norm() < kConvergedMetres) break;
       }
     }
-    }
-    // The intensities may pull the pose where the depth no longer fits (a wrong minimum of
-    // the texture, colour not registered to depth): then the depth's estimate stands.
-    if (photometric && evaluatedJoint && geometricSums[27] > 0.0) {
-      const double before = std::sqrt(geometricSums[28] / geometricSums[27]);
-      const double after = lastSums[27] > 0.0 ? std::sqrt(lastSums[28] / lastSums[27]) : HUGE_VAL;
-      if (lastSums[27] < kPhotometricInlierShare * geometricSums[27] ||
-          after > kPhotometricResidualGrowth * before + kPhotometricResidualSlack) {
-        estimate = geometricEstimate;
-        std::copy(geometricSums, geometricSums + kIcpTerms, lastSums);
-        evaluatedJoint = false;
+  }
+
+  /// ICP of the live pyramid against the model maps, from the last good pose (the depth's
+  /// basin is wide); then, with the photometric term on and both intensities at hand, the
+  /// joint refinement from there (the intensity's basin is a few pixels).
+  void track(TrackingResult& result) {
+    ScopedTimer timer(&timings, "track");
+    Pose estimate = pose;
+    const Pose modelFromWorld = modelPose.inverse();
+    Alignment alignment;
+    align(false, modelFromWorld, estimate, alignment);
+    if (options.photometricWeight > 0.0f && liveHasIntensity && modelHasIntensity && alignment.evaluatedFinest) {
+      const Pose depthEstimate = estimate;
+      double depthSums[kIcpTerms];
+      std::copy(alignment.lastSums, alignment.lastSums + kIcpTerms, depthSums);
+      align(true, modelFromWorld, estimate, alignment);
+      // The intensities may pull the pose where the depth no longer fits (a wrong minimum
+      // of the texture, colour not registered to depth): then the depth's estimate stands.
+      const double* joint = alignment.lastSums;
+      if (alignment.evaluatedJoint && depthSums[27] > 0.0) {
+        const double before = std::sqrt(depthSums[28] / depthSums[27]);
+        const double after = joint[27] > 0.0 ? std::sqrt(joint[28] / joint[27]) : HUGE_VAL;
+        if (joint[27] < kPhotometricInlierShare * depthSums[27] ||
+            after > kPhotometricResidualGrowth * before + kPhotometricResidualSlack) {
+          estimate = depthEstimate;
+          std::copy(depthSums, depthSums + kIcpTerms, alignment.lastSums);
+          alignment.evaluatedJoint = false;
+        }
       }
     }
+    const double* lastSums = alignment.lastSums;
+    const bool evaluatedFinest = alignment.evaluatedFinest;
     timer.stop();
 
     const double inliers = evaluatedFinest ? lastSums[27] : 0.0;
@@ -425,10 +429,11 @@ struct KinectFusion::State {
     result.motionTranslation = motion.translation().norm();
     result.motionRotation = Eigen::AngleAxisf(motion.linear()).angle();
     if (evaluatedFinest && inliers >= options.minInliers) {
-      const PoseConstraint c = poseConstraint(lastA, inliers, lastSums[28], estimate.translation().cast<double>());
+      const PoseConstraint c =
+          poseConstraint(alignment.geometricA, inliers, lastSums[28], estimate.translation().cast<double>());
       result.poseStdTranslation = c.translationStd;
       result.poseStdRotation = c.rotationStd;
-      result.weakestConstraint = evaluatedJoint ? float(weakestShare(jointA)) : c.weakestShare;
+      result.weakestConstraint = alignment.evaluatedJoint ? float(weakestShare(alignment.jointA)) : c.weakestShare;
     }
 
     const double needed = std::max<double>(options.minInliers, options.minInlierFraction * result.validPixels);
