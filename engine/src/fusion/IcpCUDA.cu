@@ -59,7 +59,8 @@ void icpReduceCuda(const IcpParams& params, const Float3* liveVertices, const Fl
   double* result = scratch + std::int64_t(kGrid) * kIcpTerms;
   icpBlockKernel<<<kGrid, kBlock>>>(params, liveVertices, liveNormals, modelVertices, modelNormals, partials);
   HF_CUDA_CHECK_LAUNCH();
-  icpFinalKernel<<<1, 32>>>(partials, result);
+  icpFinalKernel<<<1, 64>>>(partials, result);  // one thread a term
+  static_assert(kIcpTerms <= 64 && kIcpTerms <= kBlock, "ICP reduction: one thread a term");
   HF_CUDA_CHECK_LAUNCH();
   HF_CUDA_CHECK(cudaMemcpy(sums, result, kIcpTerms * sizeof(double), cudaMemcpyDeviceToHost));
 }

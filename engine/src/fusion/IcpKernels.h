@@ -36,8 +36,8 @@
 namespace hf::fusion::detail {
 
 // 21 (A upper triangle, row-major) + 6 (b) + count + sum r^2 + the photometric pairs'
-// sum I_model, sum I_live and count.
-inline constexpr int kIcpTerms = 32;
+// sum I_model, sum I_live, count and weighted sum r_I^2 (the cost that picks between starts).
+inline constexpr int kIcpTerms = 33;
 /// Doubles of device scratch memory a CUDA reduction needs (block partials and result).
 inline constexpr int kIcpScratchDoubles = 512 * kIcpTerms;
 
@@ -200,6 +200,7 @@ HF_HD_INLINE void icpAccumulate(const IcpParams& p, std::int64_t i, const Float3
     sums[29] += double(modelValue);
     sums[30] += double(p.liveIntensity[i]);
     sums[31] += 1.0;
+    sums[32] += pw * double(r) * double(r);
   }
 }
 

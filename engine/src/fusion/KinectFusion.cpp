@@ -155,6 +155,8 @@ struct KinectFusion::State {
   mutable unsigned viewParts = 0;      ///< ModelViewPart bits of `view` that hold the current maps
 
   Pose pose = Pose::Identity();
+  Pose lastMotion = Pose::Identity();  ///< pose change of the last tracked frame (the constant-velocity start)
+  bool hasVelocity = false;
   bool empty = true;
   std::int64_t frames = 0;
   int lostRun = 0;
@@ -390,6 +392,25 @@ struct KinectFusion::State {
     }
   }
 
+  /// The joint depth + intensity levels from the depth's estimate; undone when the depth
+  /// fits worse after them (a wrong minimum of the texture, colour not registered to depth).
+  void refineWithIntensity(const Pose& modelFromWorld, Pose& estimate, Alignment& alignment) {
+    const Pose depthEstimate = estimate;
+    double depthSums[kIcpTerms];
+    std::copy(alignment.lastSums, alignment.lastSums + kIcpTerms, depthSums);
+    align(true, modelFromWorld, estimate, alignment);
+    const double* joint = alignment.lastSums;
+    if (!alignment.evaluatedJoint || !(depthSums[27] > 0.0)) return;
+    const double before = std::sqrt(depthSums[28] / depthSums[27]);
+    const double after = joint[27] > 0.0 ? std::sqrt(joint[28] / joint[27]) : HUGE_VAL;
+    if (joint[27] < kPhotometricInlierShare * depthSums[27] ||
+        after > kPhotometricResidualGrowth * before + kPhotometricResidualSlack) {
+      estimate = depthEstimate;
+      std::copy(depthSums, depthSums + kIcpTerms, alignment.lastSums);
+      alignment.evaluatedJoint = false;
+    }
+  }
+
   /// ICP of the live pyramid against the model maps, from the last good pose (the depth's
   /// basin is wide); then, with the photometric term on and both intensities at hand, the
   /// joint refinement from there (the intensity's basin is a few pixels).
@@ -400,21 +421,20 @@ struct KinectFusion::State {
     Alignment alignment;
     align(false, modelFromWorld, estimate, alignment);
     if (options.photometricWeight > 0.0f && liveHasIntensity && modelHasIntensity && alignment.evaluatedFinest) {
-      const Pose depthEstimate = estimate;
-      double depthSums[kIcpTerms];
-      std::copy(alignment.lastSums, alignment.lastSums + kIcpTerms, depthSums);
-      align(true, modelFromWorld, estimate, alignment);
-      // The intensities may pull the pose where the depth no longer fits (a wrong minimum
-      // of the texture, colour not registered to depth): then the depth's estimate stands.
-      const double* joint = alignment.lastSums;
-      if (alignment.evaluatedJoint && depthSums[27] > 0.0) {
-        const double before = std::sqrt(depthSums[28] / depthSums[27]);
-        const double after = joint[27] > 0.0 ? std::sqrt(joint[28] / joint[27]) : HUGE_VAL;
-        if (joint[27] < kPhotometricInlierShare * depthSums[27] ||
-            after > kPhotometricResidualGrowth * before + kPhotometricResidualSlack) {
-          estimate = depthEstimate;
-          std::copy(depthSums, depthSums + kIcpTerms, alignment.lastSums);
-          alignment.evaluatedJoint = false;
+      refineWithIntensity(modelFromWorld, estimate, alignment);
+      // A fast camera's step can leave both basins from the last pose; the same two
+      // stages from the last motion repeated, and the lower intensity cost wins.
+      if (options.photometricVelocityStart && hasVelocity) {
+        Pose predicted = orthonormalised(pose * lastMotion);
+        Alignment other;
+        align(false, modelFromWorld, predicted, other);
+        if (other.evaluatedFinest) {
+          refineWithIntensity(modelFromWorld, predicted, other);
+          if (other.evaluatedJoint && alignment.evaluatedJoint &&
+              other.lastSums[32] / other.lastSums[31] < alignment.lastSums[32] / alignment.lastSums[31]) {
+            estimate = predicted;
+            alignment = other;
+          }
         }
       }
     }
@@ -564,6 +584,7 @@ TrackingResult KinectFusion::processFrame(const io::Frame& frame) {
     result.message = frameName(frame.index) + ": lost: no depth (" + std::to_string(result.validPixels) +
                      " valid pixels < " + std::to_string(needed) + ")";
     if (!s.empty) ++s.lostRun;
+    s.hasVelocity = false;
     return result;
   }
   s.uploadAndPreprocess(frame);
@@ -576,6 +597,7 @@ TrackingResult KinectFusion::processFrame(const io::Frame& frame) {
     s.track(result);
     if (result.state == TrackingState::Lost) {
       ++s.lostRun;
+      s.hasVelocity = false;
       if (s.options.resetAfterLostFrames > 0 && s.lostRun >= s.options.resetAfterLostFrames) {
         s.clearVolume();
         result.state = TrackingState::Reset;
@@ -586,6 +608,8 @@ TrackingResult KinectFusion::processFrame(const io::Frame& frame) {
         return result;
       }
     } else {
+      s.lastMotion = s.pose.inverse() * result.pose;
+      s.hasVelocity = true;
       s.pose = result.pose;
     }
   }
@@ -635,6 +659,7 @@ void KinectFusion::reset() {
   s.hasModelView = false;
   s.viewParts = 0;
   s.modelHasIntensity = false;
+  s.hasVelocity = false;
 }
 
 Pose KinectFusion::pose() const { return state_->pose; }

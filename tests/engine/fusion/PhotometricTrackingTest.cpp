@@ -1,8 +1,9 @@
 // The photometric term (FusionOptions::photometricWeight) recovers the motions depth
 // cannot see: on a textured floor alone a slide along it moves no point off the plane,
 // so depth-only ICP stays at the last pose (DegenerateTrackingTest), while the floor's
-// texture pins it; and an orbit about one box on a floor (the annotation's view) is
-// followed without the lag that smoothed intensities across the box's edges caused.
+// texture pins it; an orbit about one box on a floor (the annotation's view) is
+// followed without the lag that smoothed intensities across the box's edges caused; and a
+// camera too fast for a start at the last pose is followed from the constant-velocity one.
 
 #include <gtest/gtest.h>
 
@@ -100,6 +101,31 @@ TEST(PhotometricTracking, AnOrbitAboutABoxOnAFloorDoesNotLag) {
   // smoothed across the box's edges used as well (IcpParams::liveSupport off) 2.8 mm / 0.145 deg.
   EXPECT_LT(photometricError, 0.0024f) << "depth alone: " << depthOnlyError << " m";
   EXPECT_LT(photometricDegrees, 0.1f);
+}
+
+TEST(PhotometricTracking, AFastSlideIsFollowedFromTheConstantVelocityStart) {
+  const synth::RenderScene scene = floorScene(false);
+  const auto at = [](float y) { return synth::lookAt({0.5f, y, 1.2f}, {1.1f, y, 0.0f}); };
+  // Speeding up along the floor: depth sees nothing of it, and the last pose soon lies
+  // beyond the intensities' reach.
+  const float positions[] = {0.01f, 0.03f, 0.06f, 0.10f, 0.15f, 0.21f, 0.27f, 0.33f};
+  float error[2] = {0.0f, 0.0f};
+  for (bool velocityStart : {false, true}) {
+    FusionOptions options = floorOptions(at(0.0f), 0.01f);
+    options.photometricVelocityStart = velocityStart;
+    KinectFusion fusion(kCamera, options);
+    fusion.processFrame(test::renderFrame(scene, kCamera, at(0.0f), 0));
+    Pose last = at(0.0f);
+    int frame = 1;
+    for (float y : positions) {
+      const TrackingResult result = fusion.processFrame(test::renderFrame(scene, kCamera, at(y), frame++));
+      if (result.good()) last = result.pose;
+    }
+    error[velocityStart] = test::translationError(last, at(positions[7]));
+  }
+  // Measured: 6.1 cm from the last pose alone, 0.9 mm with the constant-velocity start.
+  EXPECT_GT(error[0], 0.02f) << "the slide should outrun a start at the last pose";
+  EXPECT_LT(error[1], 0.003f) << "from the last pose alone: " << error[0] << " m";
 }
 
 TEST(PhotometricTracking, FramesWithoutColourAreTrackedByDepthAlone) {
