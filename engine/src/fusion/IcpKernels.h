@@ -8,8 +8,8 @@
 // r = n . (T v - m); for the update T <- exp(xi) T with xi = (omega, t) the Jacobian
 // row is J = [(T v) x n, n]. A pixel contributes w J^T J (21 upper-triangular terms),
 // -w J^T r (6), a count and r^2 (unweighted, for the failure checks), and the
-// photometric pairs' intensity sums (below): kIcpTerms doubles, summed in a fixed order. The weight w is 1, or (1 m / z)^3 with depth
-// weights: Kinect depth noise grows with z^2 and, with the model's own error added, a
+// photometric pairs' intensity sums (below): kIcpTerms doubles, summed in a fixed order.
+// The weight w is 1, or (1 m / z)^3 with depth weights: Kinect depth noise grows with z^2 and, with the model's own error added, a
 // pair's residual spread grows faster than z over 1-3 m, so near pairs count more; and
 // a Huber factor min(1, k / |r|), so the pairs that pass the gates but do not fit (edges,
 // moved things, a noisy far wall) pull with a bounded force.
@@ -23,8 +23,9 @@
 // geometric (the failure checks). The live intensity is scaled by a gain the caller
 // re-estimates each iteration from the pairs' sums of I_model and I_live (terms 29-31):
 // auto-exposure changes a frame's brightness, and an unmodelled gain pulls the pose
-// towards wherever the brightness pattern shifts least. Depth alone cannot see a slide along a floor or an
-// orbit about a lone object; the floor's texture can (docs/fusion.md "Far chair video").
+// towards wherever the brightness pattern shifts least. Depth alone cannot see a slide
+// along a floor or an orbit about a lone object; the floor's texture can (docs/fusion.md
+// "Far chair video", "Photometric term").
 
 #include <cmath>
 #include <cstdint>

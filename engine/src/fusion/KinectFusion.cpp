@@ -139,6 +139,7 @@ struct KinectFusion::State {
   std::array<Buffer<float>, kLevels> depthLevels;
   std::array<Buffer<Float3>, kLevels> liveVertices, liveNormals;
   std::array<Intrinsics, kLevels> levelIntrinsics;
+  int levels = kGeometricLevels;  ///< levels in use: kLevels with the photometric term (its intensity-only level)
   // Grey-intensity pyramids of the photometric term (FusionOptions::photometricWeight):
   // this frame's, and that of the frame the model maps were rendered at (swapped in
   // after each raycast, so the pair always describes one camera).
@@ -214,7 +215,7 @@ struct KinectFusion::State {
       liveHasIntensity = photometric && withColor;
       if (liveHasIntensity) {
         detail::intensity(device, colorImage.data(), liveIntensity[0].data(), w, h);
-        for (int level = 1; level < kLevels; ++level)
+        for (int level = 1; level < levels; ++level)
           downsampleIntensity(device, liveIntensity[level - 1].data(), liveIntensity[level].data(),
                               levelIntrinsics[level - 1].width, levelIntrinsics[level - 1].height);
       }
@@ -222,10 +223,10 @@ struct KinectFusion::State {
                          options.maxDepth);
       bilateralFilter(device, cleanDepth.data(), depthLevels[0].data(), w, h, options.bilateralSigmaSpace,
                       options.bilateralSigmaDepth);
-      for (int level = 1; level < kLevels; ++level)
+      for (int level = 1; level < levels; ++level)
         downsample(device, depthLevels[level - 1].data(), depthLevels[level].data(), levelIntrinsics[level - 1].width,
                    levelIntrinsics[level - 1].height, options.bilateralSigmaDepth);
-      for (int level = 0; level < kLevels; ++level) {
+      for (int level = 0; level < levels; ++level) {
         const Intrinsics& k = levelIntrinsics[level];
         vertexNormalMap(device, depthLevels[level].data(), liveVertices[level].data(), liveNormals[level].data(),
                         k.width, k.height, k.fx, k.fy, k.cx, k.cy, options.normalDepthJump);
@@ -330,7 +331,7 @@ struct KinectFusion::State {
   /// Coarse-to-fine Gauss-Newton from `estimate`: the depth pairs alone (icpIterations), or
   /// with the photometric term (photometricIterations, also on the intensity-only level).
   void align(bool withIntensity, const Pose& modelFromWorld, Pose& estimate, Alignment& out) {
-    for (int level = kLevels - 1; level >= 0; --level) {
+    for (int level = levels - 1; level >= 0; --level) {
       const Intrinsics& k = levelIntrinsics[level];
       // Levels under kMinPhotometricWidth pixels across hold too few pairs for the intensity term.
       const int iterations = !withIntensity ? (level < kGeometricLevels ? options.icpIterations[std::size_t(level)] : 0)
@@ -545,7 +546,8 @@ KinectFusion::KinectFusion(const Intrinsics& intrinsics, const FusionOptions& op
   s.cleanDepth = Buffer<float>(device, pixels);
   const bool photometric = options.photometricWeight > 0.0f;
   if (options.colorVolume || photometric) s.colorImage = Buffer<Rgb8>(device, pixels);
-  for (int level = 0; level < kLevels; ++level) {
+  s.levels = photometric ? kLevels : kGeometricLevels;
+  for (int level = 0; level < s.levels; ++level) {
     s.levelIntrinsics[level] = intrinsics.pyramidLevel(level);
     const std::size_t n = std::size_t(s.levelIntrinsics[level].width) * s.levelIntrinsics[level].height;
     s.depthLevels[level] = Buffer<float>(device, n);

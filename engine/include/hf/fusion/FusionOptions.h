@@ -63,12 +63,12 @@ struct FusionOptions {
   float photometricWeight = 0.0f;
   /// Finest level first, as icpIterations, and a fourth, coarser level (80x60 at 640x480).
   std::array<int, 4> photometricIterations{2, 3, 4, 8};
-  float photometricHuber = 0.1f;
+  float photometricHuber = 0.1f;  ///< intensity (0-1): |r_I| beyond it weighs photometricHuber / |r_I|; 0: off
   /// With the photometric term: also run both stages from the last frame's motion repeated
   /// (constant velocity) and keep the start whose intensity cost is lower. A fast
   /// camera's step (4 frames/s orbits, 6-12 cm) leaves both basins from the last pose;
   /// doubles the tracking work.
-  bool photometricVelocityStart = true;  ///< intensity (0-1): |r_I| beyond it weighs photometricHuber / |r_I|; 0: off
+  bool photometricVelocityStart = true;
 
   // --- tracking failure detection ---
   float minInlierFraction = 0.20f;   ///< inliers / valid live pixels at level 0, below: Lost
