@@ -332,7 +332,8 @@ FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& d
       forest::detail::featurePlanesCpu(color.data(), depth.data(), s.hostDepth.data(), s.hostPlanes.data(),
                                        forest::detail::srgbLinearTable(), w, h, s.featureOptions.useCIELab,
                                        s.featureOptions.fillDepth);
-      s.images = {s.hostPlanes.data(), s.hostDepth.data(), w, h, colourScaleOf(s.featureOptions)};
+      s.images = {s.hostPlanes.data(), s.hostDepth.data(), w, h, colourScaleOf(s.featureOptions),
+                  forest::PlaneLayout::interleaved()};
     }
     {
       ScopedTimer stage(timings, "voting");
@@ -365,7 +366,8 @@ FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& d
       forest::detail::featurePlanesCuda(s.deviceColor.data(), s.deviceDepth.data(), s.deviceFilledDepth.data(),
                                         s.devicePlanes.data(), s.deviceLinear.data(), w, h,
                                         s.featureOptions.useCIELab, s.featureOptions.fillDepth);
-      s.images = {s.devicePlanes.data(), s.deviceFilledDepth.data(), w, h, colourScaleOf(s.featureOptions)};
+      s.images = {s.devicePlanes.data(), s.deviceFilledDepth.data(), w, h, colourScaleOf(s.featureOptions),
+                  forest::PlaneLayout::planar(w, h)};
       if (sync) synchronize(device_);
     }
     {

@@ -1,5 +1,6 @@
 #include "detect/WalkSimd.h"
 
+#include <cassert>
 #include <cstddef>
 
 #include "hf/core/Error.h"
@@ -183,6 +184,7 @@ bool cpuHasSimdWalk() { return __builtin_cpu_supports("avx2"); }
 HF_AVX2 void walkLanesSimd(const kernels::WalkNode* nodes, const forest::FeatureImagesView& images, const int* xs,
                            int y, const float* depth, int* out) {
   Frame f;
+  assert(images.layout.isInterleaved());  // the gathers below index the interleaved planes
   f.nodes = reinterpret_cast<const int*>(nodes);
   f.planes = reinterpret_cast<const long long*>(images.planes);
   f.y = _mm256_set1_epi32(y);

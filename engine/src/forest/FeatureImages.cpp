@@ -85,11 +85,23 @@ FeatureImages& FeatureImages::operator=(const FeatureImages& other) {
 ImageView<const float> FeatureImages::depth() const { return ImageView<const float>{depth_, width_, height_, width_}; }
 
 FeatureImagesView FeatureImages::view() const {
-  return FeatureImagesView{planes_, depth_, width_, height_, colourScaleOf(cieLab_)};
+  return FeatureImagesView{planes_, depth_, width_, height_, colourScaleOf(cieLab_), PlaneLayout::interleaved()};
 }
 
 FeatureImagesView DeviceFeatureImages::view() const {
-  return FeatureImagesView{planes_.data(), depth_.data(), width_, height_, colourScaleOf(cieLab_)};
+  return FeatureImagesView{planes_.data(), depth_.data(), width_, height_, colourScaleOf(cieLab_),
+                           PlaneLayout::planar(width_, height_)};
+}
+
+std::vector<std::uint32_t> DeviceFeatureImages::planesToHost() const {
+  const std::vector<std::uint32_t> planar = planes_.toHost();
+  std::vector<std::uint32_t> interleaved(planar.size());
+  const PlaneLayout layout = PlaneLayout::planar(width_, height_);
+  const std::int64_t pixels = std::int64_t(width_ + 1) * std::int64_t(height_ + 1);
+  for (std::int64_t i = 0; i < pixels && !planar.empty(); ++i)
+    for (int p = 0; p < kFeaturePlaneCount; ++p)
+      interleaved[std::size_t(i * kFeaturePlaneCount + p)] = planar[std::size_t(layout.index(p, i))];
+  return interleaved;
 }
 
 FeatureImages computeFeatureImages(ImageView<const Rgb8> color, ImageView<const float> depth,

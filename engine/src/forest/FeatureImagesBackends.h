@@ -8,6 +8,7 @@
 
 namespace hf::forest::detail {
 
+/// The CPU writes the interleaved layout, CUDA the planar one (PlaneLayout).
 void featurePlanesCpu(const Rgb8* color, const float* depthIn, float* depthOut, std::uint32_t* planes,
                       const float* linear, int w, int h, bool lab, bool fill);
 void featurePlanesCuda(const Rgb8* color, const float* depthIn, float* depthOut, std::uint32_t* planes,

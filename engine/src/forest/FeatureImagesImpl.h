@@ -51,45 +51,48 @@ inline void featurePlanesRows(const Rgb8* color,      // [h, w]
   });
 }
 
-/// CUDA (and the CPU in tests): element-parallel passes.
+/// CUDA (and the CPU in tests): element-parallel passes, into planes of any layout.
 template <Backend B>
 void featurePlanesPasses(const Rgb8* color,      // [h, w]
                          const float* depthIn,   // [h, w] metres
                          float* depthOut,        // [h, w] metres, filled when fill
-                         std::uint32_t* planes,  // [h+1, w+1, kFeaturePlaneCount]
+                         std::uint32_t* planes,  // [(h+1) · (w+1) · kFeaturePlaneCount] in `layout`
                          const float* linear,    // [256] sRGB → linear (CIELab only)
-                         int w, int h, bool lab, bool fill) {
-  const std::int64_t rowStride = std::int64_t(w + 1) * kFeaturePlaneCount;
+                         int w, int h, bool lab, bool fill, PlaneLayout layout) {
+  const std::int64_t rowPixels = w + 1;
   parallelFor<B>(std::int64_t(w) * h, [=] HF_HD(std::int64_t i) {
     depthOut[i] = planeDepth(depthIn, w, int(i % w), int(i / w), fill);
   });
-  parallelFor<B>(std::int64_t(w + 1) * (h + 1), [=] HF_HD(std::int64_t i) {
-    const int x = int(i % (w + 1)) - 1, y = int(i / (w + 1)) - 1;
-    std::uint32_t* out = planes + i * kFeaturePlaneCount;
-    if (x < 0 || y < 0) {
-      for (int p = 0; p < kFeaturePlaneCount; ++p) out[p] = 0;
-      return;
+  parallelFor<B>(rowPixels * (h + 1), [=] HF_HD(std::int64_t i) {
+    const int x = int(i % rowPixels) - 1, y = int(i / rowPixels) - 1;
+    std::uint32_t v[kFeaturePlaneCount] = {};
+    if (x >= 0 && y >= 0) {
+      const std::int64_t pixel = std::int64_t(y) * w + x;
+      pixelPlaneValues(color[pixel], depthOut[pixel], linear, lab, v);
     }
-    const std::int64_t pixel = std::int64_t(y) * w + x;
-    pixelPlaneValues(color[pixel], depthOut[pixel], linear, lab, out);
+    for (int p = 0; p < kFeaturePlaneCount; ++p) planes[layout.index(p, i)] = v[p];
   });
   // Row prefix sums: one element per (row, plane).
   parallelFor<B>(std::int64_t(h) * kFeaturePlaneCount, [=] HF_HD(std::int64_t i) {
-    const int y = int(i / kFeaturePlaneCount) + 1, p = int(i % kFeaturePlaneCount);
-    std::uint32_t* row = planes + y * rowStride + p;
+    const std::int64_t y = i / kFeaturePlaneCount + 1;
+    const int p = int(i % kFeaturePlaneCount);
     std::uint32_t sum = 0;
     for (int x = 1; x <= w; ++x) {
-      sum += row[x * kFeaturePlaneCount];
-      row[x * kFeaturePlaneCount] = sum;
+      std::uint32_t& e = planes[layout.index(p, y * rowPixels + x)];
+      sum += e;
+      e = sum;
     }
   });
-  // Column prefix sums: one element per (column, plane).
+  // Column prefix sums: one element per (column, plane), columns fastest, so that
+  // neighbouring threads walk neighbouring elements in the planar layout.
   parallelFor<B>(std::int64_t(w) * kFeaturePlaneCount, [=] HF_HD(std::int64_t i) {
-    const std::int64_t column = (i / kFeaturePlaneCount + 1) * kFeaturePlaneCount + i % kFeaturePlaneCount;
+    const std::int64_t x = i % w + 1;
+    const int p = int(i / w);
     std::uint32_t sum = 0;
     for (int y = 1; y <= h; ++y) {
-      sum += planes[y * rowStride + column];
-      planes[y * rowStride + column] = sum;
+      std::uint32_t& e = planes[layout.index(p, y * rowPixels + x)];
+      sum += e;
+      e = sum;
     }
   });
 }
@@ -102,7 +105,7 @@ void featurePlanesImpl(const Rgb8* color,      // [h, w]
                        const float* linear,    // [256] sRGB → linear (CIELab only)
                        int w, int h, bool lab, bool fill) {
   if constexpr (B == Backend::Cpu) featurePlanesRows(color, depthIn, depthOut, planes, linear, w, h, lab, fill);
-  else featurePlanesPasses<B>(color, depthIn, depthOut, planes, linear, w, h, lab, fill);
+  else featurePlanesPasses<B>(color, depthIn, depthOut, planes, linear, w, h, lab, fill, PlaneLayout::planar(w, h));
 }
 
 }  // namespace hf::forest::detail

@@ -6,6 +6,7 @@
 #include <cuda_runtime.h>
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "forest/LevelBackend.h"
 #include "forest/LevelKernelsImpl.h"
@@ -18,7 +19,45 @@ namespace {
 
 constexpr int kHistogramBlock = 256;
 constexpr std::int64_t kPieceSamples = 2048;
+constexpr std::size_t kMaxSharedBytes = 48 * 1024;
 
+/// *p += v modulo 2^64 with two native 32-bit shared-memory atomics. A 64-bit atomicAdd
+/// on shared memory compiles to a compare-and-swap loop on sm_90 (ATOMS.CAST.SPIN.64),
+/// which saturated the shared-memory pipe (ncu, H200: L1/TEX 96 % busy, L2 45 %). The
+/// low word's atomic returns its old value, so each thread knows whether its own
+/// addition wrapped and carries exactly that into the high word: the sum is exact.
+__device__ __forceinline__ void sharedAdd64(unsigned long long* p, unsigned long long v) {
+  unsigned* word = reinterpret_cast<unsigned*>(p);  // little-endian: low word first
+  const unsigned lo = unsigned(v);
+  const unsigned old = atomicAdd(word, lo);
+  const unsigned hi = unsigned(v >> 32) + (old + lo < old ? 1u : 0u);
+  if (hi != 0u) atomicAdd(word + 1, hi);
+}
+
+/// responseBin over thresholds padded with NaN to a multiple of four (a NaN threshold
+/// never counts, as in responseBin), read four at a time: a quarter of the shared-memory
+/// loads, each a broadcast (every thread of the block reads the same thresholds).
+__device__ __forceinline__ int responseBin4(float theta, const float4* sorted, int quads, int T) {
+  if (theta != theta) return T;
+  int below = 0;
+  for (int q = 0; q < quads; ++q) {
+    const float4 t = sorted[q];
+    below += (t.x < theta ? 1 : 0) + (t.y < theta ? 1 : 0) + (t.z < theta ? 1 : 0) + (t.w < theta ? 1 : 0);
+  }
+  return below;
+}
+
+/// Shared memory of a histogram block of K features: K padded threshold lists, then K
+/// histograms of (T+1) × stride 64-bit counters.
+std::size_t histogramSharedBytes(int K, int T, int stride) {
+  return std::size_t(K) * std::size_t((T + 3) / 4) * sizeof(float4) +
+         std::size_t(K) * std::size_t(T + 1) * std::size_t(stride) * sizeof(unsigned long long);
+}
+
+/// One block per (piece, group of K features): each thread loads a sample once and
+/// evaluates the K features at it (K independent gathers in flight, and the sample and
+/// its 1/depth read once per K responses).
+template <int K>
 __global__ void histogramKernel(const FeatureImagesView* views,   // [images in batch]
                                 int firstImage,
                                 const TrainingSample* samples,    // [samples]
@@ -27,38 +66,63 @@ __global__ void histogramKernel(const FeatureImagesView* views,   // [images in 
                                 const HistogramPiece* pieces,     // [pieces]
                                 unsigned long long* hist,         // [A, F, T+1, stride]
                                 int F, int T, int C, int stride, bool relaxed) {
-  extern __shared__ unsigned long long shared[];  // [(T+1) * stride] counters, then T thresholds
+  extern __shared__ float4 sharedQuads[];
+  const int quads = (T + 3) / 4;
+  float4* thr = sharedQuads;  // [K, quads]
+  unsigned long long* counters = reinterpret_cast<unsigned long long*>(sharedQuads + K * quads);  // [K, entries]
   const int entries = (T + 1) * stride;
-  float* thr = reinterpret_cast<float*>(shared + entries);
-  // Features vary fastest over the grid, so the blocks resident at one time work on the
-  // same few pieces (the same images and pixels) and share the L2 cache.
+  // Feature groups vary fastest over the grid, so the blocks resident at one time work on
+  // the same few pieces (the same images and pixels) and share the L2 cache.
   const HistogramPiece piece = pieces[blockIdx.y];
-  const int f = int(blockIdx.x);
-  const std::int64_t pair = std::int64_t(piece.chunkNode) * F + f;
-  for (int i = int(threadIdx.x); i < entries; i += blockDim.x) shared[i] = 0ull;
-  for (int t = int(threadIdx.x); t < T; t += blockDim.x) thr[t] = thresholds[pair * T + t];
+  const int f0 = int(blockIdx.x) * K;
+  const int count = min(K, F - f0);
+  const std::int64_t pair0 = std::int64_t(piece.chunkNode) * F + f0;
+  for (int i = int(threadIdx.x); i < K * entries; i += blockDim.x) counters[i] = 0ull;
+  float* thrFloats = reinterpret_cast<float*>(thr);
+  for (int i = int(threadIdx.x); i < K * quads * 4; i += blockDim.x) {
+    const int k = i / (quads * 4), t = i % (quads * 4);
+    thrFloats[i] = k < count && t < T ? thresholds[(pair0 + k) * T + t] : invalidResponse();
+  }
   __syncthreads();
-  const Feature feature = features[f];
+  Feature feature[K];
+#pragma unroll
+  for (int k = 0; k < K; ++k) feature[k] = features[f0 + min(k, count - 1)];
   for (int i = piece.begin + int(threadIdx.x); i < piece.end; i += blockDim.x) {
     const TrainingSample s = samples[i];
-    const float theta = featureResponse(views[s.image - firstImage], feature, s.x, s.y, s.depth);
-    unsigned long long* h = shared + std::int64_t(responseBin(theta, thr, T)) * stride;
-    atomicAdd(h + s.label, 1ull);
-    if (s.label > 0) {
-      unsigned long long* o = h + C + 4 * (relaxed ? s.label - 1 : 0);
-      const std::int64_t x = s.offset[0], y = s.offset[1], z = s.offset[2];
-      atomicAdd(o + 0, static_cast<unsigned long long>(x));
-      atomicAdd(o + 1, static_cast<unsigned long long>(y));
-      atomicAdd(o + 2, static_cast<unsigned long long>(z));
-      atomicAdd(o + 3, static_cast<unsigned long long>(x * x + y * y + z * z));
+    const FeatureImagesView view = views[s.image - firstImage];
+    const float inv = exact::div(1.0f, s.depth);  // featureResponse's own 1/depth: the same bits
+    const int g = relaxed ? s.label - 1 : 0;
+#pragma unroll
+    for (int k = 0; k < K; ++k) {
+      if (k >= count) break;
+      const float theta = featureResponseInverseDepth(view, feature[k], s.x, s.y, inv);
+      unsigned long long* h =
+          counters + k * entries + std::int64_t(responseBin4(theta, thr + k * quads, quads, T)) * stride;
+      sharedAdd64(h + s.label, 1ull);
+      if (s.label > 0) {
+        unsigned long long* o = h + C + 4 * g;
+        const std::int64_t x = s.offset[0], y = s.offset[1], z = s.offset[2];
+        sharedAdd64(o + 0, static_cast<unsigned long long>(x));
+        sharedAdd64(o + 1, static_cast<unsigned long long>(y));
+        sharedAdd64(o + 2, static_cast<unsigned long long>(z));
+        sharedAdd64(o + 3, static_cast<unsigned long long>(x * x + y * y + z * z));
+      }
     }
   }
   __syncthreads();
-  unsigned long long* out = hist + pair * entries;
-  for (int i = int(threadIdx.x); i < entries; i += blockDim.x) {
-    const unsigned long long v = shared[i];
-    if (v) atomicAdd(out + i, v);
+  for (int i = int(threadIdx.x); i < count * entries; i += blockDim.x) {
+    const unsigned long long v = counters[i];
+    if (v) atomicAdd(hist + pair0 * entries + i, v);
   }
+}
+
+template <int K>
+void launchHistogram(dim3 grid, std::size_t sharedBytes, const FeatureImagesView* views, int firstImage,
+                     const TrainingSample* samples, const Feature* features, const float* thresholds,
+                     const HistogramPiece* pieces, unsigned long long* hist, int F, int T, int C, int stride,
+                     bool relaxed) {
+  histogramKernel<K><<<grid, kHistogramBlock, sharedBytes>>>(views, firstImage, samples, features, thresholds, pieces,
+                                                             hist, F, T, C, stride, relaxed);
 }
 
 /// A device array that grows on demand (contents not kept).
@@ -94,6 +158,12 @@ class CudaLevelBackend final : public LevelBackend {
         pieces_(device), activeNode_(device), nodeFeature_(device), nodeThreshold_(device), flags_(device),
         extra_(device), reached_(device) {
     HF_CUDA_CHECK(cudaSetDevice(device.index()));
+    // A tuning knob for measurements (1, 2 or 4 features per histogram block); every
+    // value gives the same histograms.
+    if (const char* k = std::getenv("HF_CUDA_HISTOGRAM_FEATURES")) {
+      const int v = std::atoi(k);
+      if (v == 1 || v == 2 || v == 4) featuresPerBlock_ = v;
+    }
   }
 
   std::size_t histogramBudgetBytes() const override { return std::size_t(1) << 30; }
@@ -134,9 +204,7 @@ class CudaLevelBackend final : public LevelBackend {
     HF_CUDA_CHECK(cudaMemset(thresholds_.reserve(t), 0, t * sizeof(float)));
     const std::size_t h = pairs * std::size_t(settings.thresholds + 1) * std::size_t(settings.stride);
     HF_CUDA_CHECK(cudaMemset(hist_.reserve(h), 0, h * sizeof(unsigned long long)));
-    const std::size_t sharedBytes =
-        std::size_t(settings.thresholds + 1) * std::size_t(settings.stride) * 8 + std::size_t(settings.thresholds) * 4;
-    HF_REQUIRE(sharedBytes <= 48 * 1024, "CUDA training: " + std::to_string(settings.classCount) + " classes and " +
+    HF_REQUIRE(histogramSharedBytes(1, settings.thresholds, settings.stride) <= kMaxSharedBytes, "CUDA training: " + std::to_string(settings.classCount) + " classes and " +
                                              std::to_string(settings.thresholds) +
                                              " thresholds need more shared memory than a block has; use fewer");
   }
@@ -155,15 +223,17 @@ class CudaLevelBackend final : public LevelBackend {
   void accumulate(const std::vector<HistogramPiece>& pieces) override {
     if (pieces.empty()) return;
     const HistogramPiece* d = pieces_.upload(pieces);
-    const int T = settings_.thresholds, stride = settings_.stride;
-    const std::size_t sharedBytes = std::size_t(T + 1) * std::size_t(stride) * 8 + std::size_t(T) * 4;
+    const int T = settings_.thresholds, stride = settings_.stride, F = settings_.featureCount;
+    int K = featuresPerBlock_;
+    while (K > 1 && histogramSharedBytes(K, T, stride) > kMaxSharedBytes) K /= 2;
+    const std::size_t sharedBytes = histogramSharedBytes(K, T, stride);
     constexpr std::size_t kMaxGridY = 65535;
     for (std::size_t p0 = 0; p0 < pieces.size(); p0 += kMaxGridY) {
       const unsigned count = unsigned(std::min<std::size_t>(pieces.size() - p0, kMaxGridY));
-      const dim3 grid(unsigned(settings_.featureCount), count);
-      histogramKernel<<<grid, kHistogramBlock, sharedBytes>>>(
-          views_.data(), firstImage_, samples_.data(), features_.data(), thresholds_.data(), d + p0, hist_.data(),
-          settings_.featureCount, T, settings_.classCount, stride, settings_.relaxed);
+      const dim3 grid(unsigned((F + K - 1) / K), count);
+      const auto launch = K == 4 ? launchHistogram<4> : K == 2 ? launchHistogram<2> : launchHistogram<1>;
+      launch(grid, sharedBytes, views_.data(), firstImage_, samples_.data(), features_.data(), thresholds_.data(),
+             d + p0, hist_.data(), F, T, settings_.classCount, stride, settings_.relaxed);
       HF_CUDA_CHECK_LAUNCH();
     }
     HF_CUDA_CHECK(cudaDeviceSynchronize());
@@ -229,6 +299,7 @@ class CudaLevelBackend final : public LevelBackend {
   }
 
   Device device_;
+  int featuresPerBlock_ = 4;
   Scratch<double> xlnx_;
   std::int64_t xlnxSize_ = 0;
   Scratch<TrainingSample> samples_, permuted_;  ///< the tree's samples, resident; permuted_ is the next order

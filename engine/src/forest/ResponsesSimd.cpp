@@ -1,6 +1,7 @@
 #include "forest/ResponsesSimd.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cstring>
 
 #include "hf/core/Error.h"
@@ -239,6 +240,7 @@ HF_AVX2 inline __m256 responses(const FeatureLanes& l, int f, const Query& q) {
 // Query of the 8-wide kernel.
 HF_AVX2 inline Query query8(const FeatureImagesView& images, int x, int y, float inverseDepth) {
   Query q;
+  assert(images.layout.isInterleaved());  // the gathers below index the interleaved planes
   q.planes = reinterpret_cast<const int*>(images.planes);
   q.x = _mm256_set1_epi32(x);
   q.y = _mm256_set1_epi32(y);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "forest/FeatureImagesBackends.h"
@@ -168,11 +169,66 @@ TEST(FeatureResponse, CpuRowWalkGivesThePlanesOfTheCudaPasses) {
       detail::featurePlanesRows(f.color.data(), f.depth.data(), rowsDepth.data(), rows.data(),
                                 detail::srgbLinearTable(), w, h, lab, fill);
       detail::featurePlanesPasses<Backend::Cpu>(f.color.data(), f.depth.data(), passesDepth.data(), passes.data(),
-                                                detail::srgbLinearTable(), w, h, lab, fill);
+                                                detail::srgbLinearTable(), w, h, lab, fill,
+                                                PlaneLayout::interleaved());
       EXPECT_EQ(rows, passes) << "lab " << lab << " fill " << fill;
       EXPECT_EQ(rowsDepth, passesDepth) << "lab " << lab << " fill " << fill;
       EXPECT_NE(rows.back(), 0u);
+      // The GPU's planar layout: the same values, each where PlaneLayout puts it.
+      const PlaneLayout planar = PlaneLayout::planar(w, h);
+      std::vector<std::uint32_t> planarPasses(rows.size(), 5u);
+      detail::featurePlanesPasses<Backend::Cpu>(f.color.data(), f.depth.data(), passesDepth.data(),
+                                                planarPasses.data(), detail::srgbLinearTable(), w, h, lab, fill,
+                                                planar);
+      int mismatches = 0;
+      for (std::int64_t i = 0; i < std::int64_t(w + 1) * (h + 1); ++i)
+        for (int p = 0; p < kFeaturePlaneCount; ++p)
+          mismatches += rows[std::size_t(i * kFeaturePlaneCount + p)] != planarPasses[std::size_t(planar.index(p, i))];
+      EXPECT_EQ(mismatches, 0) << "lab " << lab << " fill " << fill;
     }
+}
+
+TEST(FeatureResponse, PlanarLayoutGivesTheSameResponses) {
+  // The same planes in both layouts: every feature's response, bit for bit.
+  const Frame f = randomFrame(53, 41, 5);
+  const int w = f.color.width(), h = f.color.height();
+  const PlaneLayout planar = PlaneLayout::planar(w, h);
+  for (const bool lab : {false, true}) {
+    const FeatureImages images = computeFeatureImages(f.color.view(), f.depth.view(), {lab, false});
+    std::vector<std::uint32_t> planes(images.planes().size());
+    for (std::int64_t i = 0; i < std::int64_t(w + 1) * (h + 1); ++i)
+      for (int p = 0; p < kFeaturePlaneCount; ++p)
+        planes[std::size_t(planar.index(p, i))] = images.planes()[std::size_t(i * kFeaturePlaneCount + p)];
+    FeatureImagesView view = images.view();
+    view.planes = planes.data();
+    view.layout = planar;
+    std::mt19937 rng(17);
+    int compared = 0;
+    for (int k = 0; k < 2000; ++k) {
+      Feature feature;
+      feature.type = rng() % 2 ? FeatureType::Depth : FeatureType::Colour;
+      if (feature.type == FeatureType::Colour) {
+        feature.channel1 = std::uint8_t(rng() % 3);
+        feature.channel2 = std::uint8_t(rng() % 3);
+      }
+      feature.offset1x = std::int16_t(int(rng() % 41) - 20);
+      feature.offset1y = std::int16_t(int(rng() % 41) - 20);
+      feature.offset2x = std::int16_t(int(rng() % 41) - 20);
+      feature.offset2y = std::int16_t(int(rng() % 41) - 20);
+      feature.region1x = std::int16_t(rng() % 4);
+      feature.region1y = std::int16_t(rng() % 4);
+      feature.region2x = std::int16_t(rng() % 4);
+      feature.region2y = std::int16_t(rng() % 4);
+      const int x = int(rng() % unsigned(w)), y = int(rng() % unsigned(h));
+      const float d = images.view().depthAt(x, y);
+      if (d <= 0.0f) continue;
+      const float a = featureResponse(images.view(), feature, x, y, d);
+      const float b = featureResponse(view, feature, x, y, d);
+      EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "feature " << k << " at " << x << "," << y;
+      ++compared;
+    }
+    EXPECT_GT(compared, 1000);
+  }
 }
 
 TEST(FeatureResponse, MismatchedSizesAreRejected) {

@@ -23,9 +23,13 @@
 // otherwise right, so NaN responses always go right.
 //
 // Region sums come from integral images (thesis Figure 4.1): FeatureImagesView points
-// at (H+1) × (W+1) pixels of 5 interleaved uint32 planes (pixel-major, so the planes of
-// one corner share a cache line), I(x, y, p) = sum of channel p over [0, x) × [0, y),
-// accumulated modulo 2^32. A region sum is d − c − b + a (also modulo
+// at (H+1) × (W+1) pixels of 5 uint32 planes, I(x, y, p) = sum of channel p over
+// [0, x) × [0, y), accumulated modulo 2^32. Two layouts (PlaneLayout): interleaved
+// (pixel-major, so the planes of one corner share a cache line; the CPU's SIMD code
+// gathers from it) and, on the GPU, planar: the depth and valid-count planes as one
+// pair plane (a depth region's corner is one 8-byte load), then each colour plane on
+// its own, so a small region's two corners of a row usually share a 32-byte sector —
+// the GPU's histogram kernel is bound by the L2 sectors it fetches. A region sum is d − c − b + a (also modulo
 // 2^32), which is exact as long as the true region sum fits in 32 bits, and identical on
 // every backend and for any summation order.
 //
@@ -68,20 +72,61 @@ struct Feature {
 };
 static_assert(sizeof(Feature) == 20, "Feature must stay 20 bytes (it is in kernels and files)");
 
+/// Where plane p of integral pixel i = y · (width+1) + x is: element
+/// i · pairStride + p of the depth pair (p = 0, 1), element colourBase + c · colourPlaneStride
+/// + i · colourStride of colour plane c = p − 2.
+struct PlaneLayout {
+  std::int32_t pairStride = kFeaturePlaneCount;
+  std::int32_t colourStride = kFeaturePlaneCount;
+  std::int64_t colourBase = kColourPlane0;
+  std::int64_t colourPlaneStride = 1;
+
+  /// Pixel-major: the 5 planes of a pixel side by side (FeatureImages, the CPU).
+  static constexpr PlaneLayout interleaved() { return PlaneLayout{}; }
+  /// The depth pair plane, then colour planes 0, 1, 2 (DeviceFeatureImages, the GPU).
+  static constexpr PlaneLayout planar(int width, int height) {
+    const std::int64_t pixels = std::int64_t(width + 1) * std::int64_t(height + 1);
+    return PlaneLayout{2, 1, 2 * pixels, pixels};
+  }
+  HF_HD_INLINE bool isInterleaved() const { return pairStride == kFeaturePlaneCount; }
+  /// Element of plane `plane` at integral pixel `pixel`.
+  HF_HD_INLINE std::int64_t index(int plane, std::int64_t pixel) const {
+    return plane < kColourPlane0 ? pixel * pairStride + plane
+                                 : colourBase + (plane - kColourPlane0) * colourPlaneStride + pixel * colourStride;
+  }
+  friend constexpr bool operator==(const PlaneLayout&, const PlaneLayout&) = default;
+};
+
 /// Plain, pointer-based view of one image's feature planes; the pointers are in the
 /// memory of the backend that reads them (host for the CPU, device for CUDA).
 struct FeatureImagesView {
-  const std::uint32_t* planes = nullptr;  ///< [height+1, width+1, kFeaturePlaneCount] integral images
+  const std::uint32_t* planes = nullptr;  ///< [(height+1) · (width+1) · kFeaturePlaneCount] integral images
   const float* depth = nullptr;           ///< [height, width] metres, 0 = no depth (after filling, if any)
   int width = 0;
   int height = 0;
   float colourScale = 1.0f;  ///< colour plane units → channel units (1 for RGB, 1/16 for CIELab)
+  PlaneLayout layout;        ///< where each plane's elements are
 
-  /// Elements between successive rows of the integral planes.
+  /// Elements between successive rows of the interleaved layout (the CPU's SIMD code).
   HF_HD_INLINE std::int64_t rowStride() const { return std::int64_t(width + 1) * kFeaturePlaneCount; }
   /// I(x, y, plane) for x in [0, width], y in [0, height].
   HF_HD_INLINE std::uint32_t integral(int plane, int x, int y) const {
-    return planes[std::int64_t(y) * rowStride() + std::int64_t(x) * kFeaturePlaneCount + plane];
+    return planes[layout.index(plane, std::int64_t(y) * (width + 1) + x)];
+  }
+  /// I(x, y) of the depth plane (sum) and of the valid-count plane (count), in one
+  /// 8-byte load where the layout keeps the pair aligned (planar, on the GPU).
+  HF_HD_INLINE void depthPair(int x, int y, std::uint32_t& sum, std::uint32_t& count) const {
+    const std::int64_t e = (std::int64_t(y) * (width + 1) + x) * layout.pairStride;
+#ifdef __CUDA_ARCH__
+    if (layout.pairStride == 2) {
+      const uint2 v = *reinterpret_cast<const uint2*>(planes + e);
+      sum = v.x;
+      count = v.y;
+      return;
+    }
+#endif
+    sum = planes[e + kDepthPlane];
+    count = planes[e + kValidPlane];
   }
   /// Depth (metres) of pixel (x, y); 0 = none. No bounds check.
   HF_HD_INLINE float depthAt(int x, int y) const { return depth[std::int64_t(y) * width + x]; }
@@ -118,10 +163,14 @@ HF_HD_INLINE std::uint32_t regionSum(const FeatureImagesView& images, int plane,
 
 /// Mean depth (millimetres) of the valid pixels of a region, NaN when it has none.
 HF_HD_INLINE float regionMeanDepthMm(const FeatureImagesView& images, int x0, int y0, int x1, int y1) {
-  const std::uint32_t count = regionSum(images, kValidPlane, x0, y0, x1, y1);
+  std::uint32_t sa, ca, sb, cb, sc, cc, sd, cd;
+  images.depthPair(x0, y0, sa, ca);
+  images.depthPair(x1, y0, sb, cb);
+  images.depthPair(x0, y1, sc, cc);
+  images.depthPair(x1, y1, sd, cd);
+  const std::uint32_t count = cd - cb - cc + ca;
   if (count == 0) return invalidResponse();
-  const std::uint32_t sum = regionSum(images, kDepthPlane, x0, y0, x1, y1);
-  return exact::div(float(sum), float(count));
+  return exact::div(float(sd - sb - sc + sa), float(count));
 }
 
 /// Mean of colour plane `channel` over a region (plane units).

@@ -89,8 +89,9 @@ class DeviceFeatureImages {
   bool useCIELab() const { return cieLab_; }
   /// A view for CUDA kernels (device pointers).
   FeatureImagesView view() const;
-  /// Copies the planes back (for tests and inspection).
-  std::vector<std::uint32_t> planesToHost() const { return planes_.toHost(); }
+  /// Copies the planes back (for tests and inspection), in FeatureImages::planes()'s
+  /// interleaved layout (the GPU keeps them planar: PlaneLayout::planar).
+  std::vector<std::uint32_t> planesToHost() const;
   std::vector<float> depthToHost() const { return depth_.toHost(); }
 
  private:
