@@ -404,14 +404,18 @@ FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& d
   std::vector<Candidate> candidates;
   if (s.total > 0) {
     std::unordered_map<std::int64_t, bool> seen;
+    const double total = double(s.total);
     for (const kernels::MeanShiftResult& r : shifted) {
-      if (r.sums.m == 0) continue;
+      // A mode below the threshold is never kept (the loop below stops at the first), so
+      // it needs no hashing or sorting: with a diffuse Hough space most of the thousands
+      // of starts end in distinct weak cells.
+      if (r.sums.m == 0 || double(r.sums.m) / total < double(ms.threshold)) continue;
       const std::int64_t index = cellIndex(p.grid, r.cell[0], r.cell[1], r.cell[2]);
       if (!seen.emplace(index, true).second) continue;
       const double m = double(r.sums.m);
       candidates.push_back({{r.cell[0], r.cell[1], r.cell[2]},
                             index,
-                            double(r.sums.m) / double(s.total),
+                            double(r.sums.m) / total,
                             metricPoint(p.grid, double(r.sums.mx) / m + 0.5, double(r.sums.my) / m + 0.5,
                                         double(r.sums.mz) / m + 0.5)});
     }

@@ -90,7 +90,7 @@ FeatureImagesView FeatureImages::view() const {
 
 FeatureImagesView DeviceFeatureImages::view() const {
   return FeatureImagesView{planes_.data(), depth_.data(), width_, height_, colourScaleOf(cieLab_),
-                           PlaneLayout::planar(width_, height_)};
+                           PlaneLayout::planar(width_, height_), pixelColour_.data()};
 }
 
 std::vector<std::uint32_t> DeviceFeatureImages::planesToHost() const {
@@ -136,11 +136,12 @@ DeviceFeatureImages DeviceFeatureImagesBuilder::buildFromDevice(const Rgb8* devi
   DeviceFeatureImages result = std::move(recycled);
   if (result.planes_.size() != planeCount) result.planes_ = DeviceBuffer<std::uint32_t>(planeCount, device_);
   if (result.depth_.size() != pixels) result.depth_ = DeviceBuffer<float>(pixels, device_);
+  if (result.pixelColour_.size() != 3 * pixels) result.pixelColour_ = DeviceBuffer<std::int16_t>(3 * pixels, device_);
   result.width_ = width;
   result.height_ = height;
   result.cieLab_ = options.useCIELab;
   detail::featurePlanesCuda(deviceColor, deviceDepth, result.depth_.data(), result.planes_.data(), table_.data(),
-                            width, height, options.useCIELab, options.fillDepth);
+                            width, height, options.useCIELab, options.fillDepth, result.pixelColour_.data());
   return result;
 #else
   (void)deviceColor, (void)deviceDepth, (void)width, (void)height, (void)options, (void)recycled;

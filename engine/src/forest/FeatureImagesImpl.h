@@ -1,10 +1,11 @@
 #pragma once
 // Feature planes of one image (compile-twice: FeatureImagesCPU.cpp, FeatureImagesCUDA.cu).
 // The per-pixel values are the shared kernels of FeatureImagesKernels.h; the sums are
-// modulo 2^32, so any order of summation gives the same planes. CUDA runs
-// element-parallel passes (pixel values, row prefix sums, column prefix sums); the CPU
-// walks the image once row by row (each row's prefix sums plus the row above), which
-// touches every plane element once instead of four times.
+// modulo 2^32, so any order of summation gives the same planes. CUDA runs the
+// element-parallel value pass here, then scan kernels of its own (FeatureImagesCUDA.cu);
+// featurePlanesPasses is their plain reference. The CPU walks the image once row by row
+// (each row's prefix sums plus the row above), which touches every plane element once
+// instead of four times.
 
 #include <cstdint>
 
@@ -51,16 +52,18 @@ inline void featurePlanesRows(const Rgb8* color,      // [h, w]
   });
 }
 
-/// CUDA (and the CPU in tests): element-parallel passes, into planes of any layout.
+/// The depth used for queries and the per-pixel plane values (before summation), into
+/// planes of any layout; the border row and column are zero.
 template <Backend B>
-void featurePlanesPasses(const Rgb8* color,      // [h, w]
-                         const float* depthIn,   // [h, w] metres
-                         float* depthOut,        // [h, w] metres, filled when fill
-                         std::uint32_t* planes,  // [(h+1) · (w+1) · kFeaturePlaneCount] in `layout`
-                         const float* linear,    // [256] sRGB → linear (CIELab only)
-                         int w, int h, bool lab, bool fill, PlaneLayout layout) {
-  const std::int64_t rowPixels = w + 1;
-  parallelFor<B>(std::int64_t(w) * h, [=] HF_HD(std::int64_t i) {
+void featurePlaneValues(const Rgb8* color,      // [h, w]
+                        const float* depthIn,   // [h, w] metres
+                        float* depthOut,        // [h, w] metres, filled when fill
+                        std::uint32_t* planes,  // [(h+1) · (w+1) · kFeaturePlaneCount] in `layout`
+                        const float* linear,    // [256] sRGB → linear (CIELab only)
+                        int w, int h, bool lab, bool fill, PlaneLayout layout,
+                        std::int16_t* pixelColour = nullptr) {  // [3, h, w] or null
+  const std::int64_t rowPixels = w + 1, pixels = std::int64_t(w) * h;
+  parallelFor<B>(pixels, [=] HF_HD(std::int64_t i) {
     depthOut[i] = planeDepth(depthIn, w, int(i % w), int(i / w), fill);
   });
   parallelFor<B>(rowPixels * (h + 1), [=] HF_HD(std::int64_t i) {
@@ -69,9 +72,24 @@ void featurePlanesPasses(const Rgb8* color,      // [h, w]
     if (x >= 0 && y >= 0) {
       const std::int64_t pixel = std::int64_t(y) * w + x;
       pixelPlaneValues(color[pixel], depthOut[pixel], linear, lab, v);
+      if (pixelColour)
+        for (int c = 0; c < 3; ++c) pixelColour[c * pixels + pixel] = std::int16_t(std::int32_t(v[kColourPlane0 + c]));
     }
     for (int p = 0; p < kFeaturePlaneCount; ++p) planes[layout.index(p, i)] = v[p];
   });
+}
+
+/// Element-parallel passes, into planes of any layout (the reference for CUDA's own
+/// scan kernels, FeatureImagesCUDA.cu, and the CPU in tests).
+template <Backend B>
+void featurePlanesPasses(const Rgb8* color,      // [h, w]
+                         const float* depthIn,   // [h, w] metres
+                         float* depthOut,        // [h, w] metres, filled when fill
+                         std::uint32_t* planes,  // [(h+1) · (w+1) · kFeaturePlaneCount] in `layout`
+                         const float* linear,    // [256] sRGB → linear (CIELab only)
+                         int w, int h, bool lab, bool fill, PlaneLayout layout) {
+  const std::int64_t rowPixels = w + 1;
+  featurePlaneValues<B>(color, depthIn, depthOut, planes, linear, w, h, lab, fill, layout);
   // Row prefix sums: one element per (row, plane).
   parallelFor<B>(std::int64_t(h) * kFeaturePlaneCount, [=] HF_HD(std::int64_t i) {
     const std::int64_t y = i / kFeaturePlaneCount + 1;
@@ -95,17 +113,6 @@ void featurePlanesPasses(const Rgb8* color,      // [h, w]
       e = sum;
     }
   });
-}
-
-template <Backend B>
-void featurePlanesImpl(const Rgb8* color,      // [h, w]
-                       const float* depthIn,   // [h, w] metres
-                       float* depthOut,        // [h, w] metres, filled when fill
-                       std::uint32_t* planes,  // [h+1, w+1, kFeaturePlaneCount]
-                       const float* linear,    // [256] sRGB → linear (CIELab only)
-                       int w, int h, bool lab, bool fill) {
-  if constexpr (B == Backend::Cpu) featurePlanesRows(color, depthIn, depthOut, planes, linear, w, h, lab, fill);
-  else featurePlanesPasses<B>(color, depthIn, depthOut, planes, linear, w, h, lab, fill, PlaneLayout::planar(w, h));
 }
 
 }  // namespace hf::forest::detail

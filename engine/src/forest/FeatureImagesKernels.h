@@ -78,11 +78,6 @@ HF_HD_INLINE float planeDepth(const float* depth,  // [height, width] metres
   return fill ? filledDepth(depth, width, x, y, kDepthFillRadius) : (d > 0.0f ? d : 0.0f);
 }
 
-/// Integer millimetres of a depth in metres (0 for none or negative).
-HF_HD_INLINE std::uint32_t depthMillimetres(float metres) {
-  return metres > 0.0f ? std::uint32_t(floorf(exact::add(exact::mul(metres, 1000.0f), 0.5f))) : 0u;
-}
-
 /// The kFeaturePlaneCount plane values of one pixel (before summation): depth in
 /// millimetres, valid flag, three colour channels (RGB, or CIELab in fixed point).
 HF_HD_INLINE void pixelPlaneValues(Rgb8 c, float depthMetres, const float* linear,  // [256]

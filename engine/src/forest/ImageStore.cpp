@@ -18,7 +18,8 @@ ImageStore::ImageStore(const io::DatasetReader& reader, const FeatureImageOption
 std::size_t ImageStore::estimatedBytes(std::int64_t frame) const {
   const Intrinsics& k = reader_.info(reader_.sequenceOf(frame)).intrinsics;
   const std::size_t w = std::size_t(k.width), h = std::size_t(k.height);
-  return (w + 1) * (h + 1) * kFeaturePlaneCount * 4 + w * h * (4 + 4 + 2);
+  // On the GPU also the colour planes' per-pixel values (3 × int16).
+  return (w + 1) * (h + 1) * kFeaturePlaneCount * 4 + w * h * (4 + 4 + 2 + (device_.isCuda() ? 6 : 0));
 }
 
 std::vector<std::vector<std::int64_t>> ImageStore::batches(const std::vector<std::int64_t>& frames) const {

@@ -56,9 +56,11 @@ std::size_t histogramSharedBytes(int K, int T, int stride) {
 
 /// One block per (piece, group of K features): each thread loads a sample once and
 /// evaluates the K features at it (K independent gathers in flight, and the sample and
-/// its 1/depth read once per K responses).
-template <int K>
-__global__ void histogramKernel(const FeatureImagesView* views,   // [images in batch]
+/// its 1/depth read once per K responses). After the atomics and the planar planes the
+/// kernel was neither L1- nor L2-bound (ncu, H200: 72 % and 60 %) but short of warps to
+/// hide the gathers' latency, hence the register cap of MinBlocks resident blocks.
+template <int K, int MinBlocks>
+__global__ void __launch_bounds__(kHistogramBlock, MinBlocks) histogramKernel(const FeatureImagesView* views,   // [images in batch]
                                 int firstImage,
                                 const TrainingSample* samples,    // [samples]
                                 const Feature* features,          // [F]
@@ -116,13 +118,26 @@ __global__ void histogramKernel(const FeatureImagesView* views,   // [images in 
   }
 }
 
-template <int K>
+using HistogramLaunch = void (*)(dim3, std::size_t, const FeatureImagesView*, int, const TrainingSample*,
+                                 const Feature*, const float*, const HistogramPiece*, unsigned long long*, int, int,
+                                 int, int, bool);
+
+template <int K, int MinBlocks>
 void launchHistogram(dim3 grid, std::size_t sharedBytes, const FeatureImagesView* views, int firstImage,
                      const TrainingSample* samples, const Feature* features, const float* thresholds,
                      const HistogramPiece* pieces, unsigned long long* hist, int F, int T, int C, int stride,
                      bool relaxed) {
-  histogramKernel<K><<<grid, kHistogramBlock, sharedBytes>>>(views, firstImage, samples, features, thresholds, pieces,
-                                                             hist, F, T, C, stride, relaxed);
+  histogramKernel<K, MinBlocks><<<grid, kHistogramBlock, sharedBytes>>>(views, firstImage, samples, features,
+                                                                        thresholds, pieces, hist, F, T, C, stride,
+                                                                        relaxed);
+}
+
+/// The kernel for K features per block and at least `minBlocks` resident blocks per
+/// multiprocessor (registers capped to fit them).
+HistogramLaunch histogramLaunch(int K, int minBlocks) {
+  if (K == 4) return minBlocks >= 4 ? launchHistogram<4, 4> : minBlocks == 3 ? launchHistogram<4, 3> : launchHistogram<4, 2>;
+  if (K == 2) return minBlocks >= 4 ? launchHistogram<2, 4> : minBlocks == 3 ? launchHistogram<2, 3> : launchHistogram<2, 2>;
+  return launchHistogram<1, 4>;
 }
 
 /// A device array that grows on demand (contents not kept).
@@ -158,12 +173,16 @@ class CudaLevelBackend final : public LevelBackend {
         pieces_(device), activeNode_(device), nodeFeature_(device), nodeThreshold_(device), flags_(device),
         extra_(device), reached_(device) {
     HF_CUDA_CHECK(cudaSetDevice(device.index()));
-    // A tuning knob for measurements (1, 2 or 4 features per histogram block); every
-    // value gives the same histograms.
+    // Tuning knobs for measurements (every value gives the same histograms): features per
+    // histogram block (1, 2 or 4). The default, 2 features with 3 resident blocks per
+    // multiprocessor, was the fastest of 4:2 4:3 4:4 2:3 2:4 1:4 on an H200 (one
+    // Standard-preset tree on 72 images: 584 ms of histograms against 593–660 ms).
     if (const char* k = std::getenv("HF_CUDA_HISTOGRAM_FEATURES")) {
       const int v = std::atoi(k);
       if (v == 1 || v == 2 || v == 4) featuresPerBlock_ = v;
     }
+    // And the resident blocks per multiprocessor the kernel's registers allow (2 to 4).
+    if (const char* b = std::getenv("HF_CUDA_HISTOGRAM_BLOCKS")) blocksPerSm_ = std::clamp(std::atoi(b), 2, 4);
   }
 
   std::size_t histogramBudgetBytes() const override { return std::size_t(1) << 30; }
@@ -231,8 +250,7 @@ class CudaLevelBackend final : public LevelBackend {
     for (std::size_t p0 = 0; p0 < pieces.size(); p0 += kMaxGridY) {
       const unsigned count = unsigned(std::min<std::size_t>(pieces.size() - p0, kMaxGridY));
       const dim3 grid(unsigned((F + K - 1) / K), count);
-      const auto launch = K == 4 ? launchHistogram<4> : K == 2 ? launchHistogram<2> : launchHistogram<1>;
-      launch(grid, sharedBytes, views_.data(), firstImage_, samples_.data(), features_.data(), thresholds_.data(),
+      histogramLaunch(K, blocksPerSm_)(grid, sharedBytes, views_.data(), firstImage_, samples_.data(), features_.data(), thresholds_.data(),
              d + p0, hist_.data(), F, T, settings_.classCount, stride, settings_.relaxed);
       HF_CUDA_CHECK_LAUNCH();
     }
@@ -299,7 +317,8 @@ class CudaLevelBackend final : public LevelBackend {
   }
 
   Device device_;
-  int featuresPerBlock_ = 4;
+  int featuresPerBlock_ = 2;
+  int blocksPerSm_ = 3;
   Scratch<double> xlnx_;
   std::int64_t xlnxSize_ = 0;
   Scratch<TrainingSample> samples_, permuted_;  ///< the tree's samples, resident; permuted_ is the next order

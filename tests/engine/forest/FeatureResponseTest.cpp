@@ -202,6 +202,14 @@ TEST(FeatureResponse, PlanarLayoutGivesTheSameResponses) {
     FeatureImagesView view = images.view();
     view.planes = planes.data();
     view.layout = planar;
+    // And the GPU's per-pixel colour values, for 1×1 regions.
+    std::vector<std::uint32_t> scratch(planes.size());
+    std::vector<float> depthOut(std::size_t(w) * std::size_t(h));
+    std::vector<std::int16_t> pixelColour(3 * std::size_t(w) * std::size_t(h), std::int16_t(-999));
+    detail::featurePlaneValues<Backend::Cpu>(f.color.data(), f.depth.data(), depthOut.data(), scratch.data(),
+                                             detail::srgbLinearTable(), w, h, lab, false, planar, pixelColour.data());
+    view.pixelColour = pixelColour.data();
+    int singlePixelRegions = 0;
     std::mt19937 rng(17);
     int compared = 0;
     for (int k = 0; k < 2000; ++k) {
@@ -224,10 +232,13 @@ TEST(FeatureResponse, PlanarLayoutGivesTheSameResponses) {
       if (d <= 0.0f) continue;
       const float a = featureResponse(images.view(), feature, x, y, d);
       const float b = featureResponse(view, feature, x, y, d);
+      singlePixelRegions += scaleByDepth(feature.region1x, exact::div(1.0f, d)) == 0 &&
+                            scaleByDepth(feature.region1y, exact::div(1.0f, d)) == 0;
       EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "feature " << k << " at " << x << "," << y;
       ++compared;
     }
     EXPECT_GT(compared, 1000);
+    EXPECT_GT(singlePixelRegions, 200);
   }
 }
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <utility>
 
 #include "ForestTestData.h"
 #include "TestSupport.h"
@@ -18,23 +19,28 @@ namespace {
 
 TEST(ForestAgreementCuda, FeaturePlanesAreIdentical) {
   HF_REQUIRE_CUDA();
-  std::mt19937 rng(3);
-  Image<Rgb8> color(97, 61);
-  Image<float> depth(97, 61);
-  for (int y = 0; y < 61; ++y)
-    for (int x = 0; x < 97; ++x) {
-      color(x, y) = Rgb8{std::uint8_t(rng()), std::uint8_t(rng()), std::uint8_t(rng())};
-      depth(x, y) = rng() % 4 == 0 ? 0.0f : 0.4f + float(rng() % 5000) * 0.001f;
-    }
-  for (bool lab : {false, true})
-    for (bool fill : {false, true}) {
-      const FeatureImages cpu = computeFeatureImages(color.view(), depth.view(), {lab, fill});
-      const DeviceFeatureImages gpu = computeFeatureImagesOnDevice(Device::cuda(), color.view(), depth.view(), {lab, fill});
-      const std::vector<std::uint32_t> host(cpu.planes().begin(), cpu.planes().end());
-      EXPECT_EQ(gpu.planesToHost(), host) << "lab " << lab << " fill " << fill;
-      const std::vector<float> d = gpu.depthToHost();
-      EXPECT_TRUE(std::equal(d.begin(), d.end(), cpu.depth().data)) << "lab " << lab << " fill " << fill;
-    }
+  // Sizes around the scan kernels' tiles (32 columns, 32 row segments, 32-wide row chunks).
+  for (const auto& [w, h] : {std::pair{97, 61}, std::pair{640, 480}, std::pair{5, 3}, std::pair{33, 1}, std::pair{1, 70}}) {
+    std::mt19937 rng(3);
+    Image<Rgb8> color(w, h);
+    Image<float> depth(w, h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        color(x, y) = Rgb8{std::uint8_t(rng()), std::uint8_t(rng()), std::uint8_t(rng())};
+        depth(x, y) = rng() % 4 == 0 ? 0.0f : 0.4f + float(rng() % 5000) * 0.001f;
+      }
+    for (bool lab : {false, true})
+      for (bool fill : {false, true}) {
+        const FeatureImages cpu = computeFeatureImages(color.view(), depth.view(), {lab, fill});
+        const DeviceFeatureImages gpu =
+            computeFeatureImagesOnDevice(Device::cuda(), color.view(), depth.view(), {lab, fill});
+        const std::vector<std::uint32_t> host(cpu.planes().begin(), cpu.planes().end());
+        EXPECT_EQ(gpu.planesToHost(), host) << w << "x" << h << " lab " << lab << " fill " << fill;
+        const std::vector<float> d = gpu.depthToHost();
+        EXPECT_TRUE(std::equal(d.begin(), d.end(), cpu.depth().data))
+            << w << "x" << h << " lab " << lab << " fill " << fill;
+      }
+  }
 }
 
 void expectSameTrees(TrainingParameters p, const test::ToySetOptions& set) {

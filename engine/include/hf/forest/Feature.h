@@ -39,6 +39,7 @@
 //            round(16·a*), round(16·b*)                          — signed sums
 //              (two's complement; `colourScale` converts back: 1 or 1/16)
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -106,6 +107,11 @@ struct FeatureImagesView {
   int height = 0;
   float colourScale = 1.0f;  ///< colour plane units → channel units (1 for RGB, 1/16 for CIELab)
   PlaneLayout layout;        ///< where each plane's elements are
+  /// Optional (the GPU's): [3, height, width] the colour planes' per-pixel values (RGB
+  /// 0..255, or CIELab's round(16·L*), round(16·a*), round(16·b*): |v| < 2^11). With
+  /// them a 1×1 region reads one value (a 1×1 depth region reads `depth`) instead of 4
+  /// integral corners: the same sum, from a quarter of the loads.
+  const std::int16_t* pixelColour = nullptr;
 
   /// Elements between successive rows of the interleaved layout (the CPU's SIMD code).
   HF_HD_INLINE std::int64_t rowStride() const { return std::int64_t(width + 1) * kFeaturePlaneCount; }
@@ -130,10 +136,20 @@ struct FeatureImagesView {
   }
   /// Depth (metres) of pixel (x, y); 0 = none. No bounds check.
   HF_HD_INLINE float depthAt(int x, int y) const { return depth[std::int64_t(y) * width + x]; }
+  /// Colour plane `channel`'s value at pixel (x, y); needs pixelColour.
+  HF_HD_INLINE std::int32_t colourAt(int channel, int x, int y) const {
+    return pixelColour[(std::int64_t(channel) * height + y) * width + x];
+  }
 };
 
 /// The NaN that marks an undefined response.
 HF_HD_INLINE float invalidResponse() { return std::numeric_limits<float>::quiet_NaN(); }
+
+/// Integer millimetres of a depth in metres (0 for none or negative): the depth plane's
+/// per-pixel value.
+HF_HD_INLINE std::uint32_t depthMillimetres(float metres) {
+  return metres > 0.0f ? std::uint32_t(floorf(exact::add(exact::mul(metres, 1000.0f), 0.5f))) : 0u;
+}
 
 /// Pixel offset of a pixel·metre offset for 1/depth `inverseDepth` (1/metres): truncated towards zero.
 HF_HD_INLINE int scaleByDepth(int pixelMetres, float inverseDepth) {
@@ -173,6 +189,12 @@ HF_HD_INLINE float regionMeanDepthMm(const FeatureImagesView& images, int x0, in
   return exact::div(float(sd - sb - sc + sa), float(count));
 }
 
+/// regionMeanDepthMm of the 1×1 region at (x, y), from the query depth itself.
+HF_HD_INLINE float pixelDepthMm(const FeatureImagesView& images, int x, int y) {
+  const std::uint32_t mm = depthMillimetres(images.depthAt(x, y));
+  return mm == 0 ? invalidResponse() : exact::div(float(mm), 1.0f);
+}
+
 /// Mean of colour plane `channel` over a region (plane units).
 HF_HD_INLINE float regionMeanColour(const FeatureImagesView& images, int channel, int x0, int y0, int x1, int y1) {
   const std::int32_t sum = std::int32_t(regionSum(images, kColourPlane0 + channel, x0, y0, x1, y1));
@@ -188,13 +210,19 @@ HF_HD_INLINE float featureResponsePixels(const FeatureImagesView& images, const 
   const bool a = clippedRegion(x + o1x, y + o1y, r1x, r1y, images.width, images.height, ax0, ay0, ax1, ay1);
   const bool b = clippedRegion(x + o2x, y + o2y, r2x, r2y, images.width, images.height, bx0, by0, bx1, by1);
   if (!a || !b) return invalidResponse();
+  // A 1×1 region (both half-extents 0 after the scaling) from its pixel's value where
+  // the view has them: sum / 1 over the same integers, so the same bits.
+  const bool pixels = images.pixelColour != nullptr;
+  const bool pixelA = pixels && (r1x | r1y) == 0, pixelB = pixels && (r2x | r2y) == 0;
   if (feature.type == FeatureType::Depth) {
-    const float meanA = regionMeanDepthMm(images, ax0, ay0, ax1, ay1);
-    const float meanB = regionMeanDepthMm(images, bx0, by0, bx1, by1);
+    const float meanA = pixelA ? pixelDepthMm(images, ax0, ay0) : regionMeanDepthMm(images, ax0, ay0, ax1, ay1);
+    const float meanB = pixelB ? pixelDepthMm(images, bx0, by0) : regionMeanDepthMm(images, bx0, by0, bx1, by1);
     return exact::mul(exact::sub(meanA, meanB), 0.001f);
   }
-  const float meanA = regionMeanColour(images, feature.channel1, ax0, ay0, ax1, ay1);
-  const float meanB = regionMeanColour(images, feature.channel2, bx0, by0, bx1, by1);
+  const float meanA = pixelA ? exact::div(float(images.colourAt(feature.channel1, ax0, ay0)), 1.0f)
+                             : regionMeanColour(images, feature.channel1, ax0, ay0, ax1, ay1);
+  const float meanB = pixelB ? exact::div(float(images.colourAt(feature.channel2, bx0, by0)), 1.0f)
+                             : regionMeanColour(images, feature.channel2, bx0, by0, bx1, by1);
   return exact::mul(exact::sub(meanA, meanB), images.colourScale);
 }
 

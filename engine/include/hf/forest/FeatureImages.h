@@ -100,6 +100,7 @@ class DeviceFeatureImages {
   bool cieLab_ = false;
   DeviceBuffer<std::uint32_t> planes_;
   DeviceBuffer<float> depth_;
+  DeviceBuffer<std::int16_t> pixelColour_;  ///< [3, height, width] (FeatureImagesView::pixelColour)
 };
 
 /// Builds feature planes of successive frames on one CUDA device, keeping the colour
