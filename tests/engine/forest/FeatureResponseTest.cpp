@@ -32,6 +32,21 @@ Frame randomFrame(int w, int h, unsigned seed) {
   return f;
 }
 
+/// A random feature: offsets in [-maxOffset, maxOffset], half-extents in [minExtent, maxExtent].
+Feature randomTestFeature(std::mt19937& rng, int maxOffset, int minExtent, int maxExtent) {
+  Feature f;
+  f.type = rng() % 2 ? FeatureType::Depth : FeatureType::Colour;
+  if (f.type == FeatureType::Colour) {
+    f.channel1 = std::uint8_t(rng() % 3);
+    f.channel2 = std::uint8_t(rng() % 3);
+  }
+  auto offset = [&] { return std::int16_t(int(rng() % unsigned(2 * maxOffset + 1)) - maxOffset); };
+  auto extent = [&] { return std::int16_t(minExtent + int(rng() % unsigned(maxExtent - minExtent + 1))); };
+  f.offset1x = offset(), f.offset1y = offset(), f.offset2x = offset(), f.offset2y = offset();
+  f.region1x = extent(), f.region1y = extent(), f.region2x = extent(), f.region2y = extent();
+  return f;
+}
+
 /// θ computed pixel by pixel from the frame itself.
 float directResponse(const Frame& f, const Feature& feature, int x, int y, float d, bool lab) {
   auto region = [&](int ox, int oy, int rx, int ry, int channel, bool depthFeature, bool& ok) {
@@ -83,16 +98,7 @@ void expectResponsesMatch(bool lab) {
   std::mt19937 rng(11);
   int checked = 0, invalid = 0;
   for (int k = 0; k < 4000; ++k) {
-    Feature f;
-    f.type = rng() % 2 ? FeatureType::Depth : FeatureType::Colour;
-    if (f.type == FeatureType::Colour) {
-      f.channel1 = std::uint8_t(rng() % 3);
-      f.channel2 = std::uint8_t(rng() % 3);
-    }
-    auto offset = [&] { return std::int16_t(int(rng() % 121) - 60); };
-    auto extent = [&] { return std::int16_t(1 + rng() % 12); };
-    f.offset1x = offset(), f.offset1y = offset(), f.offset2x = offset(), f.offset2y = offset();
-    f.region1x = extent(), f.region1y = extent(), f.region2x = extent(), f.region2y = extent();
+    const Feature f = randomTestFeature(rng, 60, 1, 12);
     const int x = int(rng() % 80), y = int(rng() % 60);
     const float d = frame.depth(x, y);
     if (!(d > 0)) continue;
@@ -213,20 +219,7 @@ TEST(FeatureResponse, PlanarLayoutGivesTheSameResponses) {
     std::mt19937 rng(17);
     int compared = 0;
     for (int k = 0; k < 2000; ++k) {
-      Feature feature;
-      feature.type = rng() % 2 ? FeatureType::Depth : FeatureType::Colour;
-      if (feature.type == FeatureType::Colour) {
-        feature.channel1 = std::uint8_t(rng() % 3);
-        feature.channel2 = std::uint8_t(rng() % 3);
-      }
-      feature.offset1x = std::int16_t(int(rng() % 41) - 20);
-      feature.offset1y = std::int16_t(int(rng() % 41) - 20);
-      feature.offset2x = std::int16_t(int(rng() % 41) - 20);
-      feature.offset2y = std::int16_t(int(rng() % 41) - 20);
-      feature.region1x = std::int16_t(rng() % 4);
-      feature.region1y = std::int16_t(rng() % 4);
-      feature.region2x = std::int16_t(rng() % 4);
-      feature.region2y = std::int16_t(rng() % 4);
+      const Feature feature = randomTestFeature(rng, 20, 0, 3);
       const int x = int(rng() % unsigned(w)), y = int(rng() % unsigned(h));
       const float d = images.view().depthAt(x, y);
       if (d <= 0.0f) continue;
