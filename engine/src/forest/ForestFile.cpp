@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <exception>
 #include <optional>
 
 #include "hf/core/Error.h"
@@ -291,7 +292,24 @@ void writeForest(const std::filesystem::path& folder, const std::vector<Tree>& t
   std::filesystem::create_directories(folder, ec);
   HF_REQUIRE(!ec && std::filesystem::is_directory(folder),
              "cannot create the output folder " + folder.string() + ": " + ec.message());
-  for (const Tree& t : trees) writeTreeFile(folder / treeFileName(t.index), t);
+  // Serialising and compressing are most of the time (~85 ms a Standard tree): trees in
+  // parallel, then the files written one by one in order, each atomically, so a failure
+  // names the first tree that failed and leaves the files before it written.
+  std::vector<std::string> bytes(trees.size());
+  std::vector<std::exception_ptr> errors(trees.size());
+  const long n = long(trees.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long i = 0; i < n; ++i) {
+    try {
+      bytes[std::size_t(i)] = gzipCompress(treeToJson(trees[std::size_t(i)]));
+    } catch (...) {
+      errors[std::size_t(i)] = std::current_exception();
+    }
+  }
+  for (std::size_t i = 0; i < trees.size(); ++i) {
+    if (errors[i]) std::rethrow_exception(errors[i]);
+    io::writeFileAtomic(folder / treeFileName(trees[i].index), bytes[i]);
+  }
 }
 
 std::vector<Tree> readForest(const std::vector<std::filesystem::path>& filesOrFolder) {

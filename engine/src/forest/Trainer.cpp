@@ -321,10 +321,18 @@ class TreeTrainer {
       // Which nodes split, and with which objective.
       std::vector<int> active;
       std::vector<std::uint8_t> objective;
-      for (int node : current) {
-        const std::vector<std::int64_t> counts = classCounts(node);
+      // The largest class count of each node (a pass over all the level's samples).
+      std::vector<std::int64_t> largestOf(current.size());
+      const long currentCount = long(current.size());
+#pragma omp parallel for schedule(dynamic, 4)
+      for (long k = 0; k < currentCount; ++k) {
+        const std::vector<std::int64_t> counts = classCounts(current[std::size_t(k)]);
+        largestOf[std::size_t(k)] = *std::max_element(counts.begin(), counts.end());
+      }
+      for (std::size_t k = 0; k < current.size(); ++k) {
+        const int node = current[k];
         const std::int64_t n = count_[std::size_t(node)];
-        const std::int64_t largest = *std::max_element(counts.begin(), counts.end());
+        const std::int64_t largest = largestOf[k];
         if (level >= p_.maxDepth || n < p_.minSampleCount || largest == n) continue;
         const bool nearlyPure = double(largest) > 0.95 * double(n);
         CounterRng rng(p_.randomSeed, streamOf(kObjective, treeIndex_, level), std::uint64_t(node));
@@ -394,19 +402,27 @@ class TreeTrainer {
       // Split flags and partition.
       // Per-level arrays are members, so that their memory is not fresh at every level.
       std::vector<std::int32_t>& activeOfSample = activeOfSample_;
-      activeOfSample.assign(samples_.size(), -1);
+      std::vector<std::uint8_t>& flags = flags_;
       std::vector<Feature> nodeFeature(active.size());
       std::vector<float> nodeThreshold(active.size(), 0.0f);
-      for (std::size_t a = 0; a < active.size(); ++a) {
-        if (bestFeature[a] < 0) continue;
-        nodeFeature[a] = features[std::size_t(bestFeature[a])];
-        nodeThreshold[a] = best[a].value;
-        const int node = active[a];
-        std::fill(activeOfSample.begin() + begin_[std::size_t(node)],
-                  activeOfSample.begin() + begin_[std::size_t(node)] + count_[std::size_t(node)], std::int32_t(a));
+      {
+        ScopedTimer timer(timings_, "partition");
+        activeOfSample.assign(samples_.size(), -1);
+        flags.assign(samples_.size(), 0);
+        for (std::size_t a = 0; a < active.size(); ++a) {
+          if (bestFeature[a] < 0) continue;
+          nodeFeature[a] = features[std::size_t(bestFeature[a])];
+          nodeThreshold[a] = best[a].value;
+        }
+        const long activeCount = long(active.size());
+#pragma omp parallel for schedule(dynamic, 4)
+        for (long a = 0; a < activeCount; ++a) {
+          if (bestFeature[std::size_t(a)] < 0) continue;
+          const int node = active[std::size_t(a)];
+          std::fill(activeOfSample.begin() + begin_[std::size_t(node)],
+                    activeOfSample.begin() + begin_[std::size_t(node)] + count_[std::size_t(node)], std::int32_t(a));
+        }
       }
-      std::vector<std::uint8_t>& flags = flags_;
-      flags.assign(samples_.size(), 0);
       {
         ScopedTimer timer(timings_, "feature responses");
         for (std::size_t b = 0; b < batches_.size(); ++b) {
@@ -415,15 +431,21 @@ class TreeTrainer {
           backend_.splitFlags(activeOfSample, nodeFeature, nodeThreshold, int(batches_[b].size()), flags);
         }
       }
+      ScopedTimer partitionTimer(timings_, "partition");
       // Stable partition of each split node's samples (left, then right, each in order),
-      // as a permutation that the host arrays and the backend's copy both apply.
+      // as a permutation that the host arrays and the backend's copy both apply. Nodes
+      // own disjoint sample ranges: partitioned in parallel, the children made in order.
       std::vector<std::int32_t>& source = source_;
       source.resize(samples_.size());
-      for (std::size_t i = 0; i < source.size(); ++i) source[i] = std::int32_t(i);
-      std::vector<int> next;
-      for (std::size_t a = 0; a < active.size(); ++a) {
-        if (bestFeature[a] < 0) continue;
-        const int node = active[a];
+      const long sampleCount = long(source.size());
+#pragma omp parallel for schedule(static)
+      for (long i = 0; i < sampleCount; ++i) source[std::size_t(i)] = std::int32_t(i);
+      std::vector<std::int64_t> leftOf(active.size(), 0);
+      const long splitCount = long(active.size());
+#pragma omp parallel for schedule(dynamic, 4)
+      for (long a = 0; a < splitCount; ++a) {
+        if (bestFeature[std::size_t(a)] < 0) continue;
+        const int node = active[std::size_t(a)];
         const std::int64_t b = begin_[std::size_t(node)], n = count_[std::size_t(node)];
         std::int64_t left = 0;
         for (std::int64_t i = b; i < b + n; ++i) left += flags[std::size_t(i)] ? 1 : 0;
@@ -432,6 +454,14 @@ class TreeTrainer {
           const std::int64_t to = flags[std::size_t(i)] ? toLeft++ : toRight++;
           source[std::size_t(to)] = std::int32_t(i);
         }
+        leftOf[std::size_t(a)] = left;
+      }
+      std::vector<int> next;
+      for (std::size_t a = 0; a < active.size(); ++a) {
+        if (bestFeature[a] < 0) continue;
+        const int node = active[a];
+        const std::int64_t b = begin_[std::size_t(node)], n = count_[std::size_t(node)];
+        const std::int64_t left = leftOf[a];
         if (left == 0 || left == n) continue;  // cannot happen for a valid split; keep it a leaf
         TreeNode& parent = nodes_[std::size_t(node)];
         parent.feature = nodeFeature[a];
