@@ -60,14 +60,15 @@ std::size_t histogramSharedBytes(int K, int T, int stride) {
 /// kernel was neither L1- nor L2-bound (ncu, H200: 72 % and 60 %) but short of warps to
 /// hide the gathers' latency, hence the register cap of MinBlocks resident blocks.
 template <int K, int MinBlocks>
-__global__ void __launch_bounds__(kHistogramBlock, MinBlocks) histogramKernel(const FeatureImagesView* views,   // [images in batch]
-                                int firstImage,
-                                const TrainingSample* samples,    // [samples]
-                                const Feature* features,          // [F]
-                                const float* thresholds,          // [A, F, T] sorted
-                                const HistogramPiece* pieces,     // [pieces]
-                                unsigned long long* hist,         // [A, F, T+1, stride]
-                                int F, int T, int C, int stride, bool relaxed) {
+__global__ void __launch_bounds__(kHistogramBlock, MinBlocks)
+    histogramKernel(const FeatureImagesView* views,   // [images in batch]
+                    int firstImage,
+                    const TrainingSample* samples,    // [samples]
+                    const Feature* features,          // [F]
+                    const float* thresholds,          // [A, F, T] sorted
+                    const HistogramPiece* pieces,     // [pieces]
+                    unsigned long long* hist,         // [A, F, T+1, stride]
+                    int F, int T, int C, int stride, bool relaxed) {
   extern __shared__ float4 sharedQuads[];
   const int quads = (T + 3) / 4;
   float4* thr = sharedQuads;  // [K, quads]
@@ -135,8 +136,10 @@ void launchHistogram(dim3 grid, std::size_t sharedBytes, const FeatureImagesView
 /// The kernel for K features per block and at least `minBlocks` resident blocks per
 /// multiprocessor (registers capped to fit them).
 HistogramLaunch histogramLaunch(int K, int minBlocks) {
-  if (K == 4) return minBlocks >= 4 ? launchHistogram<4, 4> : minBlocks == 3 ? launchHistogram<4, 3> : launchHistogram<4, 2>;
-  if (K == 2) return minBlocks >= 4 ? launchHistogram<2, 4> : minBlocks == 3 ? launchHistogram<2, 3> : launchHistogram<2, 2>;
+  if (K == 4)
+    return minBlocks >= 4 ? launchHistogram<4, 4> : minBlocks == 3 ? launchHistogram<4, 3> : launchHistogram<4, 2>;
+  if (K == 2)
+    return minBlocks >= 4 ? launchHistogram<2, 4> : minBlocks == 3 ? launchHistogram<2, 3> : launchHistogram<2, 2>;
   return launchHistogram<1, 4>;
 }
 
@@ -223,9 +226,10 @@ class CudaLevelBackend final : public LevelBackend {
     HF_CUDA_CHECK(cudaMemset(thresholds_.reserve(t), 0, t * sizeof(float)));
     const std::size_t h = pairs * std::size_t(settings.thresholds + 1) * std::size_t(settings.stride);
     HF_CUDA_CHECK(cudaMemset(hist_.reserve(h), 0, h * sizeof(unsigned long long)));
-    HF_REQUIRE(histogramSharedBytes(1, settings.thresholds, settings.stride) <= kMaxSharedBytes, "CUDA training: " + std::to_string(settings.classCount) + " classes and " +
-                                             std::to_string(settings.thresholds) +
-                                             " thresholds need more shared memory than a block has; use fewer");
+    HF_REQUIRE(histogramSharedBytes(1, settings.thresholds, settings.stride) <= kMaxSharedBytes,
+               "CUDA training: " + std::to_string(settings.classCount) + " classes and " +
+                   std::to_string(settings.thresholds) +
+                   " thresholds need more shared memory than a block has; use fewer");
   }
 
   void thresholdResponses() override {
@@ -250,8 +254,9 @@ class CudaLevelBackend final : public LevelBackend {
     for (std::size_t p0 = 0; p0 < pieces.size(); p0 += kMaxGridY) {
       const unsigned count = unsigned(std::min<std::size_t>(pieces.size() - p0, kMaxGridY));
       const dim3 grid(unsigned((F + K - 1) / K), count);
-      histogramLaunch(K, blocksPerSm_)(grid, sharedBytes, views_.data(), firstImage_, samples_.data(), features_.data(), thresholds_.data(),
-             d + p0, hist_.data(), F, T, settings_.classCount, stride, settings_.relaxed);
+      histogramLaunch(K, blocksPerSm_)(grid, sharedBytes, views_.data(), firstImage_, samples_.data(),
+                                       features_.data(), thresholds_.data(), d + p0, hist_.data(), F, T,
+                                       settings_.classCount, stride, settings_.relaxed);
       HF_CUDA_CHECK_LAUNCH();
     }
     HF_CUDA_CHECK(cudaDeviceSynchronize());

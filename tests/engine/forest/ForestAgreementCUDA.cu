@@ -20,7 +20,8 @@ namespace {
 TEST(ForestAgreementCuda, FeaturePlanesAreIdentical) {
   HF_REQUIRE_CUDA();
   // Sizes around the scan kernels' tiles (32 columns, 32 row segments, 32-wide row chunks).
-  for (const auto& [w, h] : {std::pair{97, 61}, std::pair{640, 480}, std::pair{5, 3}, std::pair{33, 1}, std::pair{1, 70}}) {
+  const std::pair<int, int> sizes[] = {{97, 61}, {640, 480}, {5, 3}, {33, 1}, {1, 70}};
+  for (const auto& [w, h] : sizes) {
     std::mt19937 rng(3);
     Image<Rgb8> color(w, h);
     Image<float> depth(w, h);
