@@ -28,10 +28,10 @@
 // (pixel-major, so the planes of one corner share a cache line; the CPU's SIMD code
 // gathers from it) and, on the GPU, planar: the depth and valid-count planes as one
 // pair plane (a depth region's corner is one 8-byte load), then each colour plane on
-// its own, so a small region's two corners of a row usually share a 32-byte sector —
-// the GPU's histogram kernel is bound by the L2 sectors it fetches. A region sum is d − c − b + a (also modulo
-// 2^32), which is exact as long as the true region sum fits in 32 bits, and identical on
-// every backend and for any summation order.
+// its own, so a small region's two corners of a row usually share a 32-byte sector (the
+// GPU's histogram kernel was bound by the L2 sectors it fetches). A region sum is
+// d − c − b + a (also modulo 2^32), which is exact as long as the true region sum fits in
+// 32 bits, and identical on every backend and for any summation order.
 //
 //   plane 0  depth in millimetres (0 where invalid)             — unsigned sums
 //   plane 1  valid-depth count (1 where depth > 0)              — unsigned sums
