@@ -54,6 +54,35 @@ TEST(ForestFile, RoundTripIsExact) {
   EXPECT_EQ(treeFromJson(treeToJson(tree), "text"), tree);
 }
 
+TEST(ForestFile, AForestIsWrittenInOrderAndAFailedFileNamesItself) {
+  // writeForest compresses the trees in parallel; the files are still written one by
+  // one, each atomically: a file that cannot be written names itself, and the trees
+  // before it are on disk, whole.
+  Tree tree = trainedTree();
+  std::vector<Tree> trees;
+  for (int i = 0; i < 4; ++i) {
+    tree.index = i;
+    trees.push_back(tree);
+  }
+  const auto folder = test::freshTempDir("out");
+  writeForest(folder, trees);
+  const std::vector<Tree> back = readForest({folder});
+  ASSERT_EQ(back.size(), trees.size());
+  for (std::size_t i = 0; i < trees.size(); ++i) EXPECT_EQ(back[i], trees[i]) << "tree " << i;
+
+  const auto blocked = test::freshTempDir("blocked");
+  std::filesystem::create_directories(blocked / "tree-2.json.gz" / "in-the-way");  // not a file
+  try {
+    writeForest(blocked, trees);
+    FAIL() << "writing over a folder must fail";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("tree-2.json.gz"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(readTreeFile(blocked / "tree-0.json.gz"), trees[0]);
+  EXPECT_EQ(readTreeFile(blocked / "tree-1.json.gz"), trees[1]);
+  EXPECT_FALSE(std::filesystem::exists(blocked / "tree-3.json.gz"));
+}
+
 TEST(ForestFile, TruncatedFileIsAClearError) {
   const auto folder = test::freshTempDir("out");
   writeTreeFile(folder / "tree-0.json.gz", trainedTree());
