@@ -102,20 +102,31 @@ void sampleImage(const detail::CachedImage& image, int localImage, int count, co
   const ImageView<const float> depth = image.queryDepth();
   const int w = depth.width, h = depth.height;
   HF_REQUIRE(image.mask.sameSize(w, h), where + ": the mask is missing or has the wrong size");
-  std::vector<std::vector<std::int32_t>> byClass(static_cast<std::size_t>(classCount));
-  std::vector<std::int32_t> all;
+  // The pools of candidate pixels, per class or all together: the thread's own, reused
+  // from image to image (every tree samples every image; fresh vectors grew by doubling
+  // through ~300,000 pixels each time).
+  thread_local std::vector<std::vector<std::int32_t>> byClass;
+  thread_local std::vector<std::int32_t> all;
+  byClass.resize(static_cast<std::size_t>(classCount));
+  for (auto& pool : byClass) pool.clear();
+  all.clear();
+  int lastId = 0, lastLabel = 0;  // neighbouring pixels mostly show the same object
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       if (!(depth(x, y) > 0.0f)) continue;
       const int id = image.mask(x, y);
       int label = 0;
-      if (id != 0) {
+      if (id != 0 && id == lastId) {
+        label = lastLabel;
+      } else if (id != 0) {
         const auto it = objects.find(id);
         if (it == objects.end())
           throw Error(where + ": pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") has object id " +
                       std::to_string(id) + ", which " + reader.paths(image.frame).json.filename().string() +
                       " does not list");
         label = it->second.classId;
+        lastId = id;
+        lastLabel = label;
       }
       const std::int32_t pixel = y * w + x;
       if (p.subsamplingType == SubsamplingType::ClassUniform) byClass[std::size_t(label)].push_back(pixel);
