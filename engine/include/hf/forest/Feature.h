@@ -95,7 +95,6 @@ struct PlaneLayout {
     return plane < kColourPlane0 ? pixel * pairStride + plane
                                  : colourBase + (plane - kColourPlane0) * colourPlaneStride + pixel * colourStride;
   }
-  friend constexpr bool operator==(const PlaneLayout&, const PlaneLayout&) = default;
 };
 
 /// Plain, pointer-based view of one image's feature planes; the pointers are in the
@@ -113,8 +112,6 @@ struct FeatureImagesView {
   /// integral corners: the same sum, from a quarter of the loads.
   const std::int16_t* pixelColour = nullptr;
 
-  /// Elements between successive rows of the interleaved layout (the CPU's SIMD code).
-  HF_HD_INLINE std::int64_t rowStride() const { return std::int64_t(width + 1) * kFeaturePlaneCount; }
   /// I(x, y, plane) for x in [0, width], y in [0, height].
   HF_HD_INLINE std::uint32_t integral(int plane, int x, int y) const {
     return planes[layout.index(plane, std::int64_t(y) * (width + 1) + x)];
