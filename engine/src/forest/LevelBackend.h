@@ -35,6 +35,12 @@ struct SplitCandidate {
   float value = 0.0f;           ///< the threshold
 };
 
+/// A node's chosen split: its best candidate over the level's features.
+struct NodeSplit {
+  SplitCandidate split;
+  std::int32_t feature = -1;  ///< index into the level's features; -1 = no feature splits the node
+};
+
 struct LevelSettings {
   int featureCount = 0;
   int thresholds = 0;
@@ -84,6 +90,11 @@ class LevelBackend {
   /// nodes whose objective equals `which` (kClassObjective or kOffsetObjective).
   virtual void bestSplits(const std::vector<std::uint8_t>& objective, std::uint8_t which,
                           std::vector<SplitCandidate>& out) = 0;
+  /// The best split of each chunk node whose objective equals `which` into `out` [nodes]
+  /// (other nodes' entries are kept): bestSplits' candidates reduced over the features
+  /// by betterSplit, in the backend's memory (a GPU sends one candidate per node back).
+  virtual void bestNodeSplits(const std::vector<std::uint8_t>& objective, std::uint8_t which,
+                              std::vector<NodeSplit>& out) = 0;
 
   /// Split flags (1 = left) of the samples with an active node whose image is in the batch.
   virtual void splitFlags(const std::vector<std::int32_t>& activeNodeOfSample,  // [samples], -1 = none

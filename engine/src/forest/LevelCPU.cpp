@@ -413,6 +413,17 @@ class CpuLevelBackend final : public LevelBackend {
                                  out.data(), pairs, settings_.featureCount, scoreSettings());
   }
 
+  void bestNodeSplits(const std::vector<std::uint8_t>& objective, std::uint8_t which,
+                      std::vector<NodeSplit>& out) override {
+    bestSplits(objective, which, candidates_);
+    const int F = settings_.featureCount;
+    out.resize(objective.size());
+    const long A = long(objective.size());
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < A; ++a)
+      if (objective[std::size_t(a)] == which) out[std::size_t(a)] = bestOfNode(candidates_.data() + a * F, F);
+  }
+
   void splitFlags(const std::vector<std::int32_t>& activeNodeOfSample, const std::vector<Feature>& nodeFeature,
                   const std::vector<float>& nodeThreshold, int imageCount, std::vector<std::uint8_t>& flags) override {
     // The shared kernel over the samples to split, image by image and in (tile, row,
@@ -559,6 +570,7 @@ class CpuLevelBackend final : public LevelBackend {
   std::vector<std::int64_t> picks_;  ///< [nodes, thresholds] the samples of the thresholds
   std::vector<float> thresholds_;
   ScratchBlock<std::int64_t> hist_;  ///< [histSize_]
+  std::vector<SplitCandidate> candidates_;  ///< bestNodeSplits' per-feature candidates
   std::size_t histSize_ = 0;
   bool histZeroed_ = true;  ///< the chunk's histograms are zero or hold its sums
   std::vector<double> scratch_;

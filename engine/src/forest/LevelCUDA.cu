@@ -119,6 +119,39 @@ __global__ void __launch_bounds__(kHistogramBlock, MinBlocks)
   }
 }
 
+constexpr int kNodeSplitBlock = 256;
+
+/// One block per chunk node: the best of its candidates by betterSplit (a strict order,
+/// so this tree reduction picks what the CPU's scan in feature order picks).
+__global__ void __launch_bounds__(kNodeSplitBlock)
+    nodeSplitsKernel(const SplitCandidate* candidates,  // [A, F]
+                     const std::uint8_t* objective,     // [A]
+                     std::uint8_t which, int F,
+                     NodeSplit* out) {                  // [A]
+  const int a = int(blockIdx.x);
+  if (objective[a] != which) return;  // the whole block
+  NodeSplit best;
+  for (int f = int(threadIdx.x); f < F; f += blockDim.x) {
+    const SplitCandidate c = candidates[std::int64_t(a) * F + f];
+    if (betterSplit(c, f, best.split, best.feature)) {
+      best.split = c;
+      best.feature = f;
+    }
+  }
+  __shared__ NodeSplit shared[kNodeSplitBlock];
+  shared[threadIdx.x] = best;
+  __syncthreads();
+  for (int half = kNodeSplitBlock / 2; half > 0; half /= 2) {
+    if (int(threadIdx.x) < half) {
+      const NodeSplit other = shared[threadIdx.x + half];
+      if (betterSplit(other.split, other.feature, shared[threadIdx.x].split, shared[threadIdx.x].feature))
+        shared[threadIdx.x] = other;
+    }
+    __syncthreads();
+  }
+  if (threadIdx.x == 0) out[a] = shared[0];
+}
+
 using HistogramLaunch = void (*)(dim3, std::size_t, const FeatureImagesView*, int, const TrainingSample*,
                                  const Feature*, const float*, const HistogramPiece*, unsigned long long*, int, int,
                                  int, int, bool);
@@ -172,7 +205,7 @@ class CudaLevelBackend final : public LevelBackend {
  public:
   explicit CudaLevelBackend(const Device& device)
       : device_(device), xlnx_(device), samples_(device), permuted_(device), source_(device), features_(device), views_(device), nodes_(device),
-        picks_(device), thresholds_(device), hist_(device), scratch_(device), candidates_(device), objective_(device),
+        picks_(device), thresholds_(device), hist_(device), scratch_(device), candidates_(device), nodeSplits_(device), objective_(device),
         pieces_(device), activeNode_(device), nodeFeature_(device), nodeThreshold_(device), flags_(device),
         extra_(device), reached_(device) {
     HF_CUDA_CHECK(cudaSetDevice(device.index()));
@@ -284,6 +317,29 @@ class CudaLevelBackend final : public LevelBackend {
                   out.begin() + std::ptrdiff_t(a * F));
   }
 
+  void bestNodeSplits(const std::vector<std::uint8_t>& objective, std::uint8_t which,
+                      std::vector<NodeSplit>& out) override {
+    out.resize(objective.size());
+    if (std::find(objective.begin(), objective.end(), which) == objective.end()) return;
+    const std::int64_t pairs = chunkNodes_ * settings_.featureCount;
+    const std::uint8_t* obj = objective_.upload(objective);
+    SplitCandidate* cand = candidates_.reserve(std::size_t(pairs));
+    bestSplitsImpl<Backend::Cuda>(reinterpret_cast<const std::int64_t*>(hist_.data()), thresholds_.data(), obj, which,
+                                  scratch_.reserve(std::size_t(pairs) * std::size_t(settings_.thresholds)), cand,
+                                  pairs, settings_.featureCount, scoreSettings());
+    HF_CUDA_CHECK_LAUNCH();
+    // Only one candidate per node comes back (the per-feature array, ~13 MB for a chunk of
+    // the Standard preset, was copied to pageable memory twice per chunk: ~2.5 s of a
+    // Standard forest on an H100).
+    NodeSplit* chosen = nodeSplits_.reserve(objective.size());
+    nodeSplitsKernel<<<unsigned(objective.size()), kNodeSplitBlock>>>(cand, obj, which, settings_.featureCount, chosen);
+    HF_CUDA_CHECK_LAUNCH();
+    nodeSplitsHost_.resize(objective.size());
+    nodeSplits_.download(nodeSplitsHost_.data(), nodeSplitsHost_.size());  // synchronises
+    for (std::size_t a = 0; a < objective.size(); ++a)
+      if (objective[a] == which) out[a] = nodeSplitsHost_[a];
+  }
+
   void splitFlags(const std::vector<std::int32_t>& activeNodeOfSample, const std::vector<Feature>& nodeFeature,
                   const std::vector<float>& nodeThreshold, int imageCount, std::vector<std::uint8_t>& flags) override {
     const std::int32_t* active = activeNode_.upload(activeNodeOfSample);
@@ -341,6 +397,8 @@ class CudaLevelBackend final : public LevelBackend {
   Scratch<double> scratch_;
   Scratch<SplitCandidate> candidates_;
   std::vector<SplitCandidate> downloaded_;
+  Scratch<NodeSplit> nodeSplits_;
+  std::vector<NodeSplit> nodeSplitsHost_;
   Scratch<std::uint8_t> objective_;
   Scratch<HistogramPiece> pieces_;
   Scratch<std::int32_t> activeNode_;

@@ -87,6 +87,30 @@ void bestSplitsImpl(const std::int64_t* hist,        // [A, F, T+1, stride]
   });
 }
 
+/// Whether candidate `a` of feature `fa` beats `b` of feature `fb`: a valid candidate
+/// (a threshold, a score that is not NaN) beats an invalid one, a higher score a lower,
+/// and of equal scores the lower feature index wins. A strict order, so every reduction
+/// of a node's candidates (a sequential scan on the CPU, a tree in a GPU block) chooses
+/// the same one: the first feature of the highest score, as a scan in feature order.
+HF_HD_INLINE bool betterSplit(const SplitCandidate& a, int fa, const SplitCandidate& b, int fb) {
+  const bool validA = fa >= 0 && a.threshold >= 0 && a.score == a.score;
+  const bool validB = fb >= 0 && b.threshold >= 0 && b.score == b.score;
+  if (!validA) return false;
+  if (!validB) return true;
+  return a.score > b.score || (a.score == b.score && fa < fb);
+}
+
+/// The best of a node's F candidates, scanned in feature order.
+HF_HD_INLINE NodeSplit bestOfNode(const SplitCandidate* candidates /* [F] */, int F) {
+  NodeSplit best;
+  for (int f = 0; f < F; ++f)
+    if (betterSplit(candidates[f], f, best.split, best.feature)) {
+      best.split = candidates[f];
+      best.feature = f;
+    }
+  return best;
+}
+
 template <Backend B>
 void splitFlagsImpl(const FeatureImagesView* views,  // [imageCount]
                     int firstImage, int imageCount,

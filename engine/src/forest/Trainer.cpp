@@ -389,24 +389,20 @@ class TreeTrainer {
         }
         std::vector<std::uint8_t> chunkObjective(objective.begin() + std::ptrdiff_t(c0),
                                                  objective.begin() + std::ptrdiff_t(c1));
-        std::vector<SplitCandidate> candidates;
+        std::vector<detail::NodeSplit> chosen;
         {
           ScopedTimer timer(timings_, "split selection");
-          backend_.bestSplits(chunkObjective, detail::kClassObjective, candidates);
+          backend_.bestNodeSplits(chunkObjective, detail::kClassObjective, chosen);
         }
         {
           ScopedTimer timer(timings_, "offset uncertainty");
-          backend_.bestSplits(chunkObjective, detail::kOffsetObjective, candidates);
+          backend_.bestNodeSplits(chunkObjective, detail::kOffsetObjective, chosen);
         }
-        for (std::size_t a = c0; a < c1; ++a)
-          for (int f = 0; f < F; ++f) {
-            const SplitCandidate& cand = candidates[(a - c0) * std::size_t(F) + std::size_t(f)];
-            if (cand.threshold < 0) continue;
-            if (bestFeature[a] < 0 || cand.score > best[a].score) {
-              bestFeature[a] = f;
-              best[a] = cand;
-            }
-          }
+        for (std::size_t a = c0; a < c1; ++a) {
+          const detail::NodeSplit& split = chosen[a - c0];
+          bestFeature[a] = split.feature;
+          if (split.feature >= 0) best[a] = split.split;
+        }
         progress_.throwIfCancelled();
       }
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <utility>
 #include <random>
@@ -218,6 +219,68 @@ TEST(LevelCpu, HistogramsInManySegmentsEqualTheDefinition) {
   for (const bool simd : {true, false}) {
     expectSameSplits(definitionSplits(level), backendSplits(level, rows, simd));
     expectSameSplits(definitionSplits(level), backendSplits(level, 1, simd));  // one row at a time
+  }
+}
+
+TEST(LevelCpu, NodeSplitsAreTheFirstBestFeatureOfTheDefinition) {
+  // Features 3 and 20 repeat features 1 and 2: equal candidates, so the lower index must win.
+  Level level = randomLevel(false, 13);
+  level.features[3] = level.features[1];
+  level.features[20] = level.features[2];
+  const std::vector<SplitCandidate> candidates = definitionSplits(level);
+  const int F = level.settings.featureCount;
+  const std::unique_ptr<LevelBackend> backend = accumulatedBackend(level, kCpuResponseBudgetBytes, true);
+  std::vector<NodeSplit> chosen;
+  backend->bestNodeSplits(level.objective, kClassObjective, chosen);
+  backend->bestNodeSplits(level.objective, kOffsetObjective, chosen);
+  ASSERT_EQ(chosen.size(), level.nodes.size());
+  int split = 0;
+  for (std::size_t a = 0; a < level.nodes.size(); ++a) {
+    // The trainer's former rule: the first valid candidate, replaced only by a higher score.
+    int feature = -1;
+    for (int f = 0; f < F; ++f) {
+      const SplitCandidate& c = candidates[a * std::size_t(F) + std::size_t(f)];
+      if (c.threshold >= 0 && (feature < 0 || c.score > candidates[a * std::size_t(F) + std::size_t(feature)].score))
+        feature = f;
+    }
+    EXPECT_EQ(chosen[a].feature, feature) << "node " << a;
+    if (feature < 0) continue;
+    ++split;
+    EXPECT_NE(feature, 3) << "node " << a;  // a repeat never beats its first occurrence
+    EXPECT_NE(feature, 20) << "node " << a;
+    const SplitCandidate& c = candidates[a * std::size_t(F) + std::size_t(feature)];
+    EXPECT_EQ(chosen[a].split.threshold, c.threshold);
+    EXPECT_EQ(std::memcmp(&chosen[a].split.score, &c.score, sizeof(double)), 0);
+  }
+  EXPECT_GE(split, 2);  // the 1-sample node cannot split
+}
+
+TEST(LevelCpu, BetterSplitChoosesTheSameInAnyReductionOrder) {
+  // A GPU block reduces a node's candidates as a tree; any order must give the scan's pick.
+  std::mt19937 rng(3);
+  for (int round = 0; round < 200; ++round) {
+    const int F = 1 + int(rng() % 40);
+    std::vector<SplitCandidate> c(static_cast<std::size_t>(F));
+    for (SplitCandidate& x : c) {
+      x.threshold = rng() % 5 == 0 ? -1 : int(rng() % 7);
+      x.score = double(rng() % 4) * 0.25;  // many ties
+      if (rng() % 17 == 0) x.score = std::nan("");
+    }
+    const NodeSplit scan = bestOfNode(c.data(), F);
+    std::vector<int> order(static_cast<std::size_t>(F));
+    for (int f = 0; f < F; ++f) order[std::size_t(f)] = f;
+    std::shuffle(order.begin(), order.end(), rng);
+    NodeSplit any;
+    for (int f : order)
+      if (betterSplit(c[std::size_t(f)], f, any.split, any.feature)) {
+        any.split = c[std::size_t(f)];
+        any.feature = f;
+      }
+    ASSERT_EQ(any.feature, scan.feature) << "round " << round;
+    if (scan.feature >= 0) {
+      EXPECT_FALSE(std::isnan(scan.split.score));
+      EXPECT_GE(scan.split.threshold, 0);
+    }
   }
 }
 
