@@ -74,6 +74,7 @@ void cudaCopyOnDevice(void* dst, const void* src, std::size_t bytes) {
   HF_CUDA_CHECK(cudaMemcpy(dst, src, bytes, cudaMemcpyDeviceToDevice));
 }
 void cudaZero(void* dst, std::size_t bytes) { HF_CUDA_CHECK(cudaMemset(dst, 0, bytes)); }
+void cudaMakeCurrent(int deviceIndex) { HF_CUDA_CHECK(cudaSetDevice(deviceIndex)); }
 void cudaSynchronize(int deviceIndex) {
   HF_CUDA_CHECK(cudaSetDevice(deviceIndex));
   HF_CUDA_CHECK(cudaDeviceSynchronize());
@@ -99,6 +100,7 @@ void cudaCopyToDevice(void*, const void*, std::size_t) { noCuda(); }
 void cudaCopyToHost(void*, const void*, std::size_t) { noCuda(); }
 void cudaCopyOnDevice(void*, const void*, std::size_t) { noCuda(); }
 void cudaZero(void*, std::size_t) { noCuda(); }
+void cudaMakeCurrent(int) { noCuda(); }
 void cudaSynchronize(int) { noCuda(); }
 }  // namespace detail
 

@@ -153,6 +153,7 @@ DeviceFeatureImages DeviceFeatureImagesBuilder::build(ImageView<const Rgb8> colo
                                                       const FeatureImageOptions& options,
                                                       DeviceFeatureImages recycled) {
   checkSizes(color, depth);
+  makeCurrent(device_);  // any thread may build (the trainer's loading threads do, one at a time)
   const std::size_t n = std::size_t(color.pixelCount());
   if (color_.size() != n) {
     color_ = DeviceBuffer<Rgb8>(n, device_);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <mutex>
 #include <utility>
 #include <set>
 
@@ -80,13 +81,7 @@ std::vector<std::unique_ptr<CachedImage>> ImageStore::loadForHost(const std::vec
       }
     }
   }
-  if (timings_) {  // the pass's wall time, split between the two stages as the threads spent it
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double sum = loadingSeconds + planeSeconds;
-    const double share = sum > 0 ? loadingSeconds / sum : 0.5;
-    timings_->add("image loading", wall * share);
-    timings_->add("integral images", wall * (1 - share));
-  }
+  addLoadTimes(start, loadingSeconds, planeSeconds);
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
   return loaded;
@@ -94,59 +89,68 @@ std::vector<std::unique_ptr<CachedImage>> ImageStore::loadForHost(const std::vec
 
 std::vector<std::unique_ptr<CachedImage>> ImageStore::loadForDevice(const std::vector<std::int64_t>& missing,
                                                                     std::vector<DeviceFeatureImages> recycled) {
-  std::vector<io::DatasetFrame> raw(missing.size());
+  // As loadForHost, one pass per frame on every thread: decode, depth in metres, then the
+  // upload and the planes' kernels, one thread at a time (the builder's upload buffers
+  // are shared; the copies and kernels queue on the device's default stream, one
+  // synchronisation for the batch), while the other threads decode. Decoding the whole
+  // batch first had kept every decoded frame alive (fresh pages) and left the device
+  // idle until the last frame was read.
+  if (!builder_) builder_ = std::make_unique<DeviceFeatureImagesBuilder>(device_);
   std::vector<std::unique_ptr<CachedImage>> loaded(missing.size());
   std::vector<std::exception_ptr> errors(missing.size());
-  {
-    ScopedTimer timer(timings_, "image loading");
-    const long n = long(missing.size());
-#pragma omp parallel for schedule(dynamic, 1)
-    for (long i = 0; i < n; ++i) {
-      try {
-        raw[std::size_t(i)] = reader_.read(missing[std::size_t(i)]);
-      } catch (...) {
-        errors[std::size_t(i)] = std::current_exception();
-      }
-    }
-    for (auto& e : errors)
-      if (e) std::rethrow_exception(e);
-  }
-  ScopedTimer timer(timings_, "integral images");
+  std::mutex deviceMutex;
   const long n = long(missing.size());
-  // Host work of every frame in parallel (depth in metres), then uploads and planes one
-  // frame after another on the device's stream, one synchronisation for the batch.
-#pragma omp parallel for schedule(dynamic, 1)
+  double loadingSeconds = 0, planeSeconds = 0;  // summed over the threads
+  const auto start = std::chrono::steady_clock::now();
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : loadingSeconds, planeSeconds)
   for (long i = 0; i < n; ++i) {
     try {
       const std::size_t k = std::size_t(i);
-      auto image = newImage(missing[k], raw[k]);
-      image->depth = depthMetresFromMillimetres(raw[k].depthMm, reader_.info(reader_.sequenceOf(missing[k])).depthUnitMetres);
-      HF_REQUIRE(raw[k].color.sameSize(image->depth),
+      const auto t0 = std::chrono::steady_clock::now();
+      io::DatasetFrame raw = reader_.read(missing[k]);
+      const auto t1 = std::chrono::steady_clock::now();
+      auto image = newImage(missing[k], raw);
+      image->depth = depthMetresFromMillimetres(raw.depthMm, reader_.info(reader_.sequenceOf(missing[k])).depthUnitMetres);
+      HF_REQUIRE(raw.color.sameSize(image->depth),
                  reader_.paths(missing[k]).color.string() + ": colour and depth sizes differ");
+      {
+        const std::lock_guard<std::mutex> lock(deviceMutex);
+        DeviceFeatureImages reuse;
+        if (!recycled.empty()) {
+          reuse = std::move(recycled.back());
+          recycled.pop_back();
+        }
+        image->device = builder_->build(raw.color.view(), image->depth.view(), options_, std::move(reuse));
+        if (options_.fillDepth) {
+          // Sampling must see the filled depth the planes were built from.
+          const std::vector<float> filled = image->device.depthToHost();
+          std::copy(filled.begin(), filled.end(), image->depth.data());
+        }
+      }
       loaded[k] = std::move(image);
+      const auto t2 = std::chrono::steady_clock::now();
+      loadingSeconds += std::chrono::duration<double>(t1 - t0).count();
+      planeSeconds += std::chrono::duration<double>(t2 - t1).count();
     } catch (...) {
       errors[std::size_t(i)] = std::current_exception();
     }
   }
+  synchronize(device_);
+  addLoadTimes(start, loadingSeconds, planeSeconds);
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
-  if (!builder_) builder_ = std::make_unique<DeviceFeatureImagesBuilder>(device_);
-  for (std::size_t k = 0; k < loaded.size(); ++k) {
-    CachedImage& image = *loaded[k];
-    DeviceFeatureImages reuse;
-    if (!recycled.empty()) {
-      reuse = std::move(recycled.back());
-      recycled.pop_back();
-    }
-    image.device = builder_->build(raw[k].color.view(), image.depth.view(), options_, std::move(reuse));
-    if (options_.fillDepth) {
-      // Sampling must see the filled depth the planes were built from.
-      const std::vector<float> filled = image.device.depthToHost();
-      std::copy(filled.begin(), filled.end(), image.depth.data());
-    }
-  }
-  synchronize(device_);
   return loaded;
+}
+
+void ImageStore::addLoadTimes(std::chrono::steady_clock::time_point start, double loadingSeconds,
+                              double planeSeconds) const {
+  if (!timings_) return;
+  // The pass's wall time, split between the two stages as the threads spent it.
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double sum = loadingSeconds + planeSeconds;
+  const double share = sum > 0 ? loadingSeconds / sum : 0.5;
+  timings_->add("image loading", wall * share);
+  timings_->add("integral images", wall * (1 - share));
 }
 
 std::vector<const CachedImage*> ImageStore::acquire(const std::vector<std::int64_t>& frames) {

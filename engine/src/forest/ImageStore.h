@@ -4,6 +4,7 @@
 // outside the cache are read from disk again when a pass needs them, so a dataset
 // larger than memory trains (more slowly).
 
+#include <chrono>
 #include <cstdint>
 #include <list>
 #include <map>
@@ -55,6 +56,9 @@ class ImageStore {
   /// Reads the frames and builds their planes on the GPU, refilling `recycled` planes.
   std::vector<std::unique_ptr<CachedImage>> loadForDevice(const std::vector<std::int64_t>& missing,
                                                           std::vector<DeviceFeatureImages> recycled);
+  /// Adds a loading pass's wall time since `start` to "image loading" and "integral
+  /// images", split as the threads spent their time (seconds summed over them).
+  void addLoadTimes(std::chrono::steady_clock::time_point start, double loadingSeconds, double planeSeconds) const;
 
   const io::DatasetReader& reader_;
   FeatureImageOptions options_;

@@ -21,19 +21,6 @@ constexpr int kHistogramBlock = 256;
 constexpr std::int64_t kPieceSamples = 2048;
 constexpr std::size_t kMaxSharedBytes = 48 * 1024;
 
-/// *p += v modulo 2^64 with two native 32-bit shared-memory atomics. A 64-bit atomicAdd
-/// on shared memory compiles to a compare-and-swap loop on sm_90 (ATOMS.CAST.SPIN.64),
-/// which saturated the shared-memory pipe (ncu, H200: L1/TEX 96 % busy, L2 45 %). The
-/// low word's atomic returns its old value, so each thread knows whether its own
-/// addition wrapped and carries exactly that into the high word: the sum is exact.
-__device__ __forceinline__ void sharedAdd64(unsigned long long* p, unsigned long long v) {
-  unsigned* word = reinterpret_cast<unsigned*>(p);  // little-endian: low word first
-  const unsigned lo = unsigned(v);
-  const unsigned old = atomicAdd(word, lo);
-  const unsigned hi = unsigned(v >> 32) + (old + lo < old ? 1u : 0u);
-  if (hi != 0u) atomicAdd(word + 1, hi);
-}
-
 /// responseBin over thresholds padded with NaN to a multiple of four (a NaN threshold
 /// never counts, as in responseBin), read four at a time: a quarter of the shared-memory
 /// loads, each a broadcast (every thread of the block reads the same thresholds).
@@ -47,11 +34,32 @@ __device__ __forceinline__ int responseBin4(float theta, const float4* sorted, i
   return below;
 }
 
+/// A block's counters per bin and offset group: the samples per class, then per group
+/// Σx, Σy, Σz and Σ|o|² in two 32-bit words (its low 20 bits and the rest). A block adds
+/// at most kPieceSamples samples, so 32 bits hold every sum: |offset| <= 8 m = 2^19
+/// units, so |Σx| <= 2^30; |o|² < 3·2^38, so each part of it is < 2^20 and its sum
+/// < 2^31. Every shared-memory update is then one native 32-bit atomic whose result is
+/// not waited for. (A 64-bit shared atomicAdd compiles to a compare-and-swap loop on
+/// sm_90, ATOMS.CAST.SPIN.64, which saturated the shared-memory pipe; session 8's two
+/// 32-bit atomics with a carry from the low word's old value waited for that value.)
+constexpr int kSquareLowBits = 20;
+static_assert(kPieceSamples <= 2048, "32-bit block counters hold the sums of at most 2^11 samples");
+__host__ __device__ constexpr int narrowStride(int classCount, int offsetGroups) { return classCount + 5 * offsetGroups; }
+
 /// Shared memory of a histogram block of K features: K padded threshold lists, then K
-/// histograms of (T+1) × stride 64-bit counters.
-std::size_t histogramSharedBytes(int K, int T, int stride) {
+/// histograms of (T+1) bins of narrowStride 32-bit counters.
+std::size_t histogramSharedBytes(int K, int T, int narrow) {
   return std::size_t(K) * std::size_t((T + 3) / 4) * sizeof(float4) +
-         std::size_t(K) * std::size_t(T + 1) * std::size_t(stride) * sizeof(unsigned long long);
+         std::size_t(K) * std::size_t(T + 1) * std::size_t(narrow) * sizeof(unsigned);
+}
+
+/// Entry e (of `stride`, the histogram's layout) of a bin from the block's counters.
+__device__ __forceinline__ unsigned long long wideEntry(const unsigned* bin, int e, int C) {
+  if (e < C) return bin[e];
+  const int g = (e - C) / 4, j = (e - C) % 4;
+  const unsigned* o = bin + C + 5 * g;
+  if (j < 3) return static_cast<unsigned long long>(static_cast<long long>(static_cast<int>(o[j])));
+  return static_cast<unsigned long long>(o[3]) + (static_cast<unsigned long long>(o[4]) << kSquareLowBits);
 }
 
 /// One block per (piece, group of K features): each thread loads a sample once and
@@ -59,28 +67,30 @@ std::size_t histogramSharedBytes(int K, int T, int stride) {
 /// its 1/depth read once per K responses). After the atomics and the planar planes the
 /// kernel was neither L1- nor L2-bound (ncu, H200: 72 % and 60 %) but short of warps to
 /// hide the gathers' latency, hence the register cap of MinBlocks resident blocks.
-template <int K, int MinBlocks>
+template <int K, int MinBlocks, bool Prefetch>
 __global__ void __launch_bounds__(kHistogramBlock, MinBlocks)
     histogramKernel(const FeatureImagesView* views,   // [images in batch]
                     int firstImage,
                     const TrainingSample* samples,    // [samples]
                     const Feature* features,          // [F]
                     const float* thresholds,          // [A, F, T] sorted
-                    const HistogramPiece* pieces,     // [pieces]
+                    const HistogramPiece* pieces,     // [pieces], each at most kPieceSamples
                     unsigned long long* hist,         // [A, F, T+1, stride]
                     int F, int T, int C, int stride, bool relaxed) {
   extern __shared__ float4 sharedQuads[];
   const int quads = (T + 3) / 4;
   float4* thr = sharedQuads;  // [K, quads]
-  unsigned long long* counters = reinterpret_cast<unsigned long long*>(sharedQuads + K * quads);  // [K, entries]
-  const int entries = (T + 1) * stride;
+  unsigned* counters = reinterpret_cast<unsigned*>(sharedQuads + K * quads);  // [K, T+1, narrow]
+  const int groups = (stride - C) / 4;
+  const int narrow = narrowStride(C, groups);
+  const int narrowEntries = (T + 1) * narrow, entries = (T + 1) * stride;
   // Feature groups vary fastest over the grid, so the blocks resident at one time work on
   // the same few pieces (the same images and pixels) and share the L2 cache.
   const HistogramPiece piece = pieces[blockIdx.y];
   const int f0 = int(blockIdx.x) * K;
   const int count = min(K, F - f0);
   const std::int64_t pair0 = std::int64_t(piece.chunkNode) * F + f0;
-  for (int i = int(threadIdx.x); i < K * entries; i += blockDim.x) counters[i] = 0ull;
+  for (int i = int(threadIdx.x); i < K * narrowEntries; i += blockDim.x) counters[i] = 0u;
   float* thrFloats = reinterpret_cast<float*>(thr);
   for (int i = int(threadIdx.x); i < K * quads * 4; i += blockDim.x) {
     const int k = i / (quads * 4), t = i % (quads * 4);
@@ -90,31 +100,48 @@ __global__ void __launch_bounds__(kHistogramBlock, MinBlocks)
   Feature feature[K];
 #pragma unroll
   for (int k = 0; k < K; ++k) feature[k] = features[f0 + min(k, count - 1)];
-  for (int i = piece.begin + int(threadIdx.x); i < piece.end; i += blockDim.x) {
-    const TrainingSample s = samples[i];
+  // Prefetch: the thread's next sample is loaded while this one's gathers are in
+  // flight (the sample → its image's view → the gathers are three dependent loads).
+  int i = piece.begin + int(threadIdx.x);
+  TrainingSample next;
+  if (Prefetch && i < piece.end) next = samples[i];
+  for (; i < piece.end; i += blockDim.x) {
+    TrainingSample s;
+    if (Prefetch) {
+      s = next;
+      if (i + int(blockDim.x) < piece.end) next = samples[i + int(blockDim.x)];
+    } else {
+      s = samples[i];
+    }
     const FeatureImagesView view = views[s.image - firstImage];
     const float inv = exact::div(1.0f, s.depth);  // featureResponse's own 1/depth: the same bits
     const int g = relaxed ? s.label - 1 : 0;
+    const int x = s.offset[0], y = s.offset[1], z = s.offset[2];
+    const unsigned long long squares = static_cast<unsigned long long>(static_cast<long long>(x) * x) +
+                                       static_cast<unsigned long long>(static_cast<long long>(y) * y) +
+                                       static_cast<unsigned long long>(static_cast<long long>(z) * z);
+    const unsigned squaresLow = unsigned(squares) & ((1u << kSquareLowBits) - 1u);
+    const unsigned squaresHigh = unsigned(squares >> kSquareLowBits);
 #pragma unroll
     for (int k = 0; k < K; ++k) {
       if (k >= count) break;
       const float theta = featureResponseInverseDepth(view, feature[k], s.x, s.y, inv);
-      unsigned long long* h =
-          counters + k * entries + std::int64_t(responseBin4(theta, thr + k * quads, quads, T)) * stride;
-      sharedAdd64(h + s.label, 1ull);
+      unsigned* h = counters + k * narrowEntries + responseBin4(theta, thr + k * quads, quads, T) * narrow;
+      atomicAdd(h + s.label, 1u);
       if (s.label > 0) {
-        unsigned long long* o = h + C + 4 * g;
-        const std::int64_t x = s.offset[0], y = s.offset[1], z = s.offset[2];
-        sharedAdd64(o + 0, static_cast<unsigned long long>(x));
-        sharedAdd64(o + 1, static_cast<unsigned long long>(y));
-        sharedAdd64(o + 2, static_cast<unsigned long long>(z));
-        sharedAdd64(o + 3, static_cast<unsigned long long>(x * x + y * y + z * z));
+        unsigned* o = h + C + 5 * g;
+        atomicAdd(reinterpret_cast<int*>(o + 0), x);
+        atomicAdd(reinterpret_cast<int*>(o + 1), y);
+        atomicAdd(reinterpret_cast<int*>(o + 2), z);
+        atomicAdd(o + 3, squaresLow);
+        atomicAdd(o + 4, squaresHigh);
       }
     }
   }
   __syncthreads();
   for (int i = int(threadIdx.x); i < count * entries; i += blockDim.x) {
-    const unsigned long long v = counters[i];
+    const int k = i / entries, b = (i % entries) / stride, e = i % stride;
+    const unsigned long long v = wideEntry(counters + k * narrowEntries + b * narrow, e, C);
     if (v) atomicAdd(hist + pair0 * entries + i, v);
   }
 }
@@ -156,24 +183,29 @@ using HistogramLaunch = void (*)(dim3, std::size_t, const FeatureImagesView*, in
                                  const Feature*, const float*, const HistogramPiece*, unsigned long long*, int, int,
                                  int, int, bool);
 
-template <int K, int MinBlocks>
+template <int K, int MinBlocks, bool Prefetch>
 void launchHistogram(dim3 grid, std::size_t sharedBytes, const FeatureImagesView* views, int firstImage,
                      const TrainingSample* samples, const Feature* features, const float* thresholds,
                      const HistogramPiece* pieces, unsigned long long* hist, int F, int T, int C, int stride,
                      bool relaxed) {
-  histogramKernel<K, MinBlocks><<<grid, kHistogramBlock, sharedBytes>>>(views, firstImage, samples, features,
+  histogramKernel<K, MinBlocks, Prefetch><<<grid, kHistogramBlock, sharedBytes>>>(views, firstImage, samples, features,
                                                                         thresholds, pieces, hist, F, T, C, stride,
                                                                         relaxed);
 }
 
 /// The kernel for K features per block and at least `minBlocks` resident blocks per
 /// multiprocessor (registers capped to fit them).
+template <bool Prefetch>
 HistogramLaunch histogramLaunch(int K, int minBlocks) {
   if (K == 4)
-    return minBlocks >= 4 ? launchHistogram<4, 4> : minBlocks == 3 ? launchHistogram<4, 3> : launchHistogram<4, 2>;
+    return minBlocks >= 4   ? launchHistogram<4, 4, Prefetch>
+           : minBlocks == 3 ? launchHistogram<4, 3, Prefetch>
+                            : launchHistogram<4, 2, Prefetch>;
   if (K == 2)
-    return minBlocks >= 4 ? launchHistogram<2, 4> : minBlocks == 3 ? launchHistogram<2, 3> : launchHistogram<2, 2>;
-  return launchHistogram<1, 4>;
+    return minBlocks >= 4   ? launchHistogram<2, 4, Prefetch>
+           : minBlocks == 3 ? launchHistogram<2, 3, Prefetch>
+                            : launchHistogram<2, 2, Prefetch>;
+  return launchHistogram<1, 4, Prefetch>;
 }
 
 /// A device array that grows on demand (contents not kept).
@@ -219,6 +251,8 @@ class CudaLevelBackend final : public LevelBackend {
     }
     // And the resident blocks per multiprocessor the kernel's registers allow (2 to 4).
     if (const char* b = std::getenv("HF_CUDA_HISTOGRAM_BLOCKS")) blocksPerSm_ = std::clamp(std::atoi(b), 2, 4);
+    // And whether each thread loads its next sample ahead (1) or not (0).
+    if (const char* p = std::getenv("HF_CUDA_HISTOGRAM_PREFETCH")) prefetch_ = std::atoi(p) != 0;
   }
 
   std::size_t histogramBudgetBytes() const override { return std::size_t(1) << 30; }
@@ -259,7 +293,8 @@ class CudaLevelBackend final : public LevelBackend {
     HF_CUDA_CHECK(cudaMemset(thresholds_.reserve(t), 0, t * sizeof(float)));
     const std::size_t h = pairs * std::size_t(settings.thresholds + 1) * std::size_t(settings.stride);
     HF_CUDA_CHECK(cudaMemset(hist_.reserve(h), 0, h * sizeof(unsigned long long)));
-    HF_REQUIRE(histogramSharedBytes(1, settings.thresholds, settings.stride) <= kMaxSharedBytes,
+    HF_REQUIRE(histogramSharedBytes(1, settings.thresholds, narrowStride(settings.classCount, settings.offsetGroups)) <=
+                   kMaxSharedBytes,
                "CUDA training: " + std::to_string(settings.classCount) + " classes and " +
                    std::to_string(settings.thresholds) +
                    " thresholds need more shared memory than a block has; use fewer");
@@ -278,16 +313,20 @@ class CudaLevelBackend final : public LevelBackend {
 
   void accumulate(const std::vector<HistogramPiece>& pieces) override {
     if (pieces.empty()) return;
+    for (const HistogramPiece& p : pieces)  // the 32-bit block counters' bound
+      HF_REQUIRE(p.end - p.begin <= kPieceSamples, "CUDA histograms: a piece of " + std::to_string(p.end - p.begin) +
+                                                       " samples, more than " + std::to_string(kPieceSamples));
     const HistogramPiece* d = pieces_.upload(pieces);
     const int T = settings_.thresholds, stride = settings_.stride, F = settings_.featureCount;
+    const int narrow = narrowStride(settings_.classCount, settings_.offsetGroups);
     int K = featuresPerBlock_;
-    while (K > 1 && histogramSharedBytes(K, T, stride) > kMaxSharedBytes) K /= 2;
-    const std::size_t sharedBytes = histogramSharedBytes(K, T, stride);
+    while (K > 1 && histogramSharedBytes(K, T, narrow) > kMaxSharedBytes) K /= 2;
+    const std::size_t sharedBytes = histogramSharedBytes(K, T, narrow);
     constexpr std::size_t kMaxGridY = 65535;
     for (std::size_t p0 = 0; p0 < pieces.size(); p0 += kMaxGridY) {
       const unsigned count = unsigned(std::min<std::size_t>(pieces.size() - p0, kMaxGridY));
       const dim3 grid(unsigned((F + K - 1) / K), count);
-      histogramLaunch(K, blocksPerSm_)(grid, sharedBytes, views_.data(), firstImage_, samples_.data(),
+      (prefetch_ ? histogramLaunch<true>(K, blocksPerSm_) : histogramLaunch<false>(K, blocksPerSm_))(grid, sharedBytes, views_.data(), firstImage_, samples_.data(),
                                        features_.data(), thresholds_.data(), d + p0, hist_.data(), F, T,
                                        settings_.classCount, stride, settings_.relaxed);
       HF_CUDA_CHECK_LAUNCH();
@@ -380,6 +419,7 @@ class CudaLevelBackend final : public LevelBackend {
   Device device_;
   int featuresPerBlock_ = 2;
   int blocksPerSm_ = 3;
+  bool prefetch_ = false;
   Scratch<double> xlnx_;
   std::int64_t xlnxSize_ = 0;
   Scratch<TrainingSample> samples_, permuted_;  ///< the tree's samples, resident; permuted_ is the next order

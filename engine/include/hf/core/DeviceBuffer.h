@@ -20,10 +20,17 @@ void cudaCopyToDevice(void* dst, const void* src, std::size_t bytes);
 void cudaCopyToHost(void* dst, const void* src, std::size_t bytes);
 void cudaCopyOnDevice(void* dst, const void* src, std::size_t bytes);
 void cudaZero(void* dst, std::size_t bytes);
+void cudaMakeCurrent(int deviceIndex);
 void cudaSynchronize(int deviceIndex);
 }  // namespace hf::detail
 
 namespace hf {
+
+/// Makes a CUDA device the calling thread's current one, which its kernel launches and
+/// copies go to (each thread has its own; no-op for the CPU).
+inline void makeCurrent(const Device& device) {
+  if (device.isCuda()) detail::cudaMakeCurrent(device.index());
+}
 
 /// Waits until all work queued on the device has finished (no-op for the CPU).
 inline void synchronize(const Device& device) {
