@@ -67,7 +67,7 @@ __device__ __forceinline__ unsigned long long wideEntry(const unsigned* bin, int
 /// its 1/depth read once per K responses). After the atomics and the planar planes the
 /// kernel was neither L1- nor L2-bound (ncu, H200: 72 % and 60 %) but short of warps to
 /// hide the gathers' latency, hence the register cap of MinBlocks resident blocks.
-template <int K, int MinBlocks, bool Prefetch>
+template <int K, int MinBlocks>
 __global__ void __launch_bounds__(kHistogramBlock, MinBlocks)
     histogramKernel(const FeatureImagesView* views,   // [images in batch]
                     int firstImage,
@@ -100,19 +100,8 @@ __global__ void __launch_bounds__(kHistogramBlock, MinBlocks)
   Feature feature[K];
 #pragma unroll
   for (int k = 0; k < K; ++k) feature[k] = features[f0 + min(k, count - 1)];
-  // Prefetch: the thread's next sample is loaded while this one's gathers are in
-  // flight (the sample → its image's view → the gathers are three dependent loads).
-  int i = piece.begin + int(threadIdx.x);
-  TrainingSample next;
-  if (Prefetch && i < piece.end) next = samples[i];
-  for (; i < piece.end; i += blockDim.x) {
-    TrainingSample s;
-    if (Prefetch) {
-      s = next;
-      if (i + int(blockDim.x) < piece.end) next = samples[i + int(blockDim.x)];
-    } else {
-      s = samples[i];
-    }
+  for (int i = piece.begin + int(threadIdx.x); i < piece.end; i += blockDim.x) {
+    const TrainingSample s = samples[i];
     const FeatureImagesView view = views[s.image - firstImage];
     const float inv = exact::div(1.0f, s.depth);  // featureResponse's own 1/depth: the same bits
     const int g = relaxed ? s.label - 1 : 0;
@@ -181,31 +170,31 @@ __global__ void __launch_bounds__(kNodeSplitBlock)
 
 using HistogramLaunch = void (*)(dim3, std::size_t, const FeatureImagesView*, int, const TrainingSample*,
                                  const Feature*, const float*, const HistogramPiece*, unsigned long long*, int, int,
-                                 int, int, bool);
+                                 int, int, bool, int);
 
-template <int K, int MinBlocks, bool Prefetch>
+/// `carveout`: the shared-memory share of the unified L1/shared storage to ask for, in
+/// percent (cudaFuncAttributePreferredSharedMemoryCarveout), or -1 for the driver's choice.
+template <int K, int MinBlocks>
 void launchHistogram(dim3 grid, std::size_t sharedBytes, const FeatureImagesView* views, int firstImage,
                      const TrainingSample* samples, const Feature* features, const float* thresholds,
                      const HistogramPiece* pieces, unsigned long long* hist, int F, int T, int C, int stride,
-                     bool relaxed) {
-  histogramKernel<K, MinBlocks, Prefetch><<<grid, kHistogramBlock, sharedBytes>>>(views, firstImage, samples, features,
+                     bool relaxed, int carveout) {
+  if (carveout >= 0)
+    HF_CUDA_CHECK(cudaFuncSetAttribute(histogramKernel<K, MinBlocks>, cudaFuncAttributePreferredSharedMemoryCarveout,
+                                       carveout));
+  histogramKernel<K, MinBlocks><<<grid, kHistogramBlock, sharedBytes>>>(views, firstImage, samples, features,
                                                                         thresholds, pieces, hist, F, T, C, stride,
                                                                         relaxed);
 }
 
 /// The kernel for K features per block and at least `minBlocks` resident blocks per
 /// multiprocessor (registers capped to fit them).
-template <bool Prefetch>
 HistogramLaunch histogramLaunch(int K, int minBlocks) {
   if (K == 4)
-    return minBlocks >= 4   ? launchHistogram<4, 4, Prefetch>
-           : minBlocks == 3 ? launchHistogram<4, 3, Prefetch>
-                            : launchHistogram<4, 2, Prefetch>;
+    return minBlocks >= 4 ? launchHistogram<4, 4> : minBlocks == 3 ? launchHistogram<4, 3> : launchHistogram<4, 2>;
   if (K == 2)
-    return minBlocks >= 4   ? launchHistogram<2, 4, Prefetch>
-           : minBlocks == 3 ? launchHistogram<2, 3, Prefetch>
-                            : launchHistogram<2, 2, Prefetch>;
-  return launchHistogram<1, 4, Prefetch>;
+    return minBlocks >= 4 ? launchHistogram<2, 4> : minBlocks == 3 ? launchHistogram<2, 3> : launchHistogram<2, 2>;
+  return launchHistogram<1, 4>;
 }
 
 /// A device array that grows on demand (contents not kept).
@@ -251,8 +240,8 @@ class CudaLevelBackend final : public LevelBackend {
     }
     // And the resident blocks per multiprocessor the kernel's registers allow (2 to 4).
     if (const char* b = std::getenv("HF_CUDA_HISTOGRAM_BLOCKS")) blocksPerSm_ = std::clamp(std::atoi(b), 2, 4);
-    // And whether each thread loads its next sample ahead (1) or not (0).
-    if (const char* p = std::getenv("HF_CUDA_HISTOGRAM_PREFETCH")) prefetch_ = std::atoi(p) != 0;
+    // And the shared-memory carveout in percent (-1: the driver's choice).
+    if (const char* c = std::getenv("HF_CUDA_HISTOGRAM_CARVEOUT")) carveout_ = std::clamp(std::atoi(c), -1, 100);
   }
 
   std::size_t histogramBudgetBytes() const override { return std::size_t(1) << 30; }
@@ -326,9 +315,9 @@ class CudaLevelBackend final : public LevelBackend {
     for (std::size_t p0 = 0; p0 < pieces.size(); p0 += kMaxGridY) {
       const unsigned count = unsigned(std::min<std::size_t>(pieces.size() - p0, kMaxGridY));
       const dim3 grid(unsigned((F + K - 1) / K), count);
-      (prefetch_ ? histogramLaunch<true>(K, blocksPerSm_) : histogramLaunch<false>(K, blocksPerSm_))(grid, sharedBytes, views_.data(), firstImage_, samples_.data(),
+      histogramLaunch(K, blocksPerSm_)(grid, sharedBytes, views_.data(), firstImage_, samples_.data(),
                                        features_.data(), thresholds_.data(), d + p0, hist_.data(), F, T,
-                                       settings_.classCount, stride, settings_.relaxed);
+                                       settings_.classCount, stride, settings_.relaxed, carveout_);
       HF_CUDA_CHECK_LAUNCH();
     }
     HF_CUDA_CHECK(cudaDeviceSynchronize());
@@ -419,7 +408,7 @@ class CudaLevelBackend final : public LevelBackend {
   Device device_;
   int featuresPerBlock_ = 2;
   int blocksPerSm_ = 3;
-  bool prefetch_ = false;
+  int carveout_ = -1;
   Scratch<double> xlnx_;
   std::int64_t xlnxSize_ = 0;
   Scratch<TrainingSample> samples_, permuted_;  ///< the tree's samples, resident; permuted_ is the next order
