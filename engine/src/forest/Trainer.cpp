@@ -287,7 +287,9 @@ class TreeTrainer {
     // n·ln n table for the scores, shared by both backends.
     const std::size_t tableSize = std::min<std::size_t>(samples_.size() + 1, std::size_t(1) << 20);
     std::vector<double> table(tableSize, 0.0);
-    for (std::size_t k = 1; k < tableSize; ++k) table[k] = double(k) * detail::exactLog(double(k));
+    const long tableCount = long(tableSize);  // up to 2^20 logarithms: ~20 ms on one core, per tree
+#pragma omp parallel for schedule(static)
+    for (long k = 1; k < tableCount; ++k) table[std::size_t(k)] = double(k) * detail::exactLog(double(k));
     backend_.setXlnxTable(table);
     TreeNode root;
     root.depth = 1;
