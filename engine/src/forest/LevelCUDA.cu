@@ -170,18 +170,13 @@ __global__ void __launch_bounds__(kNodeSplitBlock)
 
 using HistogramLaunch = void (*)(dim3, std::size_t, const FeatureImagesView*, int, const TrainingSample*,
                                  const Feature*, const float*, const HistogramPiece*, unsigned long long*, int, int,
-                                 int, int, bool, int);
+                                 int, int, bool);
 
-/// `carveout`: the shared-memory share of the unified L1/shared storage to ask for, in
-/// percent (cudaFuncAttributePreferredSharedMemoryCarveout), or -1 for the driver's choice.
 template <int K, int MinBlocks>
 void launchHistogram(dim3 grid, std::size_t sharedBytes, const FeatureImagesView* views, int firstImage,
                      const TrainingSample* samples, const Feature* features, const float* thresholds,
                      const HistogramPiece* pieces, unsigned long long* hist, int F, int T, int C, int stride,
-                     bool relaxed, int carveout) {
-  if (carveout >= 0)
-    HF_CUDA_CHECK(cudaFuncSetAttribute(histogramKernel<K, MinBlocks>, cudaFuncAttributePreferredSharedMemoryCarveout,
-                                       carveout));
+                     bool relaxed) {
   histogramKernel<K, MinBlocks><<<grid, kHistogramBlock, sharedBytes>>>(views, firstImage, samples, features,
                                                                         thresholds, pieces, hist, F, T, C, stride,
                                                                         relaxed);
@@ -233,15 +228,15 @@ class CudaLevelBackend final : public LevelBackend {
     // Tuning knobs for measurements (every value gives the same histograms): features per
     // histogram block (1, 2 or 4). The default, 2 features with 3 resident blocks per
     // multiprocessor, was the fastest of 4:2 4:3 4:4 2:3 2:4 1:4 on an H200 (one
-    // Standard-preset tree on 72 images: 584 ms of histograms against 593–660 ms).
+    // Standard-preset tree on 72 images: 584 ms of histograms against 593–660 ms), and
+    // again with the 32-bit block counters (529 ms; 2:4 549, 4:3 602; also tried: the
+    // next sample loaded ahead 550, the shared-memory carveout at 0 % 624).
     if (const char* k = std::getenv("HF_CUDA_HISTOGRAM_FEATURES")) {
       const int v = std::atoi(k);
       if (v == 1 || v == 2 || v == 4) featuresPerBlock_ = v;
     }
     // And the resident blocks per multiprocessor the kernel's registers allow (2 to 4).
     if (const char* b = std::getenv("HF_CUDA_HISTOGRAM_BLOCKS")) blocksPerSm_ = std::clamp(std::atoi(b), 2, 4);
-    // And the shared-memory carveout in percent (-1: the driver's choice).
-    if (const char* c = std::getenv("HF_CUDA_HISTOGRAM_CARVEOUT")) carveout_ = std::clamp(std::atoi(c), -1, 100);
   }
 
   std::size_t histogramBudgetBytes() const override { return std::size_t(1) << 30; }
@@ -317,7 +312,7 @@ class CudaLevelBackend final : public LevelBackend {
       const dim3 grid(unsigned((F + K - 1) / K), count);
       histogramLaunch(K, blocksPerSm_)(grid, sharedBytes, views_.data(), firstImage_, samples_.data(),
                                        features_.data(), thresholds_.data(), d + p0, hist_.data(), F, T,
-                                       settings_.classCount, stride, settings_.relaxed, carveout_);
+                                       settings_.classCount, stride, settings_.relaxed);
       HF_CUDA_CHECK_LAUNCH();
     }
     HF_CUDA_CHECK(cudaDeviceSynchronize());
@@ -408,7 +403,6 @@ class CudaLevelBackend final : public LevelBackend {
   Device device_;
   int featuresPerBlock_ = 2;
   int blocksPerSm_ = 3;
-  int carveout_ = -1;
   Scratch<double> xlnx_;
   std::int64_t xlnxSize_ = 0;
   Scratch<TrainingSample> samples_, permuted_;  ///< the tree's samples, resident; permuted_ is the next order

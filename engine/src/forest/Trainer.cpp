@@ -441,15 +441,14 @@ class TreeTrainer {
         }
       }
       ScopedTimer partitionTimer(timings_, "partition");
+      // (Permuting each split node's range inside the per-node loop instead, so that the
+      // leaves' samples stay put, was slower on 16 cores: the top levels' few large nodes
+      // then copy on one thread each; Standard forest, H200: partition 1.31 → 2.37 s.)
       // Stable partition of each split node's samples (left, then right, each in order),
       // as a permutation that the host arrays and the backend's copy both apply. Nodes
       // own disjoint sample ranges: partitioned in parallel, the children made in order.
-      // The host arrays are permuted node by node, so the samples of the leaves so far are
-      // not moved (permuting the whole arrays at every level was most of this stage).
       std::vector<std::int32_t>& source = source_;
       source.resize(samples_.size());
-      samplesScratch_.resize(samples_.size());
-      quatsScratch_.resize(quats_.size());
       const long sampleCount = long(source.size());
 #pragma omp parallel for schedule(static)
       for (long i = 0; i < sampleCount; ++i) source[std::size_t(i)] = std::int32_t(i);
@@ -467,13 +466,6 @@ class TreeTrainer {
           const std::int64_t to = flags[std::size_t(i)] ? toLeft++ : toRight++;
           source[std::size_t(to)] = std::int32_t(i);
         }
-        for (std::int64_t i = b; i < b + n; ++i) {
-          const std::size_t from = std::size_t(source[std::size_t(i)]);
-          samplesScratch_[std::size_t(i)] = samples_[from];
-          quatsScratch_[std::size_t(i)] = quats_[from];
-        }
-        std::copy(samplesScratch_.begin() + b, samplesScratch_.begin() + b + n, samples_.begin() + b);
-        std::copy(quatsScratch_.begin() + b, quatsScratch_.begin() + b + n, quats_.begin() + b);
         leftOf[std::size_t(a)] = left;
       }
       std::vector<int> next;
@@ -498,10 +490,23 @@ class TreeTrainer {
           next.push_back(int(nodes_.size()) - 1);
         }
       }
+      permute(samples_, source, samplesScratch_);
+      permute(quats_, source, quatsScratch_);
       backend_.permuteSamples(source);
       current = std::move(next);
     }
     progress_.update(1.0);
+  }
+
+  /// v[i] = former v[source[i]], through `scratch` (kept, so its memory is not fresh at
+  /// every level), on all threads (serial, the other thread waited).
+  template <class T>
+  static void permute(std::vector<T>& v, const std::vector<std::int32_t>& source, std::vector<T>& scratch) {
+    scratch.resize(v.size());
+    const long n = long(v.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) scratch[std::size_t(i)] = v[std::size_t(source[std::size_t(i)])];
+    v.swap(scratch);
   }
 
   /// Per-node pieces of samples whose images are in [first, last) (samples of a node are sorted by image).
