@@ -64,9 +64,9 @@ __device__ __forceinline__ unsigned long long wideEntry(const unsigned* bin, int
 
 /// One block per (piece, group of K features): each thread loads a sample once and
 /// evaluates the K features at it (K independent gathers in flight, and the sample and
-/// its 1/depth read once per K responses). After the atomics and the planar planes the
-/// kernel was neither L1- nor L2-bound (ncu, H200: 72 % and 60 %) but short of warps to
-/// hide the gathers' latency, hence the register cap of MinBlocks resident blocks.
+/// its 1/depth read once per K responses), with a register cap for MinBlocks resident
+/// blocks (more warps to hide the gathers' latency). With the 32-bit counters the kernel
+/// is bound by L2 throughput (ncu, H200: L2 79.5 %, L1/TEX 74.7 %, 37 % occupancy).
 template <int K, int MinBlocks>
 __global__ void __launch_bounds__(kHistogramBlock, MinBlocks)
     histogramKernel(const FeatureImagesView* views,   // [images in batch]
@@ -322,17 +322,11 @@ class CudaLevelBackend final : public LevelBackend {
                   std::vector<SplitCandidate>& out) override {
     const std::int64_t pairs = chunkNodes_ * settings_.featureCount;
     out.resize(std::size_t(pairs));
-    if (std::find(objective.begin(), objective.end(), which) == objective.end()) return;
-    const std::uint8_t* obj = objective_.upload(objective);
-    SplitCandidate* cand = candidates_.reserve(std::size_t(pairs));
-    bestSplitsImpl<Backend::Cuda>(reinterpret_cast<const std::int64_t*>(hist_.data()), thresholds_.data(), obj, which,
-                                  scratch_.reserve(std::size_t(pairs) * std::size_t(settings_.thresholds)), cand,
-                                  pairs, settings_.featureCount, scoreSettings());
-    HF_CUDA_CHECK(cudaDeviceSynchronize());
+    if (!scoreCandidates(objective, which)) return;
     // The kernel wrote the pairs of this objective's nodes only: copy those, and keep the
     // other objective's results in `out` (no upload of `out` to preserve them on the device).
     downloaded_.resize(std::size_t(pairs));
-    candidates_.download(downloaded_.data(), downloaded_.size());
+    candidates_.download(downloaded_.data(), downloaded_.size());  // synchronises
     const std::size_t F = std::size_t(settings_.featureCount);
     for (std::size_t a = 0; a < objective.size(); ++a)
       if (objective[a] == which)
@@ -343,19 +337,13 @@ class CudaLevelBackend final : public LevelBackend {
   void bestNodeSplits(const std::vector<std::uint8_t>& objective, std::uint8_t which,
                       std::vector<NodeSplit>& out) override {
     out.resize(objective.size());
-    if (std::find(objective.begin(), objective.end(), which) == objective.end()) return;
-    const std::int64_t pairs = chunkNodes_ * settings_.featureCount;
-    const std::uint8_t* obj = objective_.upload(objective);
-    SplitCandidate* cand = candidates_.reserve(std::size_t(pairs));
-    bestSplitsImpl<Backend::Cuda>(reinterpret_cast<const std::int64_t*>(hist_.data()), thresholds_.data(), obj, which,
-                                  scratch_.reserve(std::size_t(pairs) * std::size_t(settings_.thresholds)), cand,
-                                  pairs, settings_.featureCount, scoreSettings());
-    HF_CUDA_CHECK_LAUNCH();
+    if (!scoreCandidates(objective, which)) return;
     // Only one candidate per node comes back (the per-feature array, ~13 MB for a chunk of
     // the Standard preset, was copied to pageable memory twice per chunk: ~2.5 s of a
     // Standard forest on an H100).
     NodeSplit* chosen = nodeSplits_.reserve(objective.size());
-    nodeSplitsKernel<<<unsigned(objective.size()), kNodeSplitBlock>>>(cand, obj, which, settings_.featureCount, chosen);
+    nodeSplitsKernel<<<unsigned(objective.size()), kNodeSplitBlock>>>(candidates_.data(), objective_.data(), which,
+                                                                       settings_.featureCount, chosen);
     HF_CUDA_CHECK_LAUNCH();
     nodeSplitsHost_.resize(objective.size());
     nodeSplits_.download(nodeSplitsHost_.data(), nodeSplitsHost_.size());  // synchronises
@@ -387,6 +375,20 @@ class CudaLevelBackend final : public LevelBackend {
   }
 
  private:
+  /// Queues the best threshold of every (node, feature) of the nodes whose objective is
+  /// `which` into candidates_ (objective_ holds the objectives); false when there are none.
+  bool scoreCandidates(const std::vector<std::uint8_t>& objective, std::uint8_t which) {
+    if (std::find(objective.begin(), objective.end(), which) == objective.end()) return false;
+    const std::int64_t pairs = chunkNodes_ * settings_.featureCount;
+    const std::uint8_t* obj = objective_.upload(objective);
+    bestSplitsImpl<Backend::Cuda>(reinterpret_cast<const std::int64_t*>(hist_.data()), thresholds_.data(), obj, which,
+                                  scratch_.reserve(std::size_t(pairs) * std::size_t(settings_.thresholds)),
+                                  candidates_.reserve(std::size_t(pairs)), pairs, settings_.featureCount,
+                                  scoreSettings());
+    HF_CUDA_CHECK_LAUNCH();
+    return true;
+  }
+
   ScoreSettings scoreSettings() {
     ScoreSettings s;
     s.classCount = settings_.classCount;
