@@ -90,9 +90,10 @@ int runPredict(const VerbContext& context) {
     char line[256];
     std::snprintf(line, sizeof(line),
                   "depth %d: AP %.4f (class-agnostic %.4f, class-aware %.4f), accuracy %.4f, orientation error "
-                  "%.2f deg, %ld objects in %ld frames, %.1f ms/frame\n",
+                  "%.2f deg (median %.1f), %ld objects in %ld frames, %.1f ms/frame\n",
                   r.depth, r.curve.averagePrecision, r.averagePrecisionClassAgnostic, r.averagePrecisionClassAware,
-                  r.confusion.accuracy(), r.orientation.meanDegrees(), r.objects, r.frames, 1e3 * r.secondsPerFrame);
+                  r.confusion.accuracy(), r.orientation.meanDegrees(), r.orientation.percentileDegrees(50.0), r.objects,
+                  r.frames, 1e3 * r.secondsPerFrame);
     context.out << line;
   }
   context.out << "wrote performance.data, precision_recall.data, confusion_matrix.data, report.json and "

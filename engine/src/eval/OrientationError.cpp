@@ -15,8 +15,30 @@ double orientationErrorRadians(const Eigen::Quaternionf& truth, const Eigen::Qua
   return std::acos(std::clamp(2.0 * dot * dot - 1.0, -1.0, 1.0));
 }
 
-double OrientationErrorMean::meanDegrees() const {
-  return count_ > 0 ? sum_ / double(count_) * 180.0 / std::numbers::pi : 0.0;
+namespace {
+constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
+}
+
+double OrientationErrors::meanDegrees() const {
+  return errors_.empty() ? 0.0 : sum_ / double(errors_.size()) * kDegreesPerRadian;
+}
+
+double OrientationErrors::percentileDegrees(double p) const {
+  if (errors_.empty()) return 0.0;
+  std::vector<double> sorted = errors_;
+  std::sort(sorted.begin(), sorted.end());
+  const double rank = std::clamp(p, 0.0, 100.0) / 100.0 * double(sorted.size() - 1);
+  const std::size_t below = std::size_t(rank);
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  const double t = rank - double(below);
+  return (sorted[below] + t * (sorted[above] - sorted[below])) * kDegreesPerRadian;
+}
+
+double OrientationErrors::shareWithinDegrees(double degrees) const {
+  if (errors_.empty()) return 0.0;
+  const double bound = degrees / kDegreesPerRadian;
+  const auto within = std::count_if(errors_.begin(), errors_.end(), [&](double e) { return e <= bound; });
+  return double(within) / double(errors_.size());
 }
 
 }  // namespace hf::eval

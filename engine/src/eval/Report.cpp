@@ -54,6 +54,9 @@ void writeEvaluationSummary(io::JsonWriter& w, const DepthEvaluation& r) {
   w.field("average_precision_class_aware", finite(r.averagePrecisionClassAware));
   w.field("classification_accuracy", finite(r.confusion.accuracy()));
   w.field("orientation_error_deg", finite(r.orientation.meanDegrees()));
+  w.field("orientation_error_median_deg", finite(r.orientation.percentileDegrees(50.0)));
+  w.field("orientation_error_p90_deg", finite(r.orientation.percentileDegrees(90.0)));
+  w.field("orientation_within_30deg", finite(r.orientation.shareWithinDegrees(30.0)));
   w.field("orientation_objects", std::int64_t(r.orientation.count()));
   w.field("detections", std::int64_t(r.detections));
   w.field("detections_correct", std::int64_t(r.detectionsCorrect));

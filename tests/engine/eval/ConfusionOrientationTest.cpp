@@ -48,12 +48,27 @@ TEST(OrientationError, AngleBetweenRotations) {
 }
 
 TEST(OrientationError, MeanInDegreesAndZeroWhenEmpty) {
-  OrientationErrorMean mean;
+  OrientationErrors mean;
   EXPECT_EQ(mean.meanDegrees(), 0.0);
   mean.add(std::numbers::pi / 2);
   mean.add(0.0);
   EXPECT_NEAR(mean.meanDegrees(), 45.0, 1e-9);
-  EXPECT_FALSE(std::isnan(OrientationErrorMean().meanDegrees()));
+  EXPECT_FALSE(std::isnan(OrientationErrors().meanDegrees()));
+}
+
+TEST(OrientationError, PercentilesAndShareWithinABound) {
+  OrientationErrors errors;
+  EXPECT_EQ(errors.percentileDegrees(50.0), 0.0);
+  EXPECT_EQ(errors.shareWithinDegrees(30.0), 0.0);
+  // 10°, 20°, 30°, 40° and one 180° flip, added out of order: the flip moves the mean, not the median.
+  for (const double degrees : {40.0, 180.0, 10.0, 30.0, 20.0}) errors.add(degrees * std::numbers::pi / 180.0);
+  EXPECT_NEAR(errors.meanDegrees(), 56.0, 1e-9);
+  EXPECT_NEAR(errors.percentileDegrees(50.0), 30.0, 1e-9);
+  EXPECT_NEAR(errors.percentileDegrees(0.0), 10.0, 1e-9);
+  EXPECT_NEAR(errors.percentileDegrees(100.0), 180.0, 1e-9);
+  EXPECT_NEAR(errors.percentileDegrees(90.0), 40.0 + 0.6 * 140.0, 1e-9);  // rank 3.6: between 40° and 180°
+  EXPECT_NEAR(errors.shareWithinDegrees(35.0), 0.6, 1e-12);
+  EXPECT_NEAR(errors.shareWithinDegrees(5.0), 0.0, 1e-12);
 }
 
 TEST(OrientationError, ZeroQuaternionGivesPiNotNaN) {

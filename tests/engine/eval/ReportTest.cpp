@@ -111,10 +111,13 @@ TEST(Report, SummaryFieldsAreTheReportJsonOnes) {
   const io::JsonValue root = doc.root();
   root.requireOnlyKeys({"frames", "objects", "class_aware", "average_precision", "average_precision_class_agnostic",
                         "average_precision_class_aware", "classification_accuracy", "orientation_error_deg",
+                        "orientation_error_median_deg", "orientation_error_p90_deg", "orientation_within_30deg",
                         "orientation_objects", "detections", "detections_correct"});
   EXPECT_EQ(root.field("objects").int32(), 4);
   EXPECT_NEAR(root.field("average_precision").number(), 0.59824, 1e-9);
   EXPECT_NEAR(root.field("orientation_error_deg").number(), 63.34, 1e-9);
+  EXPECT_NEAR(root.field("orientation_error_median_deg").number(), 63.34, 1e-9);  // one object
+  EXPECT_EQ(root.field("orientation_within_30deg").number(), 0.0);
 }
 
 TEST(Raster, PlotDrawsTheCurveInColour) {

@@ -30,7 +30,7 @@ struct DepthEvaluation {
   double averagePrecisionClassAgnostic = 0.0;  ///< any class may take any object
   double averagePrecisionClassAware = 0.0;     ///< the class must match
   ConfusionMatrix confusion;                   ///< class votes inside each object's sphere
-  OrientationErrorMean orientation;            ///< over objects with votes
+  OrientationErrors orientation;               ///< over objects with votes
   long frames = 0;
   long objects = 0;
   /// Mean-shift detections at the detector's threshold, matched class-agnostically.
