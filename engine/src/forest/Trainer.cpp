@@ -6,6 +6,7 @@
 #include "hf/forest/Trainer.h"
 
 #include <algorithm>
+#include <numeric>
 #include <array>
 #include <cmath>
 #include <exception>
@@ -284,6 +285,8 @@ class TreeTrainer {
                                       std::to_string(frames_.size()) + " images has a pixel with valid depth");
     HF_REQUIRE(samples_.size() < (std::size_t(1) << 31) / 2, "too many training samples for one tree (" +
                                                                  std::to_string(samples_.size()) + ")");
+    origin_.resize(samples_.size());
+    std::iota(origin_.begin(), origin_.end(), std::int32_t(0));
     // n·ln n table for the scores, shared by both backends.
     const std::size_t tableSize = std::min<std::size_t>(samples_.size() + 1, std::size_t(1) << 20);
     std::vector<double> table(tableSize, 0.0);
@@ -491,7 +494,7 @@ class TreeTrainer {
         }
       }
       permute(samples_, source, samplesScratch_);
-      permute(quats_, source, quatsScratch_);
+      permute(origin_, source, originScratch_);
       backend_.permuteSamples(source);
       current = std::move(next);
     }
@@ -604,7 +607,8 @@ class TreeTrainer {
           ++orientations[std::size_t(orientationBinOf(ori, q[0], q[1], q[2]))];
         };
         const std::int64_t b = begin_[std::size_t(node)], n = count_[std::size_t(node)];
-        for (std::int64_t i = b; i < b + n; ++i) add(samples_[std::size_t(i)], quats_[std::size_t(i)]);
+        for (std::int64_t i = b; i < b + n; ++i)
+          add(samples_[std::size_t(i)], quats_[std::size_t(origin_[std::size_t(i)])]);
         for (std::int32_t k : extraOf[std::size_t(node)]) add(extra[std::size_t(k)], extraQ[std::size_t(k)]);
         for (int v = 0; v < voteBins; ++v)
           if (votes[std::size_t(v)]) {
@@ -644,7 +648,10 @@ class TreeTrainer {
   std::vector<std::int64_t> frames_;
   std::vector<std::vector<std::int64_t>> batches_;
   std::vector<TrainingSample> samples_, samplesScratch_;
-  std::vector<Quaternion> quats_, quatsScratch_;
+  std::vector<Quaternion> quats_;  ///< in sampling order: sample i's is quats_[origin_[i]]
+  /// Where each sample was drawn (its index in quats_), permuted with the samples at every
+  /// level: 4 bytes a sample instead of the quaternion's 16.
+  std::vector<std::int32_t> origin_, originScratch_;
   std::vector<std::int32_t> activeOfSample_, source_;  ///< grow(): per level
   std::vector<std::uint8_t> flags_;
   std::vector<TreeNode> nodes_;
