@@ -285,6 +285,7 @@ class TreeTrainer {
                                       std::to_string(frames_.size()) + " images has a pixel with valid depth");
     HF_REQUIRE(samples_.size() < (std::size_t(1) << 31) / 2, "too many training samples for one tree (" +
                                                                  std::to_string(samples_.size()) + ")");
+    ScopedTimer timer(timings_, "sampling");  // the tree's tables from here on
     origin_.resize(samples_.size());
     std::iota(origin_.begin(), origin_.end(), std::int32_t(0));
     // n·ln n table for the scores, shared by both backends.
@@ -328,12 +329,17 @@ class TreeTrainer {
     settings.backgroundWeight = p_.backgroundWeight;
     settings.seed = p_.randomSeed;
     const std::size_t pairBytes = std::size_t(F) * std::size_t(T + 1) * std::size_t(settings.stride) * 8;
-    backend_.setSamples(samples_);
+    {
+      ScopedTimer timer(timings_, "sampling");  // the samples made resident in the backend
+      backend_.setSamples(samples_);
+    }
 
     for (int level = 1; !current.empty(); ++level) {
       progress_.throwIfCancelled();
       progress_.setStage("level " + std::to_string(level));
       progress_.update(double(level - 1) / double(p_.maxDepth));
+      // The level's bookkeeping (class counts, objectives, features) counts as partition.
+      ScopedTimer setupTimer(timings_, "partition");
       // Which nodes split, and with which objective.
       std::vector<int> active;
       std::vector<std::uint8_t> objective;
@@ -366,6 +372,7 @@ class TreeTrainer {
       });
       backend_.setFeatures(features);
       settings.thresholdStream = streamOf(kThresholds, treeIndex_, level);
+      setupTimer.stop();
 
       std::vector<int> bestFeature(active.size(), -1);
       std::vector<SplitCandidate> best(active.size());
@@ -377,7 +384,10 @@ class TreeTrainer {
           const int node = active[a];
           segments.push_back(NodeSegment{begin_[std::size_t(node)], count_[std::size_t(node)], node});
         }
-        backend_.beginChunk(segments, settings);
+        {
+          ScopedTimer timer(timings_, "histograms");  // sizes and zeroes them (and draws the threshold samples)
+          backend_.beginChunk(segments, settings);
+        }
         {
           ScopedTimer timer(timings_, "feature responses");
           for (std::size_t b = 0; b < batches_.size(); ++b) {
