@@ -107,6 +107,11 @@ TEST(PredictVerb, BadInputGivesOneLineReasons) {
   EXPECT_EQ(word.code, 2);
   EXPECT_NE(word.err.find("START: 'fifteen' is not a tree depth"), std::string::npos) << word.err;
 
+  const HfRun kernel = hf({"predict", "8", "8", world().dataset.string(), stats.string(), tree(0),
+                           "--orientation-kernel", "0"});
+  EXPECT_EQ(kernel.code, 2);
+  EXPECT_NE(kernel.err.find("--orientation-kernel"), std::string::npos) << kernel.err;
+
   // A tree of another forest (other parameters) among the files.
   forest::Tree other = forest::readTreeFile(tree(1));
   other.parameters.featureCount = 99;

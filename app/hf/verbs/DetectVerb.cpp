@@ -86,6 +86,8 @@ void declareDetect(ArgParser& parser) {
               "modal (the modal bin of all votes, as the thesis) or refined (class-weighted votes, kernel-density "
               "mode and mean shift over rotations)",
               "refined")
+      .option({"--orientation-kernel"}, "DEG", "the refined orientation's kernel: rotations within DEG degrees count",
+              "45")
       .option({"--boxes"}, "DATASET", "take each class's box size from the annotations of this (training) dataset")
       .epilog("Example: hf detect -if /tmp/test/dataset/test-0 -ifo /tmp/forest/tree-*.json.gz --out /tmp/seen --profile");
 }
@@ -100,6 +102,7 @@ int runDetect(const VerbContext& context) {
   options.stride = int(args.integer("--stride", 1, 64));
   options.meanShift.threshold = float(args.number("--threshold", 0.0, 1.0));
   options.refineOrientation = orientationRefined(args.value("--orientation"));
+  options.orientationKernelDegrees = float(args.number("--orientation-kernel", 1.0, 180.0));
   if (auto boxes = args.optionalValue("--boxes")) options.classBoxSizes = detect::classBoxSizesFromDataset(*boxes);
   const std::int64_t maxFrames = args.given("--frames") ? args.integer("--frames", 1) : 0;
   const bool profile = args.flag("--profile");

@@ -38,6 +38,8 @@ void declarePredict(ArgParser& parser) {
               "modal (the modal bin of all votes, as the thesis) or refined (class-weighted votes, kernel-density "
               "mode and mean shift over rotations)",
               "refined")
+      .option({"--orientation-kernel"}, "DEG", "the refined orientation's kernel: rotations within DEG degrees count",
+              "45")
       .epilog("Writes, as curfil_predict did:\n"
               "  performance.data       # Avg_Precision Avg_Accuracy Avg_Orientation_Error(Degrees)\n"
               "  precision_recall.data  # Recall Precision   (per depth)\n"
@@ -68,6 +70,7 @@ int runPredict(const VerbContext& context) {
   options.detector.meanShift.threshold = float(args.number("--threshold", 0.0, 1.0));
   options.blockSize = int(args.integer("--block", 1, 64));
   options.detector.refineOrientation = orientationRefined(args.value("--orientation"));
+  options.detector.orientationKernelDegrees = float(args.number("--orientation-kernel", 1.0, 180.0));
   if (args.given("--frames")) options.maxFrames = args.integer("--frames", 1);
   const std::vector<std::string> treeArgs = args.positionals("TREE");
   const std::vector<std::filesystem::path> treePaths(treeArgs.begin(), treeArgs.end());
