@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "OrientationOptions.h"
 #include "ProgressBar.h"
 #include "Verb.h"
 #include "hf/core/Error.h"
@@ -21,14 +22,6 @@
 
 namespace hf::cli {
 namespace {
-
-bool orientationRefined(const std::string& how) {
-  if (how == "refined") return true;
-  if (how == "modal") return false;
-  throw UsageError("--orientation: '" + how + "' is neither modal nor refined");
-}
-
-
 
 std::string detectionsJson(std::int64_t frame, double timestamp, const detect::FrameDetections& found) {
   io::JsonWriter w;
@@ -82,14 +75,9 @@ void declareDetect(ArgParser& parser) {
       .option({"--stride"}, "S", "vote with every S-th pixel in x and y", "1")
       .option({"--threshold"}, "T", "minimum normalised vote mass of a detection", "0.02")
       .option({"--frames", "-n"}, "N", "stop after N frames (default: all; required for a live sensor)")
-      .option({"--orientation"}, "HOW",
-              "modal (the modal bin of all votes, as the thesis) or refined (class-weighted votes, kernel-density "
-              "mode and mean shift over rotations)",
-              "refined")
-      .option({"--orientation-kernel"}, "DEG", "the refined orientation's kernel: rotations within DEG degrees count",
-              "45")
       .option({"--boxes"}, "DATASET", "take each class's box size from the annotations of this (training) dataset")
       .epilog("Example: hf detect -if /tmp/test/dataset/test-0 -ifo /tmp/forest/tree-*.json.gz --out /tmp/seen --profile");
+  declareOrientationOptions(parser);
 }
 
 int runDetect(const VerbContext& context) {
@@ -101,8 +89,7 @@ int runDetect(const VerbContext& context) {
   options.depth = int(args.integer("--depth", 0, 1000));
   options.stride = int(args.integer("--stride", 1, 64));
   options.meanShift.threshold = float(args.number("--threshold", 0.0, 1.0));
-  options.refineOrientation = orientationRefined(args.value("--orientation"));
-  options.orientationKernelDegrees = float(args.number("--orientation-kernel", 1.0, 180.0));
+  readOrientationOptions(args, options);
   if (auto boxes = args.optionalValue("--boxes")) options.classBoxSizes = detect::classBoxSizesFromDataset(*boxes);
   const std::int64_t maxFrames = args.given("--frames") ? args.integer("--frames", 1) : 0;
   const bool profile = args.flag("--profile");

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "OrientationOptions.h"
 #include "ProgressBar.h"
 #include "Verb.h"
 #include "hf/core/Progress.h"
@@ -14,15 +15,6 @@
 #include "hf/forest/ForestFile.h"
 
 namespace hf::cli {
-namespace {
-
-bool orientationRefined(const std::string& how) {
-  if (how == "refined") return true;
-  if (how == "modal") return false;
-  throw UsageError("--orientation: '" + how + "' is neither modal nor refined");
-}
-
-}  // namespace
 
 void declarePredict(ArgParser& parser) {
   parser.positional("START", "the first tree depth to test (root = 1)")
@@ -34,18 +26,13 @@ void declarePredict(ArgParser& parser) {
       .option({"--frames", "-n"}, "N", "evaluate only the first N frames (default: all)")
       .option({"--block"}, "B", "evaluation-grid blocks of B x B x B Hough cells", "8")
       .option({"--threshold"}, "T", "minimum normalised vote mass of a mean-shift detection (report.json)", "0.02")
-      .option({"--orientation"}, "HOW",
-              "modal (the modal bin of all votes, as the thesis) or refined (class-weighted votes, kernel-density "
-              "mode and mean shift over rotations)",
-              "refined")
-      .option({"--orientation-kernel"}, "DEG", "the refined orientation's kernel: rotations within DEG degrees count",
-              "45")
       .epilog("Writes, as curfil_predict did:\n"
               "  performance.data       # Avg_Precision Avg_Accuracy Avg_Orientation_Error(Degrees)\n"
               "  precision_recall.data  # Recall Precision   (per depth)\n"
               "  confusion_matrix.data  # Depth True_Class Predicted_0 ...\n"
               "and report.json and precision_recall.png.\n"
               "Example: hf predict 15 15 /tmp/test/dataset /tmp/stats /tmp/forest/tree-*.json.gz");
+  declareOrientationOptions(parser);
 }
 
 int runPredict(const VerbContext& context) {
@@ -69,8 +56,7 @@ int runPredict(const VerbContext& context) {
   options.detector.stride = int(args.integer("--stride", 1, 64));
   options.detector.meanShift.threshold = float(args.number("--threshold", 0.0, 1.0));
   options.blockSize = int(args.integer("--block", 1, 64));
-  options.detector.refineOrientation = orientationRefined(args.value("--orientation"));
-  options.detector.orientationKernelDegrees = float(args.number("--orientation-kernel", 1.0, 180.0));
+  readOrientationOptions(args, options.detector);
   if (args.given("--frames")) options.maxFrames = args.integer("--frames", 1);
   const std::vector<std::string> treeArgs = args.positionals("TREE");
   const std::vector<std::filesystem::path> treePaths(treeArgs.begin(), treeArgs.end());
