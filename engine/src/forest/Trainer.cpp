@@ -6,11 +6,11 @@
 #include "hf/forest/Trainer.h"
 
 #include <algorithm>
-#include <numeric>
 #include <array>
 #include <cmath>
 #include <exception>
 #include <map>
+#include <numeric>
 #include <tuple>
 #include <unistd.h>
 
