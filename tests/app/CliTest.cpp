@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "ArgParser.h"
@@ -111,6 +113,31 @@ TEST(Cli, NoLiveSensorIsAOneLineError) {
   EXPECT_EQ(lines(run.err), 1) << run.err;
   EXPECT_NE(run.err.find(HF_HAVE_OPENNI2 ? "no OpenNI2 device found" : "without OpenNI2"), std::string::npos)
       << run.err;
+}
+
+// A models folder with one of the preset's files (a unit cube as OBJ): the summary says
+// how many models came from files, and a build that cannot read them refuses --models
+// instead of rendering procedural stand-ins under the folder's name.
+TEST(Cli, SynthSaysHowManyModelsCameFromFiles) {
+  const std::filesystem::path dir = test::freshTempDir("cli-synth-models");
+  const std::filesystem::path mesh = dir / "models/chair1_office_OfficeChairBlack/meshes/OfficeChairBlack.obj";
+  std::filesystem::create_directories(mesh.parent_path());
+  std::ofstream(mesh) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                         "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
+                         "f 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+  const HfRun run = hf({"synth", "--preset", "chairs-test", "--frames", "1", "--width", "64", "--height", "48",
+                        "--models", (dir / "models").string(), "--out", (dir / "out").string()});
+  if (HF_HAVE_ASSIMP) {
+    EXPECT_EQ(run.code, kExitOk) << run.err;
+    EXPECT_NE(run.out.find("models from " + (dir / "models").string() + ": 1 of "), std::string::npos) << run.out;
+  } else {
+    EXPECT_EQ(run.code, kExitUsage);
+    EXPECT_NE(run.err.find("cannot read mesh files"), std::string::npos) << run.err;
+  }
+  const HfRun procedural = hf({"synth", "--preset", "chairs-test", "--frames", "1", "--width", "64", "--height",
+                               "48", "--procedural", "--out", (dir / "out-procedural").string()});
+  EXPECT_EQ(procedural.code, kExitOk) << procedural.err;
+  EXPECT_NE(procedural.out.find("(procedural models)"), std::string::npos) << procedural.out;
 }
 
 TEST(Cli, InfoOfTheOniRecording) {

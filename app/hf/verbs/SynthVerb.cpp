@@ -44,6 +44,15 @@ std::optional<std::filesystem::path> modelsFolder(const ParsedArgs& args) {
   return synth::findSharedModels(starts);
 }
 
+// "models from DIR (5 of 9 from files)" or "procedural models": what the frames show.
+std::string modelSummary(const synth::SceneSet& scenes, const std::string& proceduralWhy) {
+  int fromFiles = 0;
+  for (const auto& [name, spec] : scenes.models) fromFiles += spec.file.empty() ? 0 : 1;
+  if (fromFiles == 0) return "procedural models" + proceduralWhy;
+  return "models from " + scenes.modelsFolder.string() + ": " + std::to_string(fromFiles) + " of " +
+         std::to_string(scenes.models.size()) + " from files";
+}
+
 }  // namespace
 
 void declareSynth(ArgParser& parser) {
@@ -84,12 +93,22 @@ int runSynth(const VerbContext& context) {
     if (args.given("--width") != args.given("--height")) throw UsageError("give --width and --height together");
     options.seed = std::uint64_t(args.integer("--seed", 0));
     // tiny is procedural by design (unit tests must not depend on model files).
-    if (!args.flag("--procedural") && args.value("--preset") != "tiny")
-      if (auto folder = modelsFolder(args)) options.modelsFolder = *folder;
+    std::string proceduralWhy;
+    if (!args.flag("--procedural") && args.value("--preset") != "tiny") {
+      if (auto folder = modelsFolder(args)) {
+        // Without Assimp every role would silently fall back to its procedural stand-in
+        // while the summary named the folder: asked for, that is an error; found, a note.
+        if (synth::meshFilesSupported())
+          options.modelsFolder = *folder;
+        else if (args.given("--models"))
+          throw UsageError("--models " + folder->string() + ": this build cannot read mesh files (built without "
+                           "Assimp; install libassimp-dev and rebuild, or pass --procedural)");
+        else
+          proceduralWhy = "; this build has no Assimp to read " + folder->string();
+      }
+    }
     scenes = synth::makePreset(args.value("--preset"), options);
-    what = "preset " + args.value("--preset") +
-           (options.modelsFolder.empty() ? std::string(" (procedural models)")
-                                         : " (models from " + options.modelsFolder.string() + ")");
+    what = "preset " + args.value("--preset") + " (" + modelSummary(scenes, proceduralWhy) + ")";
   } else {
     for (const char* option : {"--frames", "--width", "--height", "--seed", "--models", "--procedural"})
       if (args.given(option))
