@@ -44,7 +44,7 @@ std::optional<std::filesystem::path> modelsFolder(const ParsedArgs& args) {
   return synth::findSharedModels(starts);
 }
 
-// "models from DIR (5 of 9 from files)" or "procedural models": what the frames show.
+// "models from DIR: 5 of 9 from files" or "procedural models": what the frames show.
 std::string modelSummary(const synth::SceneSet& scenes, const std::string& proceduralWhy) {
   int fromFiles = 0;
   for (const auto& [name, spec] : scenes.models) fromFiles += spec.file.empty() ? 0 : 1;
