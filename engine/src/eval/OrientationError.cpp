@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 
 namespace hf::eval {
 
@@ -20,7 +21,9 @@ constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 }
 
 double OrientationErrors::meanDegrees() const {
-  return errors_.empty() ? 0.0 : sum_ / double(errors_.size()) * kDegreesPerRadian;
+  if (errors_.empty()) return 0.0;
+  // Summed in the order added, as the running sum it replaced.
+  return std::accumulate(errors_.begin(), errors_.end(), 0.0) / double(errors_.size()) * kDegreesPerRadian;
 }
 
 double OrientationErrors::percentileDegrees(double p) const {

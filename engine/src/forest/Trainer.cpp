@@ -512,7 +512,7 @@ class TreeTrainer {
   }
 
   /// v[i] = former v[source[i]], through `scratch` (kept, so its memory is not fresh at
-  /// every level), on all threads (serial, the other thread waited).
+  /// every level), on all threads.
   template <class T>
   static void permute(std::vector<T>& v, const std::vector<std::int32_t>& source, std::vector<T>& scratch) {
     scratch.resize(v.size());

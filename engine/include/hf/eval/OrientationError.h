@@ -15,10 +15,7 @@ double orientationErrorRadians(const Eigen::Quaternionf& truth, const Eigen::Qua
 /// their median, percentiles and the share within a bound.
 class OrientationErrors {
  public:
-  void add(double radians) {
-    sum_ += radians;
-    errors_.push_back(radians);
-  }
+  void add(double radians) { errors_.push_back(radians); }
   long count() const { return long(errors_.size()); }
   /// Mean in degrees; 0 when nothing was added (never NaN).
   double meanDegrees() const;
@@ -29,7 +26,6 @@ class OrientationErrors {
   double shareWithinDegrees(double degrees) const;
 
  private:
-  double sum_ = 0.0;
   std::vector<double> errors_;  ///< radians, in the order added
 };
 
