@@ -116,7 +116,7 @@ TEST(Cli, NoLiveSensorIsAOneLineError) {
 }
 
 // A models folder with one of the preset's files (a unit cube as OBJ): the summary says
-// how many models came from files, and a build that cannot read them refuses --models
+// how many models came from files, a warning names the missing ones, and a build that cannot read them refuses --models
 // instead of rendering procedural stand-ins under the folder's name.
 TEST(Cli, SynthSaysHowManyModelsCameFromFiles) {
   const std::filesystem::path dir = test::freshTempDir("cli-synth-models");
@@ -130,6 +130,10 @@ TEST(Cli, SynthSaysHowManyModelsCameFromFiles) {
   if (HF_HAVE_ASSIMP) {
     EXPECT_EQ(run.code, kExitOk) << run.err;
     EXPECT_NE(run.out.find("models from " + (dir / "models").string() + ": 1 of "), std::string::npos) << run.out;
+    // The other eleven files are named, so that a partial copy is seen at once.
+    EXPECT_NE(run.err.find("lacks 11 of the preset's model files"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("chair2_dining_WoodenChair/meshes/WoodenChair.obj"), std::string::npos) << run.err;
+    EXPECT_EQ(run.err.find("OfficeChairBlack.obj"), std::string::npos) << run.err;
   } else {
     EXPECT_EQ(run.code, kExitUsage);
     EXPECT_NE(run.err.find("cannot read mesh files"), std::string::npos) << run.err;

@@ -98,8 +98,18 @@ int runSynth(const VerbContext& context) {
       if (auto folder = modelsFolder(args)) {
         // Without Assimp every role would silently fall back to its procedural stand-in
         // while the summary named the folder: asked for, that is an error; found, a note.
-        if (synth::meshFilesSupported())
+        if (synth::meshFilesSupported()) {
           options.modelsFolder = *folder;
+          // A partial folder (a copy cut short, a renamed model) would otherwise show
+          // only as a lower count in the summary.
+          const auto missing = synth::missingModelFiles(*folder);
+          if (!missing.empty()) {
+            context.err << "warning: " << folder->string() << " lacks " << missing.size() << " of the preset's model "
+                        << (missing.size() == 1 ? "file" : "files") << " (procedural stand-ins drawn):";
+            for (const auto& file : missing) context.err << " " << file.string();
+            context.err << "\n";
+          }
+        }
         else if (args.given("--models"))
           throw UsageError("--models " + folder->string() + ": this build cannot read mesh files (built without "
                            "Assimp; install libassimp-dev and rebuild, or pass --procedural)");

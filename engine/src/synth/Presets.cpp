@@ -345,6 +345,15 @@ SceneSet makePreset(const std::string& name, const PresetOptions& options) {
   return set;
 }
 
+std::vector<std::filesystem::path> missingModelFiles(const std::filesystem::path& modelsFolder) {
+  std::vector<std::filesystem::path> missing;
+  for (const Role& role : kRoles) {
+    std::error_code ec;
+    if (role.file && !std::filesystem::is_regular_file(modelsFolder / role.file, ec)) missing.emplace_back(role.file);
+  }
+  return missing;
+}
+
 std::optional<std::filesystem::path> findSharedModels(const std::vector<std::filesystem::path>& startFolders) {
   for (const std::filesystem::path& start : startFolders) {
     std::error_code ec;

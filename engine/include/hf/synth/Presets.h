@@ -33,6 +33,10 @@ int presetDefaultFrames(const std::string& name);
 /// ones) or bad options.
 SceneSet makePreset(const std::string& name, const PresetOptions& options);
 
+/// The presets' model files (relative to a models folder) that `modelsFolder` lacks: the
+/// roles that fall back to their procedural stand-ins even with the folder given.
+std::vector<std::filesystem::path> missingModelFiles(const std::filesystem::path& modelsFolder);
+
 /// The first `<folder>/../shared/data/models` that exists, for `folder` and each of
 /// its ancestors, over all start folders; nullopt when there is none.
 std::optional<std::filesystem::path> findSharedModels(const std::vector<std::filesystem::path>& startFolders);
