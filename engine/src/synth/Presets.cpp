@@ -43,13 +43,18 @@ constexpr Role kRoles[] = {
     {"ball", nullptr, UpAxis::Z, 0.0f, 0.0f, "ball"},
 };
 
+// Whether the folder has the role's model file (declareModels and missingModelFiles agree by this).
+bool hasModelFile(const std::filesystem::path& modelsFolder, const Role& role) {
+  std::error_code ec;
+  return role.file && std::filesystem::is_regular_file(modelsFolder / role.file, ec);
+}
+
 void declareModels(SceneSet& set, const std::filesystem::path& modelsFolder) {
   set.modelsFolder = modelsFolder;
   const bool files = !modelsFolder.empty() && meshFilesSupported();
   for (const Role& role : kRoles) {
     ModelSpec spec;
-    std::error_code ec;
-    if (files && role.file && std::filesystem::is_regular_file(modelsFolder / role.file, ec)) {
+    if (files && hasModelFile(modelsFolder, role)) {
       spec.file = (modelsFolder / role.file).lexically_normal();
       spec.frame.up = role.up;
       spec.frame.yawRadians = role.yawDegrees * 0.017453292519943295f;
@@ -347,10 +352,8 @@ SceneSet makePreset(const std::string& name, const PresetOptions& options) {
 
 std::vector<std::filesystem::path> missingModelFiles(const std::filesystem::path& modelsFolder) {
   std::vector<std::filesystem::path> missing;
-  for (const Role& role : kRoles) {
-    std::error_code ec;
-    if (role.file && !std::filesystem::is_regular_file(modelsFolder / role.file, ec)) missing.emplace_back(role.file);
-  }
+  for (const Role& role : kRoles)
+    if (role.file && !hasModelFile(modelsFolder, role)) missing.emplace_back(role.file);
   return missing;
 }
 
