@@ -116,8 +116,9 @@ TEST(Cli, NoLiveSensorIsAOneLineError) {
 }
 
 // A models folder with one of the preset's files (a unit cube as OBJ): the summary says
-// how many models came from files, a warning names the missing ones, and a build that cannot read them refuses --models
-// instead of rendering procedural stand-ins under the folder's name.
+// how many models came from files, a warning names the missing ones, and a build that
+// cannot read them refuses --models instead of rendering procedural stand-ins under the
+// folder's name.
 TEST(Cli, SynthSaysHowManyModelsCameFromFiles) {
   const std::filesystem::path dir = test::freshTempDir("cli-synth-models");
   const std::filesystem::path mesh = dir / "models/chair1_office_OfficeChairBlack/meshes/OfficeChairBlack.obj";

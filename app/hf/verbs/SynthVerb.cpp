@@ -109,12 +109,12 @@ int runSynth(const VerbContext& context) {
             for (const auto& file : missing) context.err << " " << file.string();
             context.err << "\n";
           }
-        }
-        else if (args.given("--models"))
+        } else if (args.given("--models")) {
           throw UsageError("--models " + folder->string() + ": this build cannot read mesh files (built without "
                            "Assimp; install libassimp-dev and rebuild, or pass --procedural)");
-        else
+        } else {
           proceduralWhy = "; this build has no Assimp to read " + folder->string();
+        }
       }
     }
     scenes = synth::makePreset(args.value("--preset"), options);
