@@ -1,6 +1,6 @@
 # hf_engine: the Qt-free library. Sources are found per module so that adding a file
 # to a module needs no edit here; CUDA translation units (*.cu) join only CUDA builds.
-set(HF_ENGINE_MODULES core io synth fusion forest detect eval annotate)
+set(HF_ENGINE_MODULES core io synth fusion forest detect eval annotate session)
 
 configure_file(include/hf/Config.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/hf/Config.h @ONLY)
 

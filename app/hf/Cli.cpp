@@ -140,6 +140,12 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   } catch (const Cancelled&) {
     err << prefix << ": cancelled\n";
     return kExitFailure;
+  } catch (const Error& error) {
+    // The engine speaks its own terms; the CLI adds what its user can do about the kind.
+    err << prefix << ": " << oneLine(error.what());
+    if (error.kind() == ErrorKind::Device) err << " (a device error: --device cpu runs on the CPU)";
+    err << "\n";
+    return kExitFailure;
   } catch (const std::exception& error) {
     err << prefix << ": " << oneLine(error.what()) << "\n";
     return kExitFailure;

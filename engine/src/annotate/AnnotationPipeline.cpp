@@ -238,7 +238,7 @@ AnnotationSummary annotateSource(io::FrameSource& source, AnnotationProject& pro
   std::int64_t total = count.value_or(run.maxFrames);
   if (run.maxFrames > 0) total = std::min(total, run.maxFrames);
   if (project.useGroundTruthPoses && !source.hasGroundTruth())
-    throw Error("annotation: " + source.location() + " has no ground-truth poses; track instead (no --use-gt-poses)");
+    throw Error("annotation: " + source.location() + " has no ground-truth poses; track the camera instead of using ground-truth poses");
 
   std::vector<ClickRequest> clicks = run.clicks;
   std::sort(clicks.begin(), clicks.end(), [](const ClickRequest& a, const ClickRequest& b) { return a.frame < b.frame; });

@@ -103,7 +103,7 @@ MaskRenderer::MaskRenderer(const Device& device, const MaskOptions& options)
     : device_(device), options_(options), buffers_(std::make_unique<Buffers>()) {
   options_.validate();
 #if !HF_HAVE_CUDA
-  if (device_.isCuda()) throw Error("object mask: device " + device_.toString() + " needs CUDA, which this build lacks");
+  if (device_.isCuda()) throw DeviceError("object mask: device " + device_.toString() + " needs CUDA, which this build lacks");
 #endif
 }
 MaskRenderer::~MaskRenderer() = default;
@@ -229,7 +229,7 @@ MaskResult MaskRenderer::render(const fusion::Float3* worldVertices, const float
     b.deviceMask.download(result.mask.data(), pixels);
     if (!boxes.empty()) b.deviceTotals.download(b.totals.data(), b.totals.size());
 #else
-    throw Error("object mask: device " + device_.toString() + " needs CUDA, which this build lacks");
+    throw DeviceError("object mask: device " + device_.toString() + " needs CUDA, which this build lacks");
 #endif
   }
 

@@ -51,7 +51,7 @@ void* cudaAllocate(std::size_t bytes, int deviceIndex) {
                   "out of GPU memory on cuda:%d: asked for %.1f MiB, %.1f MiB free of %.1f MiB (%s)",
                   deviceIndex, double(bytes) / 1048576.0, double(freeBytes) / 1048576.0,
                   double(totalBytes) / 1048576.0, cudaGetErrorString(status));
-    throw Error(text);
+    throw DeviceError(text);
   }
   return pointer;
 }
@@ -91,7 +91,7 @@ std::string describeCudaDevice(int) { return "no CUDA in this build"; }
 namespace detail {
 namespace {
 [[noreturn]] void noCuda() {
-  throw Error("GPU memory requested, but this build of HoughFusion has no CUDA backend");
+  throw DeviceError("GPU memory requested, but this build of HoughFusion has no CUDA backend");
 }
 }  // namespace
 void* cudaAllocate(std::size_t, int) { noCuda(); }

@@ -12,15 +12,15 @@ std::string describeCudaDevice(int index);  // CudaRuntime.cpp
 
 Device Device::cuda(int index) {
   if (!cudaBuilt())
-    throw Error("device cuda:" + std::to_string(index) +
+    throw DeviceError("device cuda:" + std::to_string(index) +
                 " requested, but this build of HoughFusion has no CUDA backend "
                 "(configure with the 'cuda' or 'default' preset on a machine with nvcc)");
   const int count = cudaDeviceCount();
   if (count == 0)
-    throw Error("device cuda:" + std::to_string(index) +
-                " requested, but no CUDA GPU is present (or the driver is missing); use --device cpu");
+    throw DeviceError("device cuda:" + std::to_string(index) +
+                " requested, but no CUDA GPU is present (or the driver is missing); use the CPU device");
   if (index < 0 || index >= count)
-    throw Error("device cuda:" + std::to_string(index) + " requested, but only " + std::to_string(count) +
+    throw DeviceError("device cuda:" + std::to_string(index) + " requested, but only " + std::to_string(count) +
                 " CUDA GPU(s) are present (cuda:0 .. cuda:" + std::to_string(count - 1) + ")");
   return Device(Type::Cuda, index);
 }

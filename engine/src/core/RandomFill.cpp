@@ -21,7 +21,7 @@ std::vector<std::uint32_t> randomWords(const Device& device, std::uint64_t seed,
   detail::randomWordsCuda(buffer.data(), seed, stream, count, drawsPerIndex);
   return buffer.toHost();
 #else
-  throw Error("randomWords: device " + device.toString() + " needs CUDA, which this build lacks");
+  throw DeviceError("randomWords: device " + device.toString() + " needs CUDA, which this build lacks");
 #endif
 }
 
@@ -37,7 +37,7 @@ std::vector<float> uniformFloats(const Device& device, std::uint64_t seed, std::
   detail::uniformFloatsCuda(buffer.data(), seed, stream, count);
   return buffer.toHost();
 #else
-  throw Error("uniformFloats: device " + device.toString() + " needs CUDA, which this build lacks");
+  throw DeviceError("uniformFloats: device " + device.toString() + " needs CUDA, which this build lacks");
 #endif
 }
 

@@ -15,6 +15,7 @@
 #include "forest/FeatureImagesBackends.h"
 #include "hf/Config.h"
 #include "hf/core/DeviceBuffer.h"
+#include "hf/core/DeviceGuard.h"
 #include "hf/core/Error.h"
 #include "hf/eval/ConfusionMatrix.h"
 #include "hf/forest/FeatureImages.h"
@@ -104,6 +105,8 @@ struct Detector::State {
   std::vector<forest::Tree> trees;
   std::vector<ForestTables> totals;
   int depth = 0;
+  int deepest = 0;                // the deepest node of any tree
+  std::int64_t treeUploads = 0;   // times the trees went to the backend's memory
   int classCount = 0;
   int orientationBins = 0;
   forest::FeatureImageOptions featureOptions;
@@ -187,29 +190,57 @@ float colourScaleOf(const forest::FeatureImageOptions& options) {
 
 }  // namespace
 
+namespace {
+
+/// The options' own limits (those that need no trees); throws hf::Error naming the field.
+void checkOwnOptions(const DetectorOptions& o) {
+  HF_REQUIRE(o.stride >= 1, "detector: the stride must be >= 1, got " + std::to_string(o.stride));
+  HF_REQUIRE(o.depth >= 0, "detector: the depth must be >= 1 (or 0 for the leaves), got " + std::to_string(o.depth));
+  const HoughGeometry& g = o.grid;
+  HF_REQUIRE(g.nx > 0 && g.ny > 0 && g.nz > 0 && g.zNear > 0.0f && g.zStep > 0.0f,
+             "detector: the Hough grid needs positive cell counts, near plane and step");
+  HF_REQUIRE(g.cellCount() < (std::int64_t(1) << 31),
+             "detector: the Hough grid has " + std::to_string(g.cellCount()) +
+                 " cells; at most 2^31 - 1 are supported");
+  const MeanShiftOptions& ms = o.meanShift;
+  HF_REQUIRE(ms.windowRadius >= 0 && ms.startSpacing >= 1 && ms.maxIterations >= 0 && ms.mergeDistance >= 0.0f &&
+                 ms.maxDetections >= 0,
+             "detector: bad mean-shift options (radius >= 0, spacing >= 1, iterations >= 0, merge distance >= 0)");
+  HF_REQUIRE(std::isfinite(ms.threshold) && ms.threshold >= 0.0f && ms.threshold <= 1.0f,
+             "detector: the threshold is a normalised vote mass in [0, 1], got " + std::to_string(ms.threshold));
+  HF_REQUIRE(o.orientationKernelDegrees > 0.0f && o.orientationKernelDegrees <= 180.0f,
+             "detector: the orientation kernel must be in (0, 180] degrees");
+  HF_REQUIRE(ms.maxDetections <= kernels::kMaxRegions,
+             "detector: at most " + std::to_string(kernels::kMaxRegions) + " detections per frame");
+}
+
+/// Allocates the grid and its summed-area table for `g` (zeroing the table's border
+/// corners, which the kernels never write).
+template <class GridBuffer, class SatBuffer>
+void allocateGrid(GridBuffer& grid, SatBuffer& sat, const HoughGeometry& g, const Device& device) {
+  const std::size_t satValues = std::size_t(kernels::satCornerCount(g)) * kernels::kSatChannels;
+  if constexpr (std::is_same_v<GridBuffer, std::vector<u64>>) {
+    (void)device;
+    grid.assign(std::size_t(g.cellCount()), 0);
+    sat.assign(satValues, 0);
+  } else {
+    grid = GridBuffer(std::size_t(g.cellCount()), device);
+    sat = SatBuffer(satValues, device);
+    sat.zero();
+  }
+}
+
+bool sameCells(const HoughGeometry& a, const HoughGeometry& b) { return a.nx == b.nx && a.ny == b.ny && a.nz == b.nz; }
+
+}  // namespace
+
 Detector::Detector(std::vector<forest::Tree> trees, DetectorOptions options, Device device)
     : options_(std::move(options)), device_(device), state_(std::make_unique<State>()) {
   HF_REQUIRE(!trees.empty(), "detector: no trees given");
   HF_REQUIRE(int(trees.size()) <= kernels::kMaxTrees, "detector: " + std::to_string(trees.size()) +
                                                           " trees given; at most " +
                                                           std::to_string(kernels::kMaxTrees) + " are supported");
-  HF_REQUIRE(options_.stride >= 1, "detector: the stride must be >= 1, got " + std::to_string(options_.stride));
-  HF_REQUIRE(options_.depth >= 0, "detector: the depth must be >= 1 (or 0 for the leaves)");
-  const HoughGeometry& g = options_.grid;
-  HF_REQUIRE(g.nx > 0 && g.ny > 0 && g.nz > 0 && g.zNear > 0.0f && g.zStep > 0.0f,
-             "detector: the Hough grid needs positive cell counts, near plane and step");
-  HF_REQUIRE(g.cellCount() < (std::int64_t(1) << 31),
-             "detector: the Hough grid has " + std::to_string(g.cellCount()) +
-                 " cells; at most 2^31 - 1 are supported");
-  const MeanShiftOptions& ms = options_.meanShift;
-  HF_REQUIRE(ms.windowRadius >= 0 && ms.startSpacing >= 1 && ms.maxIterations >= 0 && ms.mergeDistance >= 0.0f &&
-                 ms.maxDetections >= 0 && std::isfinite(ms.threshold),
-             "detector: bad mean-shift options (radius >= 0, spacing >= 1, iterations >= 0, merge distance >= 0)");
-  HF_REQUIRE(options_.orientationKernelDegrees > 0.0f && options_.orientationKernelDegrees <= 180.0f,
-             "detector: the orientation kernel must be in (0, 180] degrees");
-  HF_REQUIRE(ms.maxDetections <= kernels::kMaxRegions,
-             "detector: at most " + std::to_string(kernels::kMaxRegions) + " detections per frame");
-
+  checkOwnOptions(options_);
   const forest::Tree& first = trees.front();
   int deepest = 0;
   for (const forest::Tree& tree : trees) {
@@ -226,28 +257,24 @@ Detector::Detector(std::vector<forest::Tree> trees, DetectorOptions options, Dev
     HF_REQUIRE(tree.nodeCount() > 0, "detector: " + treeName(tree) + " has no nodes");
     deepest = std::max(deepest, tree.depth());
   }
-  const forest::TrainingParameters& p = first.parameters;
-  if (options_.depth > 0) {
-    HF_REQUIRE(options_.depth <= p.maxDepth, "detector: depth " + std::to_string(options_.depth) +
-                                                 " is beyond the trained depth " + std::to_string(p.maxDepth));
-    if (options_.depth < deepest && !p.trainAllDepths)
-      throw Error("detector: depth " + std::to_string(options_.depth) + " is above the leaves (trees reach depth " +
-                  std::to_string(deepest) + "); only trees trained with --trainAllDepths can stop early");
-  }
   State& s = *state_;
+  s.deepest = deepest;
+  s.trees = std::move(trees);
+  checkOptions(options_);
+  const forest::TrainingParameters& p = s.trees.front().parameters;
   s.voteScratch.simd = detail::cpuHasSimdWalk();
-  s.depth = options_.depth > 0 ? options_.depth : deepest;
-  s.classCount = first.classCount;
+  s.depth = resolvedDepth(options_);
+  s.classCount = s.trees.front().classCount;
   s.orientationBins = p.orientation.bins * p.orientation.bins * p.orientation.bins;
   s.featureOptions.useCIELab = p.useCIELab;
   s.featureOptions.fillDepth = p.useDepthFilling;
-  s.trees = std::move(trees);
   s.hostForest.treeCount = int(s.trees.size());
   for (const forest::Tree& tree : s.trees) s.totals.push_back(forestTablesOf(tree, s.depth));
   for (std::size_t t = 0; t < s.trees.size(); ++t) {
     s.hostForest.trees[t] = s.trees[t].view();
     s.hostForest.totals[t] = s.totals[t].view();
   }
+  const DeviceGuard guard(device_);
   if (device_.isCuda()) {
 #if HF_HAVE_CUDA
     s.deviceForest.treeCount = s.hostForest.treeCount;
@@ -263,23 +290,85 @@ Detector::Detector(std::vector<forest::Tree> trees, DetectorOptions options, Dev
     noCuda(device_);
 #endif
   }
+  ++s.treeUploads;
   // The grid and its summed-area table depend on the options only: allocate (and zero
   // the table's border corners) now rather than in the first frame.
-  const std::size_t satValues = std::size_t(kernels::satCornerCount(g)) * kernels::kSatChannels;
   if (device_.isCpu()) {
-    s.grid.assign(std::size_t(g.cellCount()), 0);
-    ensureZeroedOnce(s.sat, satValues, device_);
+    allocateGrid(s.grid, s.sat, options_.grid, device_);
   } else {
 #if HF_HAVE_CUDA
-    ensureSize(s.deviceGrid, std::size_t(g.cellCount()), device_);
-    ensureZeroedOnce(s.deviceSat, satValues, device_);
+    allocateGrid(s.deviceGrid, s.deviceSat, options_.grid, device_);
 #endif
   }
 }
 
-Detector::~Detector() = default;
-Detector::Detector(Detector&&) noexcept = default;
-Detector& Detector::operator=(Detector&&) noexcept = default;
+Detector::~Detector() {
+  // Device buffers are freed on their device, and the caller's current device is kept.
+  const DeviceGuard guard(device_, std::nothrow);
+  state_.reset();
+}
+
+Detector::Detector(Detector&& other) noexcept
+    : options_(std::move(other.options_)), device_(other.device_), state_(std::move(other.state_)) {}
+
+Detector& Detector::operator=(Detector&& other) noexcept {
+  if (this != &other) {
+    {
+      const DeviceGuard guard(device_, std::nothrow);
+      state_.reset();
+    }
+    options_ = std::move(other.options_);
+    device_ = other.device_;
+    state_ = std::move(other.state_);
+  }
+  return *this;
+}
+
+int Detector::resolvedDepth(const DetectorOptions& options) const {
+  return options.depth > 0 ? options.depth : state_->deepest;
+}
+
+void Detector::checkOptions(const DetectorOptions& options) const {
+  checkOwnOptions(options);
+  const State& s = *state_;
+  const forest::TrainingParameters& p = s.trees.front().parameters;
+  if (options.depth > 0) {
+    HF_REQUIRE(options.depth <= p.maxDepth, "detector: depth " + std::to_string(options.depth) +
+                                                " is beyond the trained depth " + std::to_string(p.maxDepth));
+    if (options.depth < s.deepest && !p.trainAllDepths)
+      throw Error("detector: depth " + std::to_string(options.depth) + " is above the leaves (trees reach depth " +
+                  std::to_string(s.deepest) +
+                  "); only trees trained with statistics at all depths (trainAllDepths) can stop early");
+  }
+}
+
+void Detector::setOptions(const DetectorOptions& options) {
+  checkOptions(options);
+  State& s = *state_;
+  const DeviceGuard guard(device_);
+  const int depth = resolvedDepth(options);
+  if (depth != s.depth) {
+    // Only the walk nodes depend on the depth; the trees and their vote, class and
+    // orientation tables stay where they are (on the device for CUDA).
+    for (ForestTables& tables : s.totals) setWalkDepth(tables, depth);
+    for (DeviceForestTables& tables : s.deviceTables) setWalkDepth(tables, depth);
+    s.depth = depth;
+  }
+  if (!sameCells(options.grid, options_.grid)) {
+    // New cell counts: new buffers, and the last frame's votes are gone with the old ones.
+    if (device_.isCpu()) {
+      allocateGrid(s.grid, s.sat, options.grid, device_);
+    } else {
+#if HF_HAVE_CUDA
+      allocateGrid(s.deviceGrid, s.deviceSat, options.grid, device_);
+#endif
+    }
+    s.hasFrame = false;
+  }
+  options_ = options;
+}
+
+std::int64_t Detector::treeUploads() const { return state_->treeUploads; }
 
 int Detector::classCount() const { return state_->classCount; }
 int Detector::depth() const { return state_->depth; }

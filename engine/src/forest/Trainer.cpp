@@ -316,7 +316,7 @@ class TreeTrainer {
     const int F = p_.featureCount, T = p_.numThresholds;
     const int groups = p_.relaxedOffsetUncertainty ? classCount_ - 1 : 1;
     HF_REQUIRE(groups <= detail::kMaxOffsetGroups,
-               reader_.folder().string() + ": --relaxedOffsetUncertainty handles at most " +
+               reader_.folder().string() + ": the relaxed offset uncertainty (relaxedOffsetUncertainty) handles at most " +
                    std::to_string(detail::kMaxOffsetGroups) + " object classes, the dataset has " +
                    std::to_string(classCount_ - 1));
     detail::LevelSettings settings;

@@ -34,12 +34,12 @@ std::filesystem::path temporaryBeside(const std::filesystem::path& path) {
 void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
   const std::filesystem::path temporary = temporaryBeside(path);
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw Error("cannot write " + path.string() + ": " + systemReason(errno));
+  if (fd < 0) throw IoError("cannot write " + path.string() + ": " + systemReason(errno));
   auto fail = [&](const char* what) {
     const int error = errno;
     ::close(fd);
     ::unlink(temporary.c_str());
-    throw Error(std::string("cannot write ") + path.string() + " (" + what + "): " + systemReason(error));
+    throw IoError(std::string("cannot write ") + path.string() + " (" + what + "): " + systemReason(error));
   };
   std::size_t written = 0;
   while (written < bytes.size()) {
@@ -55,12 +55,12 @@ void writeFileAtomic(const std::filesystem::path& path, std::span<const std::uin
   if (::close(fd) != 0) {
     const int error = errno;
     ::unlink(temporary.c_str());
-    throw Error("cannot write " + path.string() + " (close): " + systemReason(error));
+    throw IoError("cannot write " + path.string() + " (close): " + systemReason(error));
   }
   if (::rename(temporary.c_str(), path.c_str()) != 0) {
     const int error = errno;
     ::unlink(temporary.c_str());
-    throw Error("cannot write " + path.string() + " (rename): " + systemReason(error));
+    throw IoError("cannot write " + path.string() + " (rename): " + systemReason(error));
   }
 }
 
@@ -72,11 +72,11 @@ std::vector<std::uint8_t> readFileBytes(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw Error("cannot read " + path.string() + ": file does not exist");
-    throw Error("cannot read " + path.string() + ": " + systemReason(errno));
+    if (!std::filesystem::exists(path, ec)) throw IoError("cannot read " + path.string() + ": file does not exist");
+    throw IoError("cannot read " + path.string() + ": " + systemReason(errno));
   }
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw Error("cannot read " + path.string() + ": it is a folder");
+  if (std::filesystem::is_directory(path, ec)) throw IoError("cannot read " + path.string() + ": it is a folder");
   std::vector<std::uint8_t> bytes;
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
@@ -85,7 +85,7 @@ std::vector<std::uint8_t> readFileBytes(const std::filesystem::path& path) {
     bytes.resize(std::size_t(size));
     in.read(reinterpret_cast<char*>(bytes.data()), size);
   }
-  if (!in && !in.eof()) throw Error("cannot read " + path.string() + ": read error");
+  if (!in && !in.eof()) throw IoError("cannot read " + path.string() + ": read error");
   return bytes;
 }
 

@@ -35,8 +35,16 @@ std::string toString(SourceKind kind) {
     case SourceKind::Dataset: return "dataset";
     case SourceKind::Oni: return "oni";
     case SourceKind::OpenNIDevice: return "openni";
+    case SourceKind::Synthetic: return "synthetic";
   }
   return "unknown";
+}
+
+FrameRead FrameSource::read(std::chrono::milliseconds) {
+  FrameRead result;
+  result.frame = next();
+  result.status = result.frame ? ReadStatus::Frame : ReadStatus::End;
+  return result;
 }
 
 SourceKind detectSourceKind(const std::string& location) {
@@ -60,6 +68,7 @@ std::unique_ptr<FrameSource> openFrameSource(const std::string& location, const 
     case SourceKind::Dataset: return std::make_unique<DatasetSource>(location);
     case SourceKind::Oni:
     case SourceKind::OpenNIDevice: return openOpenNISource(location);
+    case SourceKind::Synthetic: break;  // rendered by hf::synth (session::openSource)
   }
   throw Error("'" + location + "' is not an RGB-D source: " + kExpected);
 }

@@ -179,6 +179,7 @@ class OpenNISource final : public FrameSource {
     }
   }
 
+  std::int64_t position() const override { return position_; }
   Intrinsics intrinsics() const override { return intrinsics_; }
   bool hasGroundTruth() const override { return false; }
   SourceKind kind() const override { return live_ ? SourceKind::OpenNIDevice : SourceKind::Oni; }

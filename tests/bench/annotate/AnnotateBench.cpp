@@ -143,6 +143,7 @@ class MemorySource : public io::FrameSource {
   std::optional<std::int64_t> frameCount() const override { return std::int64_t(frames_.size()); }
   const io::Frame& frame(std::size_t i) const { return frames_.at(i); }
   void seek(std::int64_t index) override { next_ = std::size_t(index); }
+  std::int64_t position() const override { return std::int64_t(next_); }
   Intrinsics intrinsics() const override { return intrinsics_; }
   bool hasGroundTruth() const override { return groundTruth_; }
   io::SourceKind kind() const override { return io::SourceKind::Tum; }

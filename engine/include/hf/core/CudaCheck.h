@@ -12,7 +12,7 @@
 namespace hf::detail {
 
 [[noreturn]] inline void throwCudaError(cudaError_t code, const char* expr, const char* file, int line) {
-  throw Error(std::string("CUDA error ") + cudaGetErrorName(code) + " (" + cudaGetErrorString(code) +
+  throw DeviceError(std::string("CUDA error ") + cudaGetErrorName(code) + " (" + cudaGetErrorString(code) +
               ") in `" + expr + "` at " + file + ":" + std::to_string(line));
 }
 

@@ -19,6 +19,7 @@ class DatasetSource : public FrameSource {
   std::optional<Frame> next() override;
   std::optional<std::int64_t> frameCount() const override { return reader_.frameCount(); }
   void seek(std::int64_t index) override;
+  std::int64_t position() const override { return position_; }
   /// The first sequence's intrinsics (every sequence must have the same frame size).
   Intrinsics intrinsics() const override { return reader_.info(0).intrinsics; }
   bool hasGroundTruth() const override { return false; }

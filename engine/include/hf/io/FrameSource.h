@@ -3,6 +3,7 @@
 // folder, an .oni file or a live OpenNI2 device. openFrameSource() detects the kind
 // from the path (DESIGN.md, "Command line").
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -13,11 +14,26 @@
 
 namespace hf::io {
 
-enum class SourceKind { Tum, SevenScenes, Dataset, Oni, OpenNIDevice };
+enum class SourceKind { Tum, SevenScenes, Dataset, Oni, OpenNIDevice, Synthetic };
 
-/// "tum", "7scenes", "dataset", "oni" or "openni".
+/// "tum", "7scenes", "dataset", "oni", "openni" or "synthetic".
 std::string toString(SourceKind kind);
 
+/// What FrameSource::read() found.
+enum class ReadStatus {
+  Frame,        ///< a frame came
+  End,          ///< the source has no more frames
+  Timeout,      ///< a live device sent nothing within the timeout (try again)
+  Interrupted,  ///< interrupt() was called while waiting
+};
+
+struct FrameRead {
+  ReadStatus status = ReadStatus::End;
+  std::optional<Frame> frame;  ///< set when status is Frame
+};
+
+/// Sources are thread-confined (one thread reads, seeks and asks), except interrupt(),
+/// which any thread may call to make a waiting read() return.
 class FrameSource {
  public:
   virtual ~FrameSource() = default;
@@ -29,6 +45,16 @@ class FrameSource {
   virtual std::optional<std::int64_t> frameCount() const = 0;
   /// Goes back to frame `index`, so next() returns it; throws where the source cannot seek.
   virtual void seek(std::int64_t index) = 0;
+  /// The index of the frame next() returns next: frames read since opening, or the
+  /// frame sought.
+  virtual std::int64_t position() const = 0;
+  /// Like next(), but a live device waits at most `timeout` and returns Timeout when no
+  /// frame came, and any wait ends early with Interrupted after interrupt(). Files never
+  /// time out. The default waits as next() does.
+  virtual FrameRead read(std::chrono::milliseconds timeout);
+  /// Thread-safe: makes a read() that is waiting (or the next one) return Interrupted.
+  /// The default does nothing (file sources do not wait).
+  virtual void interrupt() {}
   /// Intrinsics of the depth camera, to which colour is registered.
   virtual Intrinsics intrinsics() const = 0;
   /// True when frames carry a ground-truth camera pose.

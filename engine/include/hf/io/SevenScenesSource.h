@@ -37,6 +37,7 @@ class SevenScenesSource : public FrameSource {
   std::optional<Frame> next() override;
   std::optional<std::int64_t> frameCount() const override { return std::int64_t(frames_.size()); }
   void seek(std::int64_t index) override;
+  std::int64_t position() const override { return position_; }
   Intrinsics intrinsics() const override { return intrinsics_; }
   bool hasGroundTruth() const override { return true; }
   SourceKind kind() const override { return SourceKind::SevenScenes; }

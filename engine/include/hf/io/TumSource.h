@@ -21,6 +21,7 @@ class TumSource : public FrameSource {
   std::optional<Frame> next() override;
   std::optional<std::int64_t> frameCount() const override { return std::int64_t(sequence_.frames().size()); }
   void seek(std::int64_t index) override;
+  std::int64_t position() const override { return position_; }
   Intrinsics intrinsics() const override { return intrinsics_; }
   bool hasGroundTruth() const override { return sequence_.hasGroundTruth(); }
   SourceKind kind() const override { return SourceKind::Tum; }

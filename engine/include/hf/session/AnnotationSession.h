@@ -1,0 +1,161 @@
+#pragma once
+// AnnotationSession: the annotation tool of the thesis (chapter 3, Appendix A) as an
+// engine object that a window and `hf annotate` both drive. It owns the source, the
+// reconstruction (fusion), the mask renderer, the project (boxes and their edits) and,
+// while writing, the dataset writer. Frames are processed one step() at a time; between
+// steps the caller may add, move, resize, delete or click-place boxes, seek, reset, ask
+// for a render from any viewpoint or a mesh, and start or stop writing.
+//
+//   session::AnnotationSession s(session::openSource(project.source), project, device);
+//   s.startWriting("out/train-0", {});
+//   while (auto snapshot = s.step()) {
+//     if (snapshot->frameIndex == 20) s.setBox(myBox);   // holds from frame 20 on
+//   }
+//   s.stopWriting();
+//
+// Threading: thread-confined. Every method is called from one thread (a GUI's engine
+// worker, or the CLI's main thread); only cancelling a Progress passed to a method and
+// FrameSource::interrupt() on the source may come from elsewhere. Results are plain
+// values (AnnotationSnapshot), safe to hand to another thread.
+//
+// Box edits hold from the frame they are made at (the current frame: the last one
+// step() returned) on, as in the thesis's tool; the edit re-annotates the current frame
+// and returns its new snapshot. Frames already written keep the boxes they were
+// written with (rewrite() writes chosen frames again).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hf/annotate/AnnotationPipeline.h"
+#include "hf/annotate/AnnotationProject.h"
+#include "hf/annotate/BoxesFile.h"
+#include "hf/annotate/Mask.h"
+#include "hf/annotate/Placement.h"
+#include "hf/core/Device.h"
+#include "hf/core/Image.h"
+#include "hf/core/Intrinsics.h"
+#include "hf/core/PixelTypes.h"
+#include "hf/core/Pose.h"
+#include "hf/core/Progress.h"
+#include "hf/core/Timing.h"
+#include "hf/fusion/RaycastImages.h"
+#include "hf/fusion/SurfaceMesh.h"
+#include "hf/fusion/TrackingResult.h"
+#include "hf/io/DatasetWriter.h"
+#include "hf/io/FrameSource.h"
+
+namespace hf::session {
+
+/// The writer's state, for a status bar.
+struct WriterStatus {
+  bool active = false;            ///< between startWriting() and stopWriting()
+  std::filesystem::path folder;   ///< the dataset folder written to
+  std::int64_t queued = 0;        ///< frames handed to the writer and not yet on disk
+  std::int64_t written = 0;       ///< frames completely on disk
+};
+
+/// One processed frame, as a plain value.
+struct AnnotationSnapshot {
+  std::int64_t frameIndex = 0;                 ///< source frame index
+  std::optional<std::int64_t> frameCount;      ///< frames in the source; nullopt for a live device
+  double timestamp = 0.0;                      ///< seconds, source clock
+  Image<Rgb8> color;                           ///< the live frame
+  Image<float> depth;                          ///< metres, 0 = none
+  Intrinsics intrinsics;                       ///< of color and depth
+  fusion::TrackingResult tracking;
+  Pose worldFromCamera = Pose::Identity();     ///< the pose annotated with (tracked or ground truth)
+  std::optional<Pose> groundTruthPose;         ///< the source's, when it has one
+  /// The model seen from worldFromCamera (fusion's model view: vertices, normals, depth;
+  /// shaded and colour empty); empty when the frame was not integrated.
+  fusion::RaycastImages model;
+  std::vector<annotate::WorldBox> boxes;       ///< the boxes holding at this frame
+  annotate::MaskResult mask;                   ///< mask and visibility of every box (in boxes' order)
+  std::vector<io::ObjectAnnotation> objects;   ///< what is (or would be) written for this frame
+  bool annotated = false;                      ///< tracked and at least one box: writable
+  bool written = false;                        ///< handed to the writer
+  WriterStatus writer;
+};
+
+struct AnnotationSessionOptions {
+  /// Parts of the model view copied into each snapshot (depth is always copied).
+  fusion::ModelViewPart modelParts = fusion::ModelViewPart::All;
+  /// Frames to read at most (0: all; a live source gets no limit and runs until stopped).
+  std::int64_t maxFrames = 0;
+  /// Fit the volume to the boxes known at the start (annotatorOptionsFor's fitToBoxes);
+  /// a window that places boxes while playing turns it off.
+  bool fitVolumeToBoxes = true;
+};
+
+class AnnotationSession {
+ public:
+  /// Validates the project (throws hf::Error naming the bad setting); the volume is
+  /// allocated at the first step() (it may be placed from the first frame's ground truth).
+  AnnotationSession(std::unique_ptr<io::FrameSource> source, annotate::AnnotationProject project,
+                    const Device& device, const AnnotationSessionOptions& options = {});
+  ~AnnotationSession();
+  AnnotationSession(const AnnotationSession&) = delete;
+  AnnotationSession& operator=(const AnnotationSession&) = delete;
+
+  // --- frames -----------------------------------------------------------------------
+  /// Reads, tracks (or places at ground truth), integrates and annotates the next frame,
+  /// and hands it to the writer when writing and annotated. nullopt at the end of the
+  /// source (or after maxFrames). Throws hf::Error for a bad frame; writing errors stop
+  /// writing and throw, saying how many frames are complete.
+  std::optional<AnnotationSnapshot> step();
+  /// The next step() reads source frame `frame`. With ground-truth poses the model is
+  /// kept; when tracking, the model is kept and tracking goes on from the last pose.
+  void seek(std::int64_t frame);
+  /// Clears the reconstruction; the next frame starts it again.
+  void reset();
+  /// The last snapshot step() (or an edit) returned; nullopt before the first step.
+  const std::optional<AnnotationSnapshot>& current() const;
+
+  // --- boxes (hold from the current frame on) ----------------------------------------
+  /// Adds the box, or replaces the box with its id; returns the current frame again.
+  std::optional<AnnotationSnapshot> setBox(const annotate::WorldBox& box);
+  /// Removes box `id` from the current frame on.
+  std::optional<AnnotationSnapshot> removeBox(int id);
+  /// One-click placement on the current frame's model (pixel u, v of its model view):
+  /// a box of `size` (metres) and `classId` standing on the supporting plane; id 0 takes
+  /// the next free id. Adds it (setBox) and returns the placement. Throws hf::Error when
+  /// there is no model surface there or no plane.
+  annotate::PlacementResult placeBoxAtClick(int u, int v, int classId, const Eigen::Vector3f& size, int id = 0);
+  /// The next free box id.
+  int nextFreeId() const;
+
+  // --- writing -------------------------------------------------------------------------
+  /// From the next step() on, annotated frames go to the dataset folder (created; refused
+  /// when it holds another dataset unless options.append). Throws when already writing.
+  void startWriting(const std::filesystem::path& folder, const io::DatasetWriter::Options& options = {});
+  /// Waits for the queued frames, closes the writer (camera-poses.txt written) and
+  /// returns the final status; throws the first writing error.
+  WriterStatus stopWriting();
+  WriterStatus writerStatus() const;
+
+  // --- views -------------------------------------------------------------------------
+  /// The model rendered from any camera (shaded and colour images included).
+  fusion::RaycastImages render(const Pose& worldFromCamera, const Intrinsics& intrinsics) const;
+  /// Marching cubes over the volume; honours cancel.
+  fusion::SurfaceMesh mesh(const Progress* progress = nullptr) const;
+  /// T_world_volume and the volume's edge (metres): where the model can be.
+  Pose volumePose() const;
+  float volumeSize() const;
+
+  const annotate::AnnotationProject& project() const;
+  const io::FrameSource& source() const;
+  io::FrameSource& source();
+  const Device& device() const;
+  /// Stage times so far ("read", "fusion", "model", "mask", "queue").
+  StageTimings timings() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace hf::session
