@@ -42,6 +42,12 @@ if(HF_HAVE_ASSIMP)
   target_link_libraries(hf_engine PRIVATE assimp::assimp)
 endif()
 if(HF_HAVE_CUDA)
+  # Each host thread gets its own default stream: the engine sessions are thread-confined,
+  # so a session's kernels, copies and synchronisations stay on its thread's stream and
+  # two sessions on two threads overlap on one GPU (the legacy default stream would
+  # serialise them). Public, so tests and benchmarks that launch kernels agree.
+  target_compile_definitions(hf_engine PUBLIC CUDA_API_PER_THREAD_DEFAULT_STREAM=1)
+  target_compile_options(hf_engine PUBLIC $<$<COMPILE_LANGUAGE:CUDA>:--default-stream=per-thread>)
   target_link_libraries(hf_engine PUBLIC CUDA::cudart_static)
   set_target_properties(hf_engine PROPERTIES CUDA_SEPARABLE_COMPILATION OFF)
 endif()

@@ -76,8 +76,9 @@ void cudaCopyOnDevice(void* dst, const void* src, std::size_t bytes) {
 void cudaZero(void* dst, std::size_t bytes) { HF_CUDA_CHECK(cudaMemset(dst, 0, bytes)); }
 void cudaMakeCurrent(int deviceIndex) { HF_CUDA_CHECK(cudaSetDevice(deviceIndex)); }
 void cudaSynchronize(int deviceIndex) {
+  // The calling thread's stream only: another thread's session on the same GPU goes on.
   HF_CUDA_CHECK(cudaSetDevice(deviceIndex));
-  HF_CUDA_CHECK(cudaDeviceSynchronize());
+  HF_CUDA_CHECK(cudaStreamSynchronize(cudaStreamPerThread));
 }
 
 }  // namespace detail

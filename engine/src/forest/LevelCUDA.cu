@@ -40,8 +40,8 @@ __device__ __forceinline__ int responseBin4(float theta, const float4* sorted, i
 /// units, so |Σx| <= 2^30; |o|² < 3·2^38, so each part of it is < 2^20 and its sum
 /// < 2^31. Every shared-memory update is then one native 32-bit atomic whose result is
 /// not waited for. (A 64-bit shared atomicAdd compiles to a compare-and-swap loop on
-/// sm_90, ATOMS.CAST.SPIN.64, which saturated the shared-memory pipe; session 8's two
-/// 32-bit atomics with a carry from the low word's old value waited for that value.)
+/// sm_90, ATOMS.CAST.SPIN.64, which saturated the shared-memory pipe; two 32-bit atomics
+/// with a carry from the low word's old value would wait for that value.)
 constexpr int kSquareLowBits = 20;
 static_assert(kPieceSamples <= 2048, "32-bit block counters hold the sums of at most 2^11 samples");
 __host__ __device__ constexpr int narrowStride(int classCount, int offsetGroups) { return classCount + 5 * offsetGroups; }
@@ -255,7 +255,7 @@ class CudaLevelBackend final : public LevelBackend {
     const std::int32_t* s = source_.upload(source);
     permuteSamplesImpl<Backend::Cuda>(samples_.data(), s, permuted_.reserve(std::size_t(sampleCount_)),
                                       sampleCount_);
-    HF_CUDA_CHECK(cudaDeviceSynchronize());
+    HF_CUDA_CHECK(cudaStreamSynchronize(cudaStreamPerThread));
     std::swap(samples_, permuted_);
   }
   void setFeatures(const std::vector<Feature>& features) override { features_.upload(features); }
@@ -288,11 +288,11 @@ class CudaLevelBackend final : public LevelBackend {
     thresholdResponsesImpl<Backend::Cuda>(views_.data(), firstImage_, imageCount_, samples_.data(), features_.data(),
                                           picks_.data(), thresholds_.data(), int(chunkNodes_), settings_.featureCount,
                                           settings_.thresholds);
-    HF_CUDA_CHECK(cudaDeviceSynchronize());
+    HF_CUDA_CHECK(cudaStreamSynchronize(cudaStreamPerThread));
   }
   void sortThresholds() override {
     sortThresholdsImpl<Backend::Cuda>(thresholds_.data(), chunkNodes_ * settings_.featureCount, settings_.thresholds);
-    HF_CUDA_CHECK(cudaDeviceSynchronize());
+    HF_CUDA_CHECK(cudaStreamSynchronize(cudaStreamPerThread));
   }
 
   void accumulate(const std::vector<HistogramPiece>& pieces) override {
@@ -315,7 +315,7 @@ class CudaLevelBackend final : public LevelBackend {
                                        settings_.classCount, stride, settings_.relaxed);
       HF_CUDA_CHECK_LAUNCH();
     }
-    HF_CUDA_CHECK(cudaDeviceSynchronize());
+    HF_CUDA_CHECK(cudaStreamSynchronize(cudaStreamPerThread));
   }
 
   void bestSplits(const std::vector<std::uint8_t>& objective, std::uint8_t which,
@@ -359,7 +359,7 @@ class CudaLevelBackend final : public LevelBackend {
     std::uint8_t* f = flags_.upload(flags);  // flags of other batches are kept
     splitFlagsImpl<Backend::Cuda>(views_.data(), firstImage_, imageCount, samples_.data(), active, nf, nt, f,
                                   sampleCount_);
-    HF_CUDA_CHECK(cudaDeviceSynchronize());
+    HF_CUDA_CHECK(cudaStreamSynchronize(cudaStreamPerThread));
     flags_.download(flags.data(), flags.size());
   }
 
@@ -370,7 +370,7 @@ class CudaLevelBackend final : public LevelBackend {
     const TrainingSample* s = extra_.upload(samples);
     std::int32_t* r = reached_.upload(reached);
     traverseImpl<Backend::Cuda>(views_.data(), firstImage_, imageCount, d.view(), s, r, std::int64_t(samples.size()));
-    HF_CUDA_CHECK(cudaDeviceSynchronize());
+    HF_CUDA_CHECK(cudaStreamSynchronize(cudaStreamPerThread));
     reached_.download(reached.data(), reached.size());
   }
 

@@ -20,9 +20,9 @@
 // sequences are generated once into $TMPDIR/hf-bench-annotate-<frames>. For experiments:
 // HF_BENCH_ANNOTATE_ONLY=s runs sequence s alone, HF_BENCH_ANNOTATE_FLOOR_MARGIN (metres)
 // HF_BENCH_ANNOTATE_FILL_GAPS (0/1), _GAP_NEIGHBOURS (1..8) and _LIVE_SUPPORT (0/1) override
-// the project's mask settings (the masks before session 5: _GAP_NEIGHBOURS=3 _LIVE_SUPPORT=0);
-// HF_BENCH_ANNOTATE_PHOTOMETRIC the tracking's photometric weight (0: depth alone, as before
-// session 7); HF_BENCH_ANNOTATE_NOISE=none|depth|colour renders the sequences with the
+// the project's mask settings (masks without the live-depth veto: _GAP_NEIGHBOURS=3
+// _LIVE_SUPPORT=0); HF_BENCH_ANNOTATE_PHOTOMETRIC the tracking's photometric weight (0: depth
+// alone); HF_BENCH_ANNOTATE_NOISE=none|depth|colour renders the sequences with the
 // Kinect model off, or with only its depth or only its colour effects.
 // BM_MaskKernel times the mask alone (three boxes, 640x480, from a model depth: upload of
 // the model and live depth, both passes, download of the mask) on each device present.
