@@ -93,13 +93,19 @@ if(HF_HAVE_CUDA)
   find_package(CUDAToolkit REQUIRED)
 endif()
 
-# Qt 6 for the GUI.
+# Qt 6 for the window (ui/, app/houghfusion, tests/ui): Widgets, OpenGLWidgets and Test
+# are needed (Debian qt6-base-dev, libqt6opengl6-dev); Charts and Svg are used where found
+# (qt6-charts-dev, libqt6svg6-dev) and HF_HAVE_QT_CHARTS says whether Charts was.
 set(_qt_found OFF)
 if(NOT HF_WITH_QT STREQUAL "OFF")
-  find_package(Qt6 6.2 QUIET COMPONENTS Widgets OpenGLWidgets Test)
+  find_package(Qt6 6.2 QUIET COMPONENTS Widgets OpenGLWidgets Test OPTIONAL_COMPONENTS Charts Svg)
   set(_qt_found ${Qt6_FOUND})
 endif()
-hf_resolve(HF_WITH_QT _qt_found "Qt 6 Widgets/OpenGLWidgets (Debian qt6-base-dev)")
+hf_resolve(HF_WITH_QT _qt_found "Qt 6 Widgets/OpenGLWidgets/Test (Debian qt6-base-dev libqt6opengl6-dev)")
+set(HF_HAVE_QT_CHARTS OFF)
+if(HF_HAVE_QT AND TARGET Qt6::Charts)
+  set(HF_HAVE_QT_CHARTS ON)
+endif()
 
 if(HF_BUILD_TESTS)
   find_package(GTest REQUIRED)

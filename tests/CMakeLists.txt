@@ -42,3 +42,7 @@ endif()
 if(HF_BUILD_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
   add_subdirectory(app)
 endif()
+# The window's Qt Test programs (tests/ui), where Qt and hf_ui are built.
+if(HF_BUILD_TESTS AND TARGET hf_ui AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
+  add_subdirectory(ui)
+endif()

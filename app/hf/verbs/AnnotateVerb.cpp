@@ -2,7 +2,9 @@
 // ground_truth tool without its window (Appendix A). Frames are tracked and fused
 // (KinectFusion), world-frame boxes give every frame's object poses and masks, and the
 // frames go to a dataset folder (DESIGN.md). Boxes come from a boxes.json (as hf synth
-// writes), from a project file, or from one click each on the model (--click).
+// writes), from a project file, or from one click each on the model (--click). The run
+// is session::annotateSource (a session::AnnotationSession); the project's settings
+// are annotationSchema()'s, merged over the project file by annotate::mergeProject.
 
 #include <cmath>
 #include <cstdio>
@@ -10,38 +12,27 @@
 #include <iomanip>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "ProgressBar.h"
+#include "SchemaOptions.h"
 #include "Verb.h"
 #include "hf/annotate/AnnotationPipeline.h"
 #include "hf/annotate/AnnotationProject.h"
+#include "hf/annotate/AnnotationSchema.h"
 #include "hf/annotate/BoxesFile.h"
 #include "hf/annotate/MaskSheet.h"
-#include "hf/annotate/Placement.h"
 #include "hf/io/Png.h"
 #include "hf/core/Error.h"
 #include "hf/core/Progress.h"
 #include "hf/io/FrameSource.h"
+#include "hf/session/AnnotateSource.h"
+#include "hf/session/Sources.h"
 
 namespace hf::cli {
 namespace {
-
-// "u,v" or "u,v@frame".
-annotate::ClickRequest parseClick(const std::string& text) {
-  annotate::ClickRequest click;
-  int u = 0, v = 0;
-  long long frame = 0;
-  char end = 0;
-  const bool withFrame = std::sscanf(text.c_str(), "%d,%d@%lld%c", &u, &v, &frame, &end) == 3;
-  const bool plain = !withFrame && std::sscanf(text.c_str(), "%d,%d%c", &u, &v, &end) == 2;
-  if ((!withFrame && !plain) || u < 0 || v < 0 || frame < 0)
-    throw UsageError("--click: '" + text + "' is not a pixel; use u,v or u,v@frame (e.g. 320,240@15)");
-  click.u = u;
-  click.v = v;
-  click.frame = withFrame ? frame : 0;
-  return click;
-}
 
 Eigen::Vector3f parseSize(const std::string& text) {
   float x = 0, y = 0, z = 0;
@@ -52,40 +43,91 @@ Eigen::Vector3f parseSize(const std::string& text) {
   return {x, y, z};
 }
 
+// An option of hf annotate that sets an annotationSchema() setting of the project.
+struct SettingOption {
+  enum class Kind { Value, On, Off };  // a value, or a flag setting a Boolean true or false
+  std::vector<std::string> names;
+  std::string parameter;
+  Kind kind = Kind::Value;
+  std::string valueName = {};
+};
+
+const ParameterSpec& setting(const std::string& name) {
+  const Parameter<annotate::AnnotationProject>* p = annotate::annotationSchema().find(name);
+  if (!p) throw std::logic_error("hf annotate: no annotation setting '" + name + "'");
+  return p->spec;
+}
+
+const SettingOption kModelSize{{"--model-size", "-ms"}, "volumeSize", SettingOption::Kind::Value, "M"};
+const SettingOption kVoxels{{"--volumetric-size", "-vs"}, "volumeVoxels", SettingOption::Kind::Value, "N"};
+const SettingOption kGroundTruth{{"--use-gt-poses"}, "groundTruthPoses", SettingOption::Kind::On};
+const SettingOption kEvery{{"--every", "-k"}, "every", SettingOption::Kind::Value, "N"};
+const SettingOption kPhotometric{{"--photometric"}, "photometricWeight", SettingOption::Kind::Value, "W"};
+const SettingOption kDepthTolerance{{"--depth-tolerance"}, "depthTolerance", SettingOption::Kind::Value, "M"};
+const SettingOption kNoLivePoints{{"--no-live-points"}, "labelLivePoints", SettingOption::Kind::Off};
+const SettingOption kLivePoints{{"--live-points"}, "labelLivePoints", SettingOption::Kind::On};
+const SettingOption kNoFillGaps{{"--no-fill-gaps"}, "fillGaps", SettingOption::Kind::Off};
+const SettingOption kGapNeighbours{{"--gap-neighbours"}, "gapNeighbours", SettingOption::Kind::Value, "N"};
+const SettingOption kNoLiveSupport{{"--no-live-support"}, "liveSupport", SettingOption::Kind::Off};
+const SettingOption kMinVisible{{"--min-visible"}, "minVisibleFraction", SettingOption::Kind::Value, "F"};
+
+// Every setting option, in the order the command line's settings are applied.
+const SettingOption* const kSettings[] = {
+    &kModelSize,  &kVoxels,       &kGroundTruth,  &kEvery,          &kPhotometric,   &kDepthTolerance,
+    &kNoLivePoints, &kLivePoints, &kNoFillGaps, &kGapNeighbours, &kNoLiveSupport, &kMinVisible};
+
+void declare(ArgParser& parser, const SettingOption& o) {
+  const ParameterSpec& spec = setting(o.parameter);
+  switch (o.kind) {
+    case SettingOption::Kind::Value:
+      parser.option(o.names, o.valueName, schemaHelp(spec),
+                    schemaDefaultText(annotate::annotationSchema(), o.parameter));
+      break;
+    case SettingOption::Kind::On: parser.flag(o.names, schemaHelp(spec)); break;
+    case SettingOption::Kind::Off: parser.flag(o.names, schemaHelp(spec, "Off: ")); break;
+  }
+}
+
+// The settings given on the command line, which override the project file's.
+std::vector<std::pair<std::string, ParameterValue>> givenSettings(const ParsedArgs& args) {
+  if (args.flag("--live-points") && args.flag("--no-live-points"))
+    throw UsageError("--live-points and --no-live-points contradict each other");
+  std::vector<std::pair<std::string, ParameterValue>> settings;
+  for (const SettingOption* o : kSettings) {
+    const std::string& option = o->names.front();
+    if (o->kind == SettingOption::Kind::Value) {
+      if (args.given(option)) settings.emplace_back(o->parameter, schemaValue(args, option, setting(o->parameter)));
+    } else if (args.flag(option)) {
+      settings.emplace_back(o->parameter, o->kind == SettingOption::Kind::On);
+    }
+  }
+  return settings;
+}
+
 }  // namespace
 
 void declareAnnotate(ArgParser& parser) {
   parser.group("Thesis options (ground_truth)")
       .option({"--input-file", "-if"}, "SOURCE",
               "a TUM, 7-Scenes or dataset folder or an .oni file (default: the live sensor, \"openni\")")
-      .requiredOption({"--write-training-data", "-wtd"}, "DIR", "the dataset folder to write")
-      .option({"--model-size", "-ms"}, "M", "edge length of the cubic KinectFusion volume, metres (with --use-gt-poses the most: fitted to the boxes)", "2")
-      .option({"--volumetric-size", "-vs"}, "N", "voxels per side of the volume", "256")
-      .group("Boxes")
+      .requiredOption({"--write-training-data", "-wtd"}, "DIR", "the dataset folder to write");
+  declare(parser, kModelSize);
+  declare(parser, kVoxels);
+  parser.group("Boxes")
       .option({"--boxes"}, "B.json", "world-frame boxes (the boxes.json hf synth writes)")
       .list({"--click"}, "U,V[@F]", "place a box with one click on the model render at pixel U,V of frame F (default 0)")
       .option({"--class"}, "C", "class of the boxes placed by --click", "1")
       .option({"--box-size"}, "SX,SY,SZ", "edge lengths in metres of the boxes placed by --click", "0.5,0.5,0.9")
       .option({"--project"}, "P.json",
               "annotation project: read when it exists (source, volume, boxes and edits), written at the end")
-      .group("Annotation")
-      .flag({"--use-gt-poses"}, "use the source's ground-truth camera poses instead of tracking")
-      .option({"--every", "-k"}, "N", "annotate every N-th frame of the source", "1")
-      .option({"--frames", "-n"}, "N", "read at most N source frames (required for a live sensor)")
-      .option({"--photometric"}, "W",
-              "tracking also aligns the colour images' intensities, weight W (0: depth alone, for colour not registered "
-              "to depth)",
-              "0.01")
-      .option({"--depth-tolerance"}, "M", "metres: label only where the live depth agrees with the model (0: off)", "0")
-      .flag({"--no-live-points"}, "label from the model only, not also from live depth points inside a box")
-      .flag({"--live-points"}, "also label pixels whose live depth point lies inside a box (the default)")
-      .flag({"--no-fill-gaps"}, "leave pixels without model or live depth unlabelled (default: their neighbours' label)")
-      .option({"--gap-neighbours"}, "N", "labelled neighbours (of 8) a gap needs to take their label, 1 to 8",
-              std::to_string(annotate::kDefaultGapNeighbours))
-      .flag({"--no-live-support"},
-            "let model hits label pixels the live depth contradicts (the masks before session 5; docs/annotate.md)")
-      .option({"--min-visible"}, "F", "leave out objects with a smaller visible fraction, 0..1", "0.1")
-      .flag({"--append"}, "add the frames to an existing dataset with the same camera")
+      .group("Annotation");
+  declare(parser, kGroundTruth);
+  declare(parser, kEvery);
+  parser.option({"--frames", "-n"}, "N", "read at most N source frames (required for a live sensor)");
+  for (const SettingOption* o : {&kPhotometric, &kDepthTolerance, &kNoLivePoints, &kLivePoints, &kNoFillGaps,
+                                 &kGapNeighbours, &kNoLiveSupport, &kMinVisible})
+    declare(parser, *o);
+  parser.flag({"--append"}, "add the frames to an existing dataset with the same camera")
       .option({"--threads"}, "T", "writer threads (0: one per core)", "0")
       .option({"--png-level"}, "L", "zlib level of the depth and mask PNGs, 0 to 9", "1")
       .flag({"--profile"}, "print a per-stage timing table")
@@ -104,43 +146,29 @@ void declareAnnotate(ArgParser& parser) {
 
 int runAnnotate(const VerbContext& context) {
   const ParsedArgs& args = context.args;
-  annotate::AnnotationProject project;
+  annotate::AnnotationProject base;
   std::optional<std::filesystem::path> projectPath;
   if (auto p = args.optionalValue("--project")) {
     projectPath = *p;
     std::error_code ec;
-    if (std::filesystem::exists(*projectPath, ec)) project = annotate::readProjectFile(*projectPath);
+    if (std::filesystem::exists(*projectPath, ec)) base = annotate::readProjectFile(*projectPath);
   }
-  if (args.given("--input-file")) project.source = args.value("--input-file");
-  if (project.source.empty()) project.source = "openni";
-  if (project.source != "openni")  // the project file must find it from anywhere
-    project.source = std::filesystem::absolute(project.source).lexically_normal().string();
-  if (args.given("--model-size") || !projectPath) project.volume.size = float(args.number("--model-size", 0.05, 100.0));
-  if (args.given("--volumetric-size") || !projectPath)
-    project.volume.voxels = int(args.integer("--volumetric-size", 16, 1024));
-  if (args.flag("--use-gt-poses")) project.useGroundTruthPoses = true;
-  if (args.flag("--live-points") && args.flag("--no-live-points"))
-    throw UsageError("--live-points and --no-live-points contradict each other");
-  if (args.flag("--live-points")) project.mask.labelLivePoints = true;
-  if (args.flag("--no-live-points")) project.mask.labelLivePoints = false;
-  if (args.flag("--no-fill-gaps")) project.mask.fillGaps = false;
-  if (args.given("--gap-neighbours") || !projectPath)
-    project.mask.gapNeighbours = int(args.integer("--gap-neighbours", 1, 8));
-  if (args.flag("--no-live-support")) project.mask.liveSupport = false;
-  if (args.given("--photometric") || !projectPath)
-    project.tracking.photometricWeight = float(args.number("--photometric", 0.0, 1000.0));
-  if (args.given("--every") || !projectPath) project.every = int(args.integer("--every", 1, 1000000));
-  if (args.given("--depth-tolerance") || !projectPath)
-    project.mask.depthTolerance = float(args.number("--depth-tolerance", 0.0, 10.0));
-  if (args.given("--min-visible") || !projectPath) project.mask.minVisibleFraction = float(args.number("--min-visible", 0.0, 1.0));
-  if (auto boxes = args.optionalValue("--boxes"))
-    for (const annotate::WorldBox& box : annotate::readBoxesFile(*boxes)) project.setBox(0, box);
+  annotate::ProjectOverrides overrides;
+  if (args.given("--input-file")) overrides.source = args.value("--input-file");
+  overrides.settings = givenSettings(args);
+  if (auto boxes = args.optionalValue("--boxes")) overrides.boxes = annotate::readBoxesFile(*boxes);
+  annotate::AnnotationProject project = annotate::mergeProject(std::move(base), overrides);
 
   annotate::AnnotationRun run;
   const int classId = int(args.integer("--class", 1, 65535));
   const Eigen::Vector3f size = parseSize(args.value("--box-size"));
   for (const std::string& text : args.values("--click")) {
-    annotate::ClickRequest click = parseClick(text);
+    annotate::ClickRequest click;
+    try {
+      click = annotate::parseClick(text);
+    } catch (const Error& e) {
+      throw UsageError(std::string("--click: ") + e.what());
+    }
     click.classId = classId;
     click.size = size;
     run.clicks.push_back(click);
@@ -156,8 +184,7 @@ int runAnnotate(const VerbContext& context) {
     throw UsageError("--sheet-layout: '" + args.value("--sheet-layout") + "' is not CxR (e.g. 4x3)");
   sheet.thumbnailWidth = int(args.integer("--sheet-width", 16, 4096));
 
-  const auto source = io::openFrameSource(project.source);
-  if (!project.intrinsics) project.intrinsics = source->intrinsics();
+  const auto source = session::openSource(project.source);
   io::DatasetWriter::Options writerOptions;
   writerOptions.threads = int(args.integer("--threads", 0, 1024));
   writerOptions.png.compressionLevel = int(args.integer("--png-level", 0, 9));
@@ -167,7 +194,7 @@ int runAnnotate(const VerbContext& context) {
 
   ProgressBar bar(context.err, context.terminal);
   Progress progress(bar.callback());
-  const annotate::AnnotationSummary summary = annotate::annotateSource(*source, project, sink, context.device, run, progress);
+  const annotate::AnnotationSummary summary = session::annotateSource(*source, project, sink, context.device, run, progress);
   bar.finish();
   if (projectPath) annotate::writeProjectFile(*projectPath, project);
 

@@ -1,22 +1,18 @@
 // hf convert SOURCE DATASET: copies the frames of any source into a dataset folder
-// (DESIGN.md, "Dataset folder"): colour PNG, depth PNG in millimetres, an all-background
-// mask and an empty object list per frame, camera.json from the source's intrinsics.
-
-#include <algorithm>
-#include <cstdio>
-#include <optional>
+// (session::Recorder): colour PNG, depth PNG in millimetres, an all-background mask and
+// an empty object list per frame, camera.json from the source's intrinsics.
 
 #include "ProgressBar.h"
 #include "Verb.h"
 #include "hf/core/Progress.h"
-#include "hf/io/DatasetWriter.h"
-#include "hf/io/DepthConversion.h"
-#include "hf/io/FrameSource.h"
+#include "hf/session/Recorder.h"
+#include "hf/session/Sources.h"
 
 namespace hf::cli {
 
 void declareConvert(ArgParser& parser) {
-  parser.positional("SOURCE", "a TUM, 7-Scenes or dataset folder, an .oni file, or \"openni\"")
+  parser.positional("SOURCE", "a TUM, 7-Scenes or dataset folder, an .oni file, \"openni\" or \"openni:URI\", "
+                              "\"synth:PRESET[/SEQUENCE]\" or a scene file .json")
       .positional("DATASET", "the dataset folder to write (created if needed)")
       .option({"--frames", "-n"}, "N", "write at most N frames (default: all; required for a live sensor)")
       .option({"--every", "-k"}, "K", "keep every K-th frame of the source", "1")
@@ -29,48 +25,29 @@ void declareConvert(ArgParser& parser) {
 
 int runConvert(const VerbContext& context) {
   const ParsedArgs& args = context.args;
-  const std::int64_t maxFrames = args.given("--frames") ? args.integer("--frames", 1) : 0;  // 0: no limit
-  const std::int64_t every = args.integer("--every", 1);
-  io::DatasetWriter::Options writerOptions;
-  writerOptions.threads = int(args.integer("--threads", 0, 1024));
-  writerOptions.png.compressionLevel = int(args.integer("--png-level", 0, 9));
-  writerOptions.append = args.flag("--append");
-  io::SourceOptions sourceOptions;
+  session::RecorderOptions options;
+  options.maxFrames = args.given("--frames") ? args.integer("--frames", 1) : 0;  // 0: no limit
+  options.every = args.integer("--every", 1);
+  options.writer.threads = int(args.integer("--threads", 0, 1024));
+  options.writer.png.compressionLevel = int(args.integer("--png-level", 0, 9));
+  options.writer.append = args.flag("--append");
+  session::SourceOptions sourceOptions;
   if (auto file = args.optionalValue("--intrinsics")) sourceOptions.intrinsicsFile = *file;
 
-  const auto source = io::openFrameSource(args.positional("SOURCE"), sourceOptions);
-  const std::optional<std::int64_t> sourceFrames = source->frameCount();
-  if (!sourceFrames && maxFrames == 0)
+  auto source = session::openSource(args.positional("SOURCE"), sourceOptions);
+  if (!source->frameCount() && options.maxFrames == 0)
     throw UsageError("a live source has no end: give --frames N, how many frames to record");
-  std::int64_t expected = sourceFrames ? (*sourceFrames + every - 1) / every : maxFrames;
-  if (maxFrames > 0) expected = std::min(expected, maxFrames);
-
-  const Intrinsics intrinsics = source->intrinsics();
-  io::DatasetWriter writer(args.positional("DATASET"), io::DatasetInfo{intrinsics, io::kMillimetre}, writerOptions);
+  session::Recorder recorder(std::move(source), args.positional("DATASET"), options);
 
   ProgressBar bar(context.err, context.terminal);
   Progress progress(bar.callback());
   progress.setStage("convert");
-  std::int64_t read = 0, written = 0;
-  while (maxFrames == 0 || written < maxFrames) {
-    std::optional<io::Frame> frame = source->next();
-    if (!frame) break;
-    if (read++ % every != 0) continue;
-    io::DatasetFrame out;
-    out.index = written;
-    out.depthMm = io::depthImageToMillimetres(frame->depth);
-    out.mask = Image<std::uint16_t>(frame->depth.width(), frame->depth.height(), 0);
-    out.color = std::move(frame->color);
-    writer.write(std::move(out));
-    ++written;
-    progress.update(expected > 0 ? double(written) / double(expected) : 1.0);
-  }
-  writer.close();
-  progress.finish();
+  const session::RecorderStatus status = recorder.run(progress);
   bar.finish();
 
-  context.out << "wrote " << written << (written == 1 ? " frame" : " frames") << " of " << source->location()
-              << " to " << writer.folder().string() << " (" << intrinsics.toString() << ")\n";
+  const std::int64_t written = status.framesWritten;
+  context.out << "wrote " << written << (written == 1 ? " frame" : " frames") << " of " << recorder.source().location()
+              << " to " << recorder.folder().string() << " (" << recorder.intrinsics().toString() << ")\n";
   return 0;
 }
 

@@ -1,21 +1,29 @@
 // hf fuse SOURCE: KinectFusion over a source (docs/fusion.md): tracks every frame,
 // fuses it into a TSDF volume, and writes the trajectory (TUM format), the mesh
-// (binary PLY), a rendered view, and with --profile a per-stage timing table.
+// (binary PLY), a rendered view, and with --profile a per-stage timing table. The run
+// is a session::FusionRun; the volume and tracking options are fusionSchema()'s.
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "ProgressBar.h"
+#include "SchemaOptions.h"
 #include "Verb.h"
 #include "hf/core/Error.h"
 #include "hf/core/Progress.h"
 #include "hf/core/Timing.h"
+#include "hf/fusion/FusionSchema.h"
 #include "hf/fusion/KinectFusion.h"
 #include "hf/io/FrameSource.h"
 #include "hf/io/Png.h"
 #include "hf/io/TumTrajectory.h"
+#include "hf/session/FusionRun.h"
+#include "hf/session/Sources.h"
 
 namespace hf::cli {
 namespace {
@@ -39,6 +47,105 @@ std::vector<double> numberList(const std::string& option, const std::string& tex
   return values;
 }
 
+// An option of hf fuse that sets a fusionSchema() parameter: a value, or a flag that
+// turns a Boolean parameter off.
+struct FusionOption {
+  std::vector<std::string> names;
+  std::string valueName;  ///< empty: a flag setting the parameter to false
+  std::string parameter;
+  std::string defaultText = {};  ///< empty: the schema's default
+};
+
+const std::vector<FusionOption>& volumeOptions() {
+  static const std::vector<FusionOption> options = {
+      {{"--volume-size", "-ms"}, "M", "volumeSize"},
+      {{"--voxels", "-vs"}, "N", "voxelsPerSide"},
+      {{"--truncation"}, "M", "truncation"},
+      {{"--volume-near"}, "M", "volumeNearDistance"},
+      {{"--max-weight"}, "W", "maxWeight"},
+      {{"--near-weight-depth"}, "M", "nearWeightDepth"},
+      {{"--no-color"}, "", "colorVolume"},
+  };
+  return options;
+}
+
+// After --icp-iterations. hf fuse rejects pairs beyond 20 degrees, a rounder figure
+// than the engine's default of 0.35 rad.
+const std::vector<FusionOption>& trackingOptions() {
+  static const std::vector<FusionOption> options = {
+      {{"--icp-distance"}, "M", "icpDistanceThreshold"},
+      {{"--icp-angle"}, "DEG", "icpAngleThreshold", "20"},
+      {{"--icp-equal-weights"}, "", "icpDepthWeights"},
+      {{"--icp-huber"}, "M", "icpHuber"},
+      {{"--photometric"}, "W", "photometricWeight"},
+      {{"--normal-span"}, "N", "normalSpan"},
+      {{"--max-depth"}, "M", "maxDepth"},
+      {{"--max-pose-std"}, "M", "maxPoseStd"},
+      {{"--min-constraint"}, "F", "minConstraint"},
+      {{"--reset-after"}, "K", "resetAfterLostFrames"},
+  };
+  return options;
+}
+
+const char* const kIterationParameters[3] = {"icpIterationsFull", "icpIterationsHalf", "icpIterationsQuarter"};
+
+const ParameterSpec& parameter(const std::string& name) {
+  const Parameter<fusion::FusionOptions>* p = fusion::fusionSchema().find(name);
+  if (!p) throw std::logic_error("hf fuse: no fusion parameter '" + name + "'");
+  return p->spec;
+}
+
+void declareOptions(ArgParser& parser, const std::vector<FusionOption>& options) {
+  for (const FusionOption& o : options) {
+    if (o.valueName.empty()) {
+      parser.flag(o.names, schemaHelp(parameter(o.parameter), "Off: "));
+    } else {
+      parser.option(o.names, o.valueName, schemaHelp(parameter(o.parameter)),
+                    o.defaultText.empty() ? schemaDefaultText(fusion::fusionSchema(), o.parameter) : o.defaultText);
+    }
+  }
+}
+
+void readOptions(const ParsedArgs& args, const std::vector<FusionOption>& options, fusion::FusionOptions& values) {
+  for (const FusionOption& o : options) {
+    if (o.valueName.empty()) fusion::fusionSchema().set(values, o.parameter, !args.flag(o.names.front()));
+    else setFromOption(fusion::fusionSchema(), values, o.parameter, args, o.names.front());
+  }
+}
+
+void readIterations(const ParsedArgs& args, fusion::FusionOptions& values) {
+  const std::vector<double> iterations = numberList("--icp-iterations", args.value("--icp-iterations"), 3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const ParameterSpec& spec = parameter(kIterationParameters[i]);
+    if (iterations[i] < spec.minimum || iterations[i] > spec.maximum || iterations[i] != std::floor(iterations[i]))
+      throw UsageError("--icp-iterations: each value must be a whole number in [" +
+                       parameterValueText(std::int64_t(spec.minimum)) + ", " +
+                       parameterValueText(std::int64_t(spec.maximum)) + "]");
+    fusion::fusionSchema().set(values, kIterationParameters[i], std::int64_t(iterations[i]));
+  }
+}
+
+std::string iterationsDefault() {
+  std::string text;
+  for (const char* name : kIterationParameters) {
+    if (!text.empty()) text += ',';  // not ("," + ...): GCC 12 -Wrestrict false positive
+    text += schemaDefaultText(fusion::fusionSchema(), name);
+  }
+  return text;
+}
+
+void printVerbose(std::ostream& err, const fusion::TrackingResult& result) {
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "frame %lld %s: %d valid, %d inliers, rms %.2f mm, moved %.1f mm %.2f deg, pose std %.4f mm %.5f deg, "
+                "weakest %.3f%%\n",
+                (long long)result.frameIndex, fusion::toString(result.state).c_str(), result.validPixels,
+                result.inliers, 1e3 * result.residualRms, 1e3 * result.motionTranslation,
+                result.motionRotation * 180.0 / M_PI, 1e3 * result.poseStdTranslation,
+                result.poseStdRotation * 180.0 / M_PI, 100.0 * result.weakestConstraint);
+  err << text;
+}
+
 }  // namespace
 
 void declareFuse(ArgParser& parser) {
@@ -52,36 +159,16 @@ void declareFuse(ArgParser& parser) {
               "0,0,0")
       .flag({"--profile"}, "print a per-stage timing table (synchronises the GPU after each stage)")
       .flag({"--verbose"}, "print one line per frame: state, inliers, residual, motion")
-      .group("Volume")
-      .option({"--volume-size", "-ms"}, "M", "edge of the cubic volume in metres", "2")
-      .option({"--voxels", "-vs"}, "N", "voxels per edge (256; 512 for room-sized scenes)", "256")
-      .option({"--truncation"}, "M", "truncation distance in metres (0: 4 voxels, at least 1 cm)", "0")
-      .option({"--volume-near"}, "M", "distance of the volume's near face in front of the first camera (may be negative)",
-              "0.2")
-      .option({"--max-weight"}, "W", "running-average weight cap", "128")
-      .option({"--near-weight-depth"}, "M",
-              "pixels nearer than M add (M / depth)^2 to the voxel weights, others 1 (0: all 1)", "2.5")
-      .flag({"--no-color"}, "keep no colour volume (saves half the memory)")
-      .group("Tracking")
-      .option({"--icp-iterations"}, "A,B,C", "ICP iterations at full, half and quarter resolution", "10,5,4")
-      .option({"--icp-distance"}, "M", "reject point pairs further apart than this (metres)", "0.1")
-      .option({"--icp-angle"}, "DEG", "reject point pairs whose normals differ by more than this (degrees)", "20")
-      .flag({"--icp-equal-weights"}, "weigh every point pair the same (default: by (1 m / depth)^3)")
-      .option({"--icp-huber"}, "M", "pairs with a residual beyond M weigh M / residual (0: off)", "0.01")
-      .option({"--photometric"}, "W",
-              "also align the colour images' intensities, weight W m^2 per intensity^2 (0.01 is a good start; needs "
-              "colour registered to depth; 0: depth alone)",
-              "0")
-      .option({"--normal-span"}, "N", "model normals by central differences over +-N voxels (1-4)", "2")
-      .option({"--max-depth"}, "M", "ignore depth beyond this (metres)", "5")
-      .option({"--max-pose-std"}, "M",
-              "a frame whose pose std along its weakest direction exceeds M metres (at 640x480) is lost (degenerate; 0: off)",
-              "0")
-      .option({"--min-constraint"}, "F",
-              "a frame whose weakest direction holds under F of the normals' information is lost (degenerate; 0: off)",
-              "0.0025")
-      .option({"--reset-after"}, "K", "clear the model after K consecutive lost frames (0: never)", "0")
-      .flag({"--start-at-ground-truth"}, "start at the source's first ground-truth pose (world = its world frame)")
+      .group("Volume");
+  declareOptions(parser, volumeOptions());
+  const ParameterSpec& iterations = parameter(kIterationParameters[0]);
+  parser.group("Tracking")
+      .option({"--icp-iterations"}, "A,B,C",
+              "ICP iterations at full, half and quarter resolution [" + parameterValueText(std::int64_t(iterations.minimum)) +
+                  " to " + parameterValueText(std::int64_t(iterations.maximum)) + " each]",
+              iterationsDefault());
+  declareOptions(parser, trackingOptions());
+  parser.flag({"--start-at-ground-truth"}, "start at the source's first ground-truth pose (world = its world frame)")
       .option({"--intrinsics"}, "FILE", "intrinsics of a TUM folder: a camera.json or one line `fx fy cx cy`")
       .epilog("Examples:\n"
               "  hf fuse ../shared/data/7scenes-redkitchen-000-299/data --volume-size 4 --voxels 512 \\\n"
@@ -91,102 +178,48 @@ void declareFuse(ArgParser& parser) {
 
 int runFuse(const VerbContext& context) {
   const ParsedArgs& args = context.args;
-  const std::int64_t maxFrames = args.given("--frames") ? args.integer("--frames", 1) : 0;
+  session::FusionRunOptions runOptions;
+  runOptions.maxFrames = args.given("--frames") ? args.integer("--frames", 1) : 0;
+  runOptions.startAtGroundTruth = args.flag("--start-at-ground-truth");
+  runOptions.copyFrame = false;
   fusion::FusionOptions options;
-  options.volumeSize = float(args.number("--volume-size", 0.01, 100.0));
-  options.voxelsPerSide = int(args.integer("--voxels", 8, 4096));
-  options.truncation = float(args.number("--truncation", 0.0, 10.0));
-  options.volumeNearDistance = float(args.number("--volume-near", -100.0, 100.0));
-  options.maxWeight = float(args.number("--max-weight", 1.0, 65535.0));
-  options.nearWeightDepth = float(args.number("--near-weight-depth", 0.0, 100.0));
-  options.colorVolume = !args.flag("--no-color");
-  const std::vector<double> iterations = numberList("--icp-iterations", args.value("--icp-iterations"), 3);
-  for (int i = 0; i < 3; ++i) {
-    if (iterations[std::size_t(i)] < 0 || iterations[std::size_t(i)] > 100 ||
-        iterations[std::size_t(i)] != double(int(iterations[std::size_t(i)])))
-      throw UsageError("--icp-iterations: each value must be a whole number in [0, 100]");
-    options.icpIterations[std::size_t(i)] = int(iterations[std::size_t(i)]);
-  }
-  options.icpDistanceThreshold = float(args.number("--icp-distance", 1e-4, 10.0));
-  options.icpAngleThreshold = float(args.number("--icp-angle", 0.1, 180.0) * M_PI / 180.0);
-  options.icpDepthWeights = !args.flag("--icp-equal-weights");
-  options.icpHuber = float(args.number("--icp-huber", 0.0, 1.0));
-  options.photometricWeight = float(args.number("--photometric", 0.0, 1000.0));
-  options.normalSpan = int(args.integer("--normal-span", 1, 4));
-  options.maxDepth = float(args.number("--max-depth", 0.5, 100.0));
-  options.maxPoseStd = float(args.number("--max-pose-std", 0.0, 1.0));
-  options.minConstraint = float(args.number("--min-constraint", 0.0, 1.0 / 3.0));
-  options.resetAfterLostFrames = int(args.integer("--reset-after", 0, 1000000));
+  readOptions(args, volumeOptions(), options);
+  readIterations(args, options);
+  readOptions(args, trackingOptions(), options);
   options.profile = args.flag("--profile");
   const std::vector<double> offset = numberList("--render-offset", args.value("--render-offset"), 3);
 
-  io::SourceOptions sourceOptions;
+  session::SourceOptions sourceOptions;
   if (auto file = args.optionalValue("--intrinsics")) sourceOptions.intrinsicsFile = *file;
-  const auto source = io::openFrameSource(args.positional("SOURCE"), sourceOptions);
-  const std::optional<std::int64_t> sourceFrames = source->frameCount();
-  if (!sourceFrames && maxFrames == 0)
+  auto source = session::openSource(args.positional("SOURCE"), sourceOptions);
+  if (!source->frameCount() && runOptions.maxFrames == 0)
     throw UsageError("a live source has no end: give --frames N, how many frames to fuse");
-  std::int64_t expected = sourceFrames.value_or(maxFrames);
-  if (maxFrames > 0 && sourceFrames) expected = std::min(expected, maxFrames);
+  if (runOptions.startAtGroundTruth && !source->hasGroundTruth())
+    throw UsageError("--start-at-ground-truth: " + source->location() + " has no poses");
   const Intrinsics intrinsics = source->intrinsics();
-
-  std::optional<io::Frame> frame = source->next();
-  if (!frame) throw Error(source->location() + " has no frames");
-  if (args.flag("--start-at-ground-truth")) {
-    if (!frame->groundTruthPose) throw UsageError("--start-at-ground-truth: " + source->location() + " has no poses");
-    options.initialPose = *frame->groundTruthPose;
-  }
-  fusion::KinectFusion fusion(intrinsics, options, context.device);
-  context.err << "fusing " << source->location() << " on " << context.device.describe() << ": "
-              << options.voxelsPerSide << "^3 voxels over " << options.volumeSize << " m ("
-              << 1e3 * options.voxelSize() << " mm voxels, truncation " << 1e3 * options.effectiveTruncation()
-              << " mm, " << (fusion.volumeBytes() >> 20) << " MiB)\n";
+  session::FusionRun run(std::move(source), options, context.device, runOptions);
+  const fusion::FusionOptions& used = run.fusion().options();
+  context.err << "fusing " << run.source().location() << " on " << context.device.describe() << ": "
+              << used.voxelsPerSide << "^3 voxels over " << used.volumeSize << " m (" << 1e3 * used.voxelSize()
+              << " mm voxels, truncation " << 1e3 * used.effectiveTruncation() << " mm, "
+              << (run.fusion().volumeBytes() >> 20) << " MiB)\n";
 
   ProgressBar bar(context.err, context.terminal);
   Progress progress(bar.callback());
-  progress.setStage("fuse");
-  io::TumTrajectory trajectory;
-  std::optional<Pose> firstPose;
-  std::int64_t processed = 0, tracked = 0, lost = 0, resets = 0;
-  ScopedTimer wall(nullptr, "");
-  while (frame && (maxFrames == 0 || processed < maxFrames)) {
-    const fusion::TrackingResult result = fusion.processFrame(*frame);
-    ++processed;
-    if (args.flag("--verbose")) {
-      char text[256];
-      std::snprintf(text, sizeof text, "frame %lld %s: %d valid, %d inliers, rms %.2f mm, moved %.1f mm %.2f deg, pose std %.4f mm %.5f deg, weakest %.3f%%\n",
-                    (long long)result.frameIndex, fusion::toString(result.state).c_str(), result.validPixels,
-                    result.inliers, 1e3 * result.residualRms, 1e3 * result.motionTranslation,
-                    result.motionRotation * 180.0 / M_PI, 1e3 * result.poseStdTranslation,
-                    result.poseStdRotation * 180.0 / M_PI, 100.0 * result.weakestConstraint);
-      context.err << text;
-    }
-    if (result.state == fusion::TrackingState::Lost) {
-      ++lost;
-      context.err << (context.terminal ? "\r" : "") << result.message << "\n";
-    } else {
-      if (result.state == fusion::TrackingState::Tracked) ++tracked;
-      if (result.state == fusion::TrackingState::Reset) {
-        ++resets;
-        context.err << (context.terminal ? "\r" : "") << result.message << "\n";
-      }
-      if (!firstPose) firstPose = result.pose;
-      trajectory.push_back(io::TimedPose{result.timestamp, result.pose});
-    }
-    progress.update(expected > 0 ? double(processed) / double(expected) : 1.0);
-    progress.throwIfCancelled();
-    if (maxFrames > 0 && processed >= maxFrames) break;
-    frame = source->next();
-  }
-  const double seconds = wall.elapsedSeconds();
-  progress.finish();
+  const bool verbose = args.flag("--verbose");
+  const session::FusionCounts counts = run.run(progress, [&](const session::FusionSnapshot& frame) {
+    if (verbose) printVerbose(context.err, frame.tracking);
+    if (frame.tracking.state == fusion::TrackingState::Lost || frame.tracking.state == fusion::TrackingState::Reset)
+      context.err << (context.terminal ? "\r" : "") << frame.tracking.message << "\n";
+  });
+  const double seconds = run.seconds();
   bar.finish();
 
-  if (auto path = args.optionalValue("--trajectory")) io::writeTumTrajectory(*path, trajectory);
+  if (auto path = args.optionalValue("--trajectory")) io::writeTumTrajectory(*path, run.trajectory());
   if (args.given("--render") || args.given("--render-color")) {
-    Pose view = firstPose.value_or(fusion.pose());
+    Pose view = run.firstPose().value_or(run.fusion().pose());
     view.translation() += view.linear() * Eigen::Vector3f(float(offset[0]), float(offset[1]), float(offset[2]));
-    const fusion::RaycastImages images = fusion.raycast(view, intrinsics);
+    const fusion::RaycastImages images = run.render(view, intrinsics);
     if (auto path = args.optionalValue("--render")) io::writePng(*path, images.shaded);
     if (auto path = args.optionalValue("--render-color")) {
       if (images.color.empty()) throw UsageError("--render-color needs the colour volume (drop --no-color)");
@@ -195,22 +228,23 @@ int runFuse(const VerbContext& context) {
   }
   std::size_t triangles = 0;
   if (auto path = args.optionalValue("--mesh")) {
-    const fusion::SurfaceMesh mesh = fusion.extractMesh();
+    const fusion::SurfaceMesh mesh = run.mesh();
     fusion::writePlyBinary(*path, mesh);
     triangles = mesh.triangles.size();
   }
 
+  const std::int64_t processed = counts.processed;
   char line[256];
   std::snprintf(line, sizeof line, "%lld frames: %lld tracked, %lld lost, %lld resets; %.1f ms/frame (%.1f frames/s)\n",
-                (long long)processed, (long long)tracked, (long long)lost, (long long)resets,
+                (long long)processed, (long long)counts.tracked, (long long)counts.lost, (long long)counts.resets,
                 processed ? 1e3 * seconds / double(processed) : 0.0, seconds > 0 ? double(processed) / seconds : 0.0);
   context.out << line;
   if (args.given("--trajectory"))
-    context.out << "trajectory " << args.value("--trajectory") << " (" << trajectory.size() << " poses)\n";
+    context.out << "trajectory " << args.value("--trajectory") << " (" << run.trajectory().size() << " poses)\n";
   if (args.given("--mesh")) context.out << "mesh " << args.value("--mesh") << " (" << triangles << " triangles)\n";
   if (options.profile) {
-    context.out << fusion.timings().table();
-    const double perFrame = processed ? 1e3 * fusion.timings().totalSeconds() / double(processed) : 0.0;
+    context.out << run.fusion().timings().table();
+    const double perFrame = processed ? 1e3 * run.fusion().timings().totalSeconds() / double(processed) : 0.0;
     std::snprintf(line, sizeof line, "fusion stages: %.2f ms/frame\n", perFrame);
     context.out << line;
   }

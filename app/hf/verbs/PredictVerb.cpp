@@ -21,17 +21,17 @@ void declarePredict(ArgParser& parser) {
       .positional("MAX", "the last tree depth to test")
       .positional("TESTDIR", "the annotated test set: a dataset folder or a folder of them")
       .positional("STATSDIR", "where the statistics files go (created if needed)")
-      .positionalList("TREE", "tree files (tree-*.json.gz) or a folder holding them")
-      .option({"--stride"}, "S", "vote with every S-th pixel in x and y", "1")
-      .option({"--frames", "-n"}, "N", "evaluate only the first N frames (default: all)")
-      .option({"--block"}, "B", "evaluation-grid blocks of B x B x B Hough cells", "8")
-      .option({"--threshold"}, "T", "minimum normalised vote mass of a mean-shift detection (report.json)", "0.02")
-      .epilog("Writes, as curfil_predict did:\n"
-              "  performance.data       # Avg_Precision Avg_Accuracy Avg_Orientation_Error(Degrees)\n"
-              "  precision_recall.data  # Recall Precision   (per depth)\n"
-              "  confusion_matrix.data  # Depth True_Class Predicted_0 ...\n"
-              "and report.json and precision_recall.png.\n"
-              "Example: hf predict 15 15 /tmp/test/dataset /tmp/stats /tmp/forest/tree-*.json.gz");
+      .positionalList("TREE", "tree files (tree-*.json.gz) or a folder holding them");
+  declareDetectionOption(parser, "stride");
+  parser.option({"--frames", "-n"}, "N", "evaluate only the first N frames (default: all)")
+      .option({"--block"}, "B", "evaluation-grid blocks of B x B x B Hough cells", "8");
+  declareDetectionOption(parser, "threshold");
+  parser.epilog("Writes, as curfil_predict did:\n"
+                "  performance.data       # Avg_Precision Avg_Accuracy Avg_Orientation_Error(Degrees)\n"
+                "  precision_recall.data  # Recall Precision   (per depth)\n"
+                "  confusion_matrix.data  # Depth True_Class Predicted_0 ...\n"
+                "and report.json and precision_recall.png.\n"
+                "Example: hf predict 15 15 /tmp/test/dataset /tmp/stats /tmp/forest/tree-*.json.gz");
   declareOrientationOptions(parser);
 }
 
@@ -53,8 +53,8 @@ int runPredict(const VerbContext& context) {
   if (options.maxDepth < options.startDepth)
     throw UsageError("MAX (" + std::to_string(options.maxDepth) + ") must not be below START (" +
                      std::to_string(options.startDepth) + ")");
-  options.detector.stride = int(args.integer("--stride", 1, 64));
-  options.detector.meanShift.threshold = float(args.number("--threshold", 0.0, 1.0));
+  readDetectionOption(args, "stride", options.detector);
+  readDetectionOption(args, "threshold", options.detector);
   options.blockSize = int(args.integer("--block", 1, 64));
   readOrientationOptions(args, options.detector);
   if (args.given("--frames")) options.maxFrames = args.integer("--frames", 1);

@@ -14,7 +14,7 @@
 #include "hf/core/Timing.h"
 #include "hf/io/Png.h"
 #include "hf/synth/ContactSheet.h"
-#include "hf/synth/MeshLoader.h"
+#include "hf/synth/PresetModels.h"
 #include "hf/synth/Presets.h"
 #include "hf/synth/SceneFile.h"
 #include "hf/synth/SyntheticSequenceWriter.h"
@@ -28,29 +28,21 @@ std::string presetList() {
   return list;
 }
 
-// The shared models: --models, else ../shared/data/models beside the working folder or
-// the executable's folder (or their ancestors).
-std::optional<std::filesystem::path> modelsFolder(const ParsedArgs& args) {
-  if (auto given = args.optionalValue("--models")) {
-    const std::filesystem::path folder(*given);
+// The models of preset `preset` (synth::choosePresetModels), its errors in terms of
+// --models and --procedural.
+synth::PresetModelsChoice presetModels(const ParsedArgs& args, const std::string& preset) {
+  std::optional<std::filesystem::path> given;
+  if (auto folder = args.optionalValue("--models")) given = *folder;
+  try {
+    return synth::choosePresetModels(preset, given, args.flag("--procedural"));
+  } catch (const Error&) {
+    if (!given) throw;
     std::error_code ec;
-    if (!std::filesystem::is_directory(folder, ec)) throw UsageError("--models " + *given + " is not a folder");
-    return folder;
+    if (!std::filesystem::is_directory(*given, ec))
+      throw UsageError("--models " + given->string() + " is not a folder");
+    throw UsageError("--models " + given->string() + ": this build cannot read mesh files (built without "
+                     "Assimp; install libassimp-dev and rebuild, or pass --procedural)");
   }
-  std::vector<std::filesystem::path> starts{std::filesystem::current_path()};
-  std::error_code ec;
-  const std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) starts.push_back(executable.parent_path());
-  return synth::findSharedModels(starts);
-}
-
-// "models from DIR: 5 of 9 from files" or "procedural models": what the frames show.
-std::string modelSummary(const synth::SceneSet& scenes, const std::string& proceduralWhy) {
-  int fromFiles = 0;
-  for (const auto& [name, spec] : scenes.models) fromFiles += spec.file.empty() ? 0 : 1;
-  if (fromFiles == 0) return "procedural models" + proceduralWhy;
-  return "models from " + scenes.modelsFolder.string() + ": " + std::to_string(fromFiles) + " of " +
-         std::to_string(scenes.models.size()) + " from files";
 }
 
 }  // namespace
@@ -92,33 +84,19 @@ int runSynth(const VerbContext& context) {
     if (args.given("--height")) options.height = int(args.integer("--height", 6, 8192));
     if (args.given("--width") != args.given("--height")) throw UsageError("give --width and --height together");
     options.seed = std::uint64_t(args.integer("--seed", 0));
-    // tiny is procedural by design (unit tests must not depend on model files).
-    std::string proceduralWhy;
-    if (!args.flag("--procedural") && args.value("--preset") != "tiny") {
-      if (auto folder = modelsFolder(args)) {
-        // Without Assimp every role would silently fall back to its procedural stand-in
-        // while the summary named the folder: asked for, that is an error; found, a note.
-        if (synth::meshFilesSupported()) {
-          options.modelsFolder = *folder;
-          // A partial folder (a copy cut short, a renamed model) would otherwise show
-          // only as a lower count in the summary.
-          const auto missing = synth::missingModelFiles(*folder);
-          if (!missing.empty()) {
-            context.err << "warning: " << folder->string() << " lacks " << missing.size() << " of the preset's model "
-                        << (missing.size() == 1 ? "file" : "files") << " (procedural stand-ins drawn):";
-            for (const auto& file : missing) context.err << " " << file.string();
-            context.err << "\n";
-          }
-        } else if (args.given("--models")) {
-          throw UsageError("--models " + folder->string() + ": this build cannot read mesh files (built without "
-                           "Assimp; install libassimp-dev and rebuild, or pass --procedural)");
-        } else {
-          proceduralWhy = "; this build has no Assimp to read " + folder->string();
-        }
-      }
+    const synth::PresetModelsChoice models = presetModels(args, args.value("--preset"));
+    options.modelsFolder = models.folder;
+    // A partial folder (a copy cut short, a renamed model) would otherwise show only as a
+    // lower count in the summary.
+    if (!models.missingFiles.empty()) {
+      const auto& missing = models.missingFiles;
+      context.err << "warning: " << models.folder.string() << " lacks " << missing.size() << " of the preset's model "
+                  << (missing.size() == 1 ? "file" : "files") << " (procedural stand-ins drawn):";
+      for (const auto& file : missing) context.err << " " << file.string();
+      context.err << "\n";
     }
     scenes = synth::makePreset(args.value("--preset"), options);
-    what = "preset " + args.value("--preset") + " (" + modelSummary(scenes, proceduralWhy) + ")";
+    what = "preset " + args.value("--preset") + " (" + synth::modelSummary(scenes, models.proceduralReason) + ")";
   } else {
     for (const char* option : {"--frames", "--width", "--height", "--seed", "--models", "--procedural"})
       if (args.given(option))

@@ -1,117 +1,126 @@
 // hf train --folderTraining DIR --outputFolder DIR [options]: grows a Hough forest
-// (docs/forest.md) and writes tree-<n>.json.gz files. Accepts the thesis's Listing B.1
-// (CURFIL's curfil_train options, booleans as `--useCIELab false`) unchanged.
+// (docs/forest.md) through session::TrainingJob and writes tree-<n>.json.gz files.
+// Accepts the thesis's Listing B.1 (CURFIL's curfil_train options, booleans as
+// `--useCIELab false`) unchanged. The forest options, their help, defaults and ranges
+// come from forest::trainingSchema().
 
-#include <chrono>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include "ProgressBar.h"
+#include "SchemaOptions.h"
 #include "Verb.h"
 #include "hf/core/Error.h"
 #include "hf/core/Progress.h"
-#include "hf/core/Timing.h"
-#include "hf/forest/ForestFile.h"
-#include "hf/forest/Trainer.h"
+#include "hf/forest/TrainingSchema.h"
+#include "hf/io/ParameterJson.h"
+#include "hf/session/TrainingJob.h"
 
 namespace hf::cli {
 
+namespace {
+
+// curfil_train takes `--cacheSizeLimit true|false` besides a size in MiB.
+constexpr const char* kCacheSizeLimit = "cacheSizeLimit";
+
+std::string valueName(const ParameterSpec& spec) {
+  if (spec.name == kCacheSizeLimit) return "MIB|BOOL";
+  switch (spec.type) {
+    case ParameterType::Integer: return "N";
+    case ParameterType::Real: return "X";
+    case ParameterType::Boolean: return "BOOL";
+    case ParameterType::Choice: return "T";
+    case ParameterType::Text: return "TEXT";
+  }
+  return "V";
+}
+
+/// The spec's meaning, unit and range (or choices), wrapped under the help column.
+std::string helpOf(const ParameterSpec& spec) {
+  std::string help = schemaHelp(spec);
+  if (spec.type == ParameterType::Choice) {
+    std::string choices;
+    for (const std::string& c : spec.choices) choices += (choices.empty() ? "" : " or ") + c;
+    help += " [" + choices + "]";
+  }
+  if (spec.name == kCacheSizeLimit) help += " As curfil_train: true = automatic, false = unlimited.";
+  constexpr std::size_t kWidth = 72, kColumn = 28;
+  std::string wrapped, line;
+  std::size_t start = 0;
+  while (start < help.size()) {
+    std::size_t end = help.find(' ', start);
+    if (end == std::string::npos) end = help.size();
+    const std::string word = help.substr(start, end - start);
+    if (!line.empty() && line.size() + 1 + word.size() > kWidth) {
+      wrapped += line + "\n" + std::string(kColumn, ' ');
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    start = end + 1;
+  }
+  return wrapped + line;
+}
+
+std::string presetNames(const char* separator) {
+  std::string names;
+  for (const auto& preset : forest::trainingSchema().presets()) names += (names.empty() ? "" : separator) + preset.first;
+  return names;
+}
+
+}  // namespace
+
 void declareTrain(ArgParser& parser) {
-  const forest::TrainingParameters d;
+  const auto& schema = forest::trainingSchema();
   parser.requiredOption({"--folderTraining"}, "DIR", "the training dataset folder (or a folder of them)")
       .requiredOption({"--outputFolder"}, "DIR", "where tree-<n>.json.gz are written (created)")
-      .option({"--preset"}, "P", "start from a parameter set: fast (thesis Table 7.2) or standard (Table 7.1); "
-                                 "options given override it")
-      .group("Forest (curfil_train options)")
-      .option({"--trees"}, "N", "number of trees", std::to_string(d.trees))
-      .option({"--maxTrainingSamples"}, "N", "images per tree", std::to_string(d.maxTrainingSamples))
-      .option({"--featureCount"}, "N", "random features per level", std::to_string(d.featureCount))
-      .option({"--numThresholds"}, "N", "thresholds per feature and node", std::to_string(d.numThresholds))
-      .option({"--samplesPerImage"}, "N", "training pixels per image", std::to_string(d.samplesPerImage))
-      .option({"--subsamplingType"}, "T", "classUniform or pixelUniform", "classUniform")
-      .option({"--maxDepth"}, "N", "tree levels (root = 1)", std::to_string(d.maxDepth))
-      .option({"--minSampleCount"}, "N", "nodes with fewer samples become leaves", std::to_string(d.minSampleCount))
-      .option({"--boxRadius"}, "R", "largest feature offset, pixel·metres", std::to_string(d.boxRadius))
-      .option({"--regionSize"}, "R", "largest region half-extent, pixel·metres", std::to_string(d.regionSize))
-      .option({"--useCIELab"}, "BOOL", "colour features in CIELab instead of RGB", "false")
-      .option({"--useDepthFilling"}, "BOOL", "fill missing depth from neighbouring pixels", "false")
-      .option({"--percentageUsageOfDispersion"}, "P", "% of nodes that minimise the offset uncertainty",
-              "50")
-      .option({"--backgroundWeight"}, "L", "λ of the background-weighted information gain (Eq. 5-7); 0 = off", "0")
-      .option({"--relaxedOffsetUncertainty"}, "BOOL", "per-class offset uncertainty (Eq. 4)", "false")
-      .option({"--trainAllDepths"}, "BOOL", "statistics in every node (depth chosen at test time)", "false")
-      .option({"--randomBucketEachTree"}, "BOOL", "each tree its own random subset of images", "false")
-      .option({"--maxAdditionalSamples"}, "N", "extra samples pushed down each finished tree", "0")
-      .option({"--randomSeed"}, "S", "seed of every random choice", std::to_string(d.randomSeed))
-      .option({"--voteBins"}, "N", "voting-cube bins per side", "8")
-      .option({"--voteCubeSize"}, "M", "voting-cube edge, metres", "1")
-      .option({"--orientationBins"}, "N", "orientation bins per side over qx, qy, qz", "11")
-      .group("Resources and output")
-      .option({"--cacheSizeLimit"}, "MIB|BOOL",
-              "image cache: true = automatic (half the RAM / the free GPU memory), false = unlimited, or MiB",
-              "true")
+      .option({"--preset"}, "P",
+              "start from a parameter set: fast (thesis Table 7.2) or standard (Table 7.1); options given override it")
+      .option({"--preset-file"}, "F.json",
+              "start from a preset file (resources/presets/*.json; over --preset when both are given); options "
+              "given override it");
+  for (const auto& parameter : schema.parameters()) {
+    const ParameterSpec& spec = parameter.spec;
+    parser.group(spec.group + " (curfil_train options)")
+        .option({"--" + spec.name}, valueName(spec), helpOf(spec),
+                parameterValueText(parameter.get(schema.defaults())));
+  }
+  parser.group("Output")
       .option({"--profile"}, "BOOL", "print the time of each stage", "false")
       .epilog("Example (thesis Listing B.1):\n"
               "  hf train --folderTraining data/train --outputFolder trees --trees 3 --maxTrainingSamples 300 \\\n"
               "    --featureCount 250 --numThresholds 20 --samplesPerImage 2000 --maxDepth 15 --minSampleCount 200 \\\n"
               "    --boxRadius 60 --regionSize 3 --useCIELab false --cacheSizeLimit true --maxAdditionalSamples 0 \\\n"
               "    --percentageUsageOfDispersion 50 --trainAllDepths true --randomBucketEachTree true\n"
-              "  hf train --preset fast --folderTraining data/train --outputFolder trees --device cuda --profile true");
+              "  hf train --preset fast --folderTraining data/train --outputFolder trees --device cuda --profile true\n"
+              "  hf train --preset-file resources/presets/forest-fast.json --folderTraining data/train "
+              "--outputFolder trees");
 }
 
 namespace {
 
 forest::TrainingParameters parametersFrom(const ParsedArgs& args) {
-  forest::TrainingParameters p;
+  const auto& schema = forest::trainingSchema();
+  forest::TrainingParameters p = schema.defaults();
   if (auto preset = args.optionalValue("--preset")) {
+    if (std::none_of(schema.presets().begin(), schema.presets().end(),
+                     [&](const auto& named) { return named.first == *preset; }))
+      throw UsageError("--preset must be " + presetNames(" or ") + ", got '" + *preset + "'");
+    p = schema.preset(*preset);
+  }
+  if (auto file = args.optionalValue("--preset-file")) p = io::readParameterFile(*file, schema, p);
+  for (const auto& parameter : schema.parameters()) {
+    const std::string& name = parameter.spec.name;
+    if (!args.given("--" + name)) continue;
+    std::string text = args.value("--" + name);
+    if (name == kCacheSizeLimit && (text == "true" || text == "auto")) text = "0";
+    if (name == kCacheSizeLimit && text == "false") text = parameterValueText(std::int64_t(parameter.spec.maximum));
     try {
-      p = forest::TrainingParameters::preset(*preset);
+      schema.setText(p, name, text);
     } catch (const Error& e) {
-      throw UsageError(std::string("--preset: ") + e.what());
+      throw UsageError(std::string("--") + e.what());
     }
-  }
-  auto integer = [&](const char* name, int& field, std::int64_t lo, std::int64_t hi) {
-    if (args.given(name) || !args.given("--preset")) field = int(args.integer(name, lo, hi));
-  };
-  auto boolean = [&](const char* name, bool& field) {
-    if (args.given(name) || !args.given("--preset")) field = args.boolean(name);
-  };
-  integer("--trees", p.trees, 1, 1000);
-  integer("--maxTrainingSamples", p.maxTrainingSamples, 1, INT32_MAX);
-  integer("--featureCount", p.featureCount, 1, 65535);
-  integer("--numThresholds", p.numThresholds, 1, 128);
-  integer("--samplesPerImage", p.samplesPerImage, 1, 1000000);
-  integer("--maxDepth", p.maxDepth, 1, 30);
-  integer("--minSampleCount", p.minSampleCount, 1, INT32_MAX);
-  integer("--boxRadius", p.boxRadius, 0, 32767);
-  integer("--regionSize", p.regionSize, 1, 32767);
-  integer("--maxAdditionalSamples", p.maxAdditionalSamples, 0, INT32_MAX);
-  integer("--voteBins", p.voteCube.bins, 1, 64);
-  integer("--orientationBins", p.orientation.bins, 1, 64);
-  boolean("--useCIELab", p.useCIELab);
-  boolean("--useDepthFilling", p.useDepthFilling);
-  boolean("--relaxedOffsetUncertainty", p.relaxedOffsetUncertainty);
-  boolean("--trainAllDepths", p.trainAllDepths);
-  boolean("--randomBucketEachTree", p.randomBucketEachTree);
-  if (args.given("--percentageUsageOfDispersion") || !args.given("--preset"))
-    p.percentageUsageOfDispersion = args.number("--percentageUsageOfDispersion", 0.0, 100.0);
-  p.backgroundWeight = args.number("--backgroundWeight", 0.0, 1e6);
-  p.voteCube.size = float(args.number("--voteCubeSize", 1e-3, 100.0));
-  p.randomSeed = std::uint64_t(args.integer("--randomSeed", 0));
-  try {
-    p.subsamplingType = forest::parseSubsamplingType(args.value("--subsamplingType"));
-  } catch (const Error& e) {
-    throw UsageError(std::string("--") + e.what());
-  }
-  const std::string cache = args.value("--cacheSizeLimit");
-  if (cache == "true" || cache == "auto") p.cacheSizeLimitMiB = 0;
-  else if (cache == "false") p.cacheSizeLimitMiB = std::int64_t(1) << 40;
-  else p.cacheSizeLimitMiB = args.integer("--cacheSizeLimit", 1);
-  try {
-    p.validate();
-  } catch (const Error& e) {
-    throw UsageError(e.what());
   }
   return p;
 }
@@ -120,34 +129,25 @@ forest::TrainingParameters parametersFrom(const ParsedArgs& args) {
 
 int runTrain(const VerbContext& context) {
   const ParsedArgs& args = context.args;
-  const forest::TrainingParameters p = parametersFrom(args);
+  session::TrainingJobSettings settings;
+  settings.parameters = parametersFrom(args);
+  settings.trainingFolder = args.value("--folderTraining");
+  settings.outputFolder = args.value("--outputFolder");
+  settings.device = context.device;
   const bool profile = args.boolean("--profile");
-  const std::filesystem::path output(args.value("--outputFolder"));
-  const auto start = std::chrono::steady_clock::now();
 
   ProgressBar bar(context.err, context.terminal);
-  Progress progress(bar.callback());
-  StageTimings timings;
-  const std::vector<forest::Tree> trees =
-      forest::trainForest(args.value("--folderTraining"), p, context.device, progress, &timings);
+  session::TrainingJob job(settings);
+  job.onProgressText(bar.callback());
+  const session::TrainingSummary summary = job.run();
   bar.finish();
-  {
-    ScopedTimer timer(&timings, "writing");
-    forest::writeForest(output, trees);
-  }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  long nodes = 0;
-  int depth = 0;
-  for (const forest::Tree& t : trees) {
-    nodes += t.nodeCount();
-    depth = std::max(depth, t.depth());
-  }
   char line[160];
-  std::snprintf(line, sizeof line, "trained %zu trees (%ld nodes, depth %d, %d classes) on %s in %.2f s\n",
-                trees.size(), nodes, depth, trees.front().classCount, context.device.toString().c_str(), seconds);
+  std::snprintf(line, sizeof line, "trained %d trees (%lld nodes, depth %d, %d classes) on %s in %.2f s\n",
+                summary.trees, static_cast<long long>(summary.nodes), summary.depth, summary.classCount,
+                context.device.toString().c_str(), summary.seconds);
   context.out << line;
-  for (const forest::Tree& t : trees) context.out << "  " << (output / forest::treeFileName(t.index)).string() << "\n";
-  if (profile) context.out << timings.table();
+  for (const std::filesystem::path& file : summary.files) context.out << "  " << file.string() << "\n";
+  if (profile) context.out << job.timings().table();
   return 0;
 }
 

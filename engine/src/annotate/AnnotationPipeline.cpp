@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "hf/annotate/ObjectPose.h"
-#include "hf/annotate/Placement.h"
 #include "hf/annotate/BopExport.h"
 #include "hf/core/Error.h"
 #include "hf/fusion/KinectFusion.h"
@@ -43,6 +44,7 @@ Annotator::Annotator(const Intrinsics& intrinsics, const AnnotatorOptions& optio
 Annotator::~Annotator() = default;
 
 fusion::KinectFusion& Annotator::fusion() { return *fusion_; }
+const fusion::KinectFusion& Annotator::fusion() const { return *fusion_; }
 
 AnnotatedFrame Annotator::track(const io::Frame& frame) {
   AnnotatedFrame out;
@@ -216,112 +218,20 @@ AnnotatorOptions annotatorOptionsFor(const AnnotationProject& project, const std
   return options;
 }
 
-namespace {
-
-int nextFreeId(const AnnotationProject& project) {
-  int id = 0;
-  for (const BoxEdit& edit : project.edits) id = std::max(id, edit.kind == BoxEdit::Kind::Set ? edit.box.id : edit.removeId);
-  return id + 1;
-}
-
-}  // namespace
-
-AnnotationSummary annotateSource(io::FrameSource& source, AnnotationProject& project, FrameSink& sink,
-                                 const Device& device, const AnnotationRun& run, const Progress& progress) {
-  project.validate("annotation project");
-  const auto start = std::chrono::steady_clock::now();
-  AnnotationSummary summary;
-  StageTimings timings;
-  const Intrinsics intrinsics = source.intrinsics();
-  const std::optional<std::int64_t> count = source.frameCount();
-  if (!count && run.maxFrames <= 0) throw Error("annotation: a live source has no end; give a number of frames");
-  std::int64_t total = count.value_or(run.maxFrames);
-  if (run.maxFrames > 0) total = std::min(total, run.maxFrames);
-  if (project.useGroundTruthPoses && !source.hasGroundTruth())
-    throw Error("annotation: " + source.location() + " has no ground-truth poses; track the camera instead of using ground-truth poses");
-
-  std::vector<ClickRequest> clicks = run.clicks;
-  std::sort(clicks.begin(), clicks.end(), [](const ClickRequest& a, const ClickRequest& b) { return a.frame < b.frame; });
-  std::size_t nextClick = 0;
-  std::unique_ptr<Annotator> annotator;
-  std::int64_t read = 0;
-  progress.setStage("annotate");
-
-  const auto stopWriting = [&](const std::string& why, std::int64_t frame) {
-    try {
-      sink.close();
-    } catch (...) {
-    }
-    throw Error("annotation stopped at frame " + std::to_string(frame) + " of " + source.location() + ": " + why +
-                "; the " + std::to_string(sink.framesWritten()) + " frames written to " + sink.location() +
-                " are complete");
-  };
-
-  try {
-    while (total <= 0 || read < total) {
-      progress.throwIfCancelled();
-      std::optional<io::Frame> frame;
-      {
-        ScopedTimer timer(&timings, "read");
-        frame = source.next();
-      }
-      if (!frame) break;
-      const std::int64_t ordinal = read++;
-      if (ordinal % project.every != 0) continue;
-      ++summary.framesRead;
-      if (!annotator) {
-        const std::optional<Pose> first = source.hasGroundTruth() ? frame->groundTruthPose : std::nullopt;
-        annotator = std::make_unique<Annotator>(intrinsics, annotatorOptionsFor(project, first, run.clicks.empty()), device);
-      }
-      AnnotatedFrame result = annotator->track(*frame);
-      if (!result.tracking.good()) ++summary.framesLost;
-      while (result.tracking.good() && nextClick < clicks.size() && clicks[nextClick].frame <= frame->index) {
-        const ClickRequest& click = clicks[nextClick++];
-        const fusion::RaycastImages& view = annotator->fusion().modelView(fusion::ModelViewPart::Vertices |
-                                                                          fusion::ModelViewPart::Depth);
-        const PlacementResult p = placeBoxAtClick(view.vertices, result.worldFromCamera, click.u, click.v,
-                                                  click.id > 0 ? click.id : nextFreeId(project), click.classId, click.size);
-        project.setBox(frame->index, p.box);
-      }
-      annotator->annotate(result, frame->depth, project.boxesAt(frame->index));
-      if (result.annotated) {
-        io::DatasetFrame out;
-        out.index = frame->index;
-        out.color = std::move(frame->color);
-        out.depthMm = io::depthImageToMillimetres(frame->depth);
-        out.mask = result.mask.mask;
-        out.objects = result.objects;
-        summary.objectsWritten += std::int64_t(out.objects.size());
-        try {
-          ScopedTimer timer(&timings, "queue");
-          sink.write(std::move(out), result.worldFromCamera);
-        } catch (const Error& e) {
-          stopWriting(e.what(), frame->index);
-        }
-      }
-      if (run.onFrame) run.onFrame(result);
-      progress.update(total > 0 ? double(read) / double(total) : 0.0);
-    }
-    ScopedTimer timer(&timings, "close");
-    try {
-      sink.close();
-    } catch (const Error& e) {
-      stopWriting(e.what(), read);
-    }
-  } catch (const Cancelled&) {
-    try {
-      sink.close();
-    } catch (...) {
-    }
-    throw;
-  }
-  summary.stages = timings.stages();
-  if (annotator)
-    for (const StageTiming& stage : annotator->timings().stages()) summary.stages.push_back(stage);
-  summary.framesWritten = sink.framesWritten();
-  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  progress.finish();
-  return summary;
+ClickRequest parseClick(std::string_view text) {
+  const std::string copy(text);  // sscanf needs the terminating zero
+  ClickRequest click;
+  int u = 0, v = 0;
+  long long frame = 0;
+  char end = 0;
+  const bool withFrame = std::sscanf(copy.c_str(), "%d,%d@%lld%c", &u, &v, &frame, &end) == 3;
+  const bool plain = !withFrame && std::sscanf(copy.c_str(), "%d,%d%c", &u, &v, &end) == 2;
+  if ((!withFrame && !plain) || u < 0 || v < 0 || frame < 0)
+    throw Error("'" + copy + "' is not a pixel; use u,v or u,v@frame (e.g. 320,240@15)");
+  click.u = u;
+  click.v = v;
+  click.frame = withFrame ? frame : 0;
+  return click;
 }
 
 }  // namespace hf::annotate

@@ -27,8 +27,22 @@ std::vector<WorldBox> AnnotationProject::boxesAt(std::int64_t frame) const {
   return boxes;
 }
 
+namespace {
+
+int editedId(const BoxEdit& edit) { return edit.kind == BoxEdit::Kind::Set ? edit.box.id : edit.removeId; }
+
+// An edit appended last decides box `id` at every frame from `firstFrame` on, whatever
+// came before it in the list; an earlier edit of that box at that same frame applies to
+// no other frame, so it no longer shows anywhere.
+void dropOverridden(std::vector<BoxEdit>& edits, std::int64_t firstFrame, int id) {
+  std::erase_if(edits, [&](const BoxEdit& e) { return e.firstFrame == firstFrame && editedId(e) == id; });
+}
+
+}  // namespace
+
 void AnnotationProject::setBox(std::int64_t firstFrame, const WorldBox& box) {
   validateWorldBox(box, "project edit");
+  dropOverridden(edits, firstFrame, box.id);
   BoxEdit edit;
   edit.firstFrame = firstFrame;
   edit.box = box;
@@ -36,11 +50,18 @@ void AnnotationProject::setBox(std::int64_t firstFrame, const WorldBox& box) {
 }
 
 void AnnotationProject::removeBox(std::int64_t firstFrame, int id) {
+  dropOverridden(edits, firstFrame, id);
   BoxEdit edit;
   edit.firstFrame = firstFrame;
   edit.kind = BoxEdit::Kind::Remove;
   edit.removeId = id;
   edits.push_back(edit);
+}
+
+int AnnotationProject::nextFreeId() const {
+  int id = 0;
+  for (const BoxEdit& edit : edits) id = std::max(id, editedId(edit));
+  return id + 1;
 }
 
 void AnnotationProject::validate(const std::string& context) const {

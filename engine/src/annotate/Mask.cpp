@@ -7,6 +7,7 @@
 #include "hf/Config.h"
 #include "hf/annotate/ObjectPose.h"
 #include "hf/core/DeviceBuffer.h"
+#include "hf/core/DeviceGuard.h"
 #include "hf/core/Error.h"
 
 namespace hf::annotate {
@@ -106,9 +107,27 @@ MaskRenderer::MaskRenderer(const Device& device, const MaskOptions& options)
   if (device_.isCuda()) throw DeviceError("object mask: device " + device_.toString() + " needs CUDA, which this build lacks");
 #endif
 }
-MaskRenderer::~MaskRenderer() = default;
-MaskRenderer::MaskRenderer(MaskRenderer&&) noexcept = default;
-MaskRenderer& MaskRenderer::operator=(MaskRenderer&&) noexcept = default;
+MaskRenderer::~MaskRenderer() {
+  // Device buffers are freed on their device, and the caller's current device is kept.
+  const DeviceGuard guard(device_, std::nothrow);
+  buffers_.reset();
+}
+
+MaskRenderer::MaskRenderer(MaskRenderer&& other) noexcept
+    : device_(other.device_), options_(other.options_), buffers_(std::move(other.buffers_)) {}
+
+MaskRenderer& MaskRenderer::operator=(MaskRenderer&& other) noexcept {
+  if (this != &other) {
+    {
+      const DeviceGuard guard(device_, std::nothrow);
+      buffers_.reset();
+    }
+    device_ = other.device_;
+    options_ = other.options_;
+    buffers_ = std::move(other.buffers_);
+  }
+  return *this;
+}
 
 MaskResult MaskRenderer::render(const Image<fusion::Float3>& worldVertices, const Image<float>& liveDepth,
                                 const Intrinsics& intrinsics, const Pose& worldFromCamera,
@@ -130,6 +149,9 @@ MaskResult MaskRenderer::render(const fusion::Float3* worldVertices, const float
   if (!liveDepth.empty()) checkSize(liveDepth.width(), liveDepth.height(), intrinsics, "the live depth");
   validateWorldBoxes(boxes, "object mask");
   HF_REQUIRE(isFinite(worldFromCamera), "object mask: the camera pose is not finite");
+  // Launches, copies and (re)allocations go to this renderer's device, whatever the
+  // calling thread's current one is.
+  const DeviceGuard guard(device_);
 
   detail::MaskParams p;
   p.intrinsics = intrinsics;

@@ -1,5 +1,6 @@
 #include "hf/core/ParameterSchema.h"
 
+#include <cctype>
 #include <charconv>
 #include <cstdio>
 #include <system_error>
@@ -7,10 +8,18 @@
 namespace hf {
 namespace {
 
+// A bound of an Integer spec as a whole number; bounds beyond int64 (a converted
+// INT64_MAX is 2^63) print as the nearest int64 instead of overflowing the conversion.
+std::string integerBoundText(double v) {
+  if (v >= 9.2233720368547758e18) return std::to_string(std::numeric_limits<std::int64_t>::max());
+  if (v <= -9.2233720368547758e18) return std::to_string(std::numeric_limits<std::int64_t>::min());
+  return std::to_string(std::int64_t(v));
+}
+
 std::string rangeText(const ParameterSpec& spec) {
-  const auto number = [&](double v) { return parameterValueText(spec.type == ParameterType::Integer
-                                                                     ? ParameterValue(std::int64_t(v))
-                                                                     : ParameterValue(v)); };
+  const auto number = [&](double v) {
+    return spec.type == ParameterType::Integer ? integerBoundText(v) : parameterValueText(v);
+  };
   const bool low = std::isfinite(spec.minimum), high = std::isfinite(spec.maximum);
   if (low && high) return "in [" + number(spec.minimum) + ", " + number(spec.maximum) + "]";
   if (low) return ">= " + number(spec.minimum);
@@ -86,6 +95,7 @@ ParameterValue parseParameterValue(const ParameterSpec& spec, std::string_view t
     case ParameterType::Integer: {
       std::int64_t i = 0;
       const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), i);
+      if (error == std::errc::result_out_of_range) return fail("is out of range");
       if (error != std::errc() || end != text.data() + text.size() || text.empty()) return fail("is not a whole number");
       value = i;
       break;
@@ -97,11 +107,15 @@ ParameterValue parseParameterValue(const ParameterSpec& spec, std::string_view t
       value = d;
       break;
     }
-    case ParameterType::Boolean:
-      if (text == "true" || text == "1" || text == "on") value = true;
-      else if (text == "false" || text == "0" || text == "off") value = false;
+    case ParameterType::Boolean: {
+      // As CURFIL's options and hf's command line spell them (`--useCIELab false`).
+      std::string lower(text);
+      for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
+      if (lower == "true" || lower == "1" || lower == "yes" || lower == "on") value = true;
+      else if (lower == "false" || lower == "0" || lower == "no" || lower == "off") value = false;
       else return fail("is not true or false");
       break;
+    }
     case ParameterType::Choice:
     case ParameterType::Text: value = std::string(text); break;
   }

@@ -5,7 +5,9 @@
 #include <vector>
 
 #include "detect/DetectKernels.h"
+#include "detect/HoughReduceKernels.h"
 #include "detect/MeanShiftKernels.h"
+#include "detect/WalkKernels.h"
 
 namespace hf::detect::detail {
 
@@ -50,5 +52,24 @@ void summedAreaCuda(const u64* grid, const HoughGeometry& g, u64* sat);
 /// All starts at once, one thread each; `out` in device memory (queued).
 void meanShiftCuda(const u64* sat, const HoughGeometry& g, int spacing, int radius, int maxIterations, int starts,
                    kernels::MeanShiftResult* out);
+
+/// A tree's walk nodes at `maxDepth` from those at the leaves (WalkKernels.h).
+void walkAtDepthCpu(const kernels::WalkNode* full, const std::int32_t* nodeDepth, std::int64_t nodeCount, int maxDepth,
+                    kernels::WalkNode* walk);
+void walkAtDepthCuda(const kernels::WalkNode* full, const std::int32_t* nodeDepth, std::int64_t nodeCount,
+                     int maxDepth, kernels::WalkNode* walk);
+
+/// The grid summed along z (alongZ; out [ny, nx]) or y (out [nz, nx]), normalised by
+/// `scale` (HoughReduceKernels.h).
+void projectionCpu(const u64* grid, const HoughGeometry& g, bool alongZ, double scale, float* out);
+void projectionCuda(const u64* grid, const HoughGeometry& g, bool alongZ, double scale, float* out);
+/// Per grid row (iy + ny·iz), the cells whose normalised mass reaches `threshold`.
+void rowCountsCpu(const u64* grid, const HoughGeometry& g, double scale, float threshold, std::int32_t* counts);
+void rowCountsCuda(const u64* grid, const HoughGeometry& g, double scale, float threshold, std::int32_t* counts);
+/// Those cells, in index order, at out[rowStart[row]] ... (up to `capacity`).
+void compactCpu(const u64* grid, const HoughGeometry& g, double scale, float threshold, const std::int64_t* rowStart,
+                std::int64_t capacity, kernels::CellValue* out);
+void compactCuda(const u64* grid, const HoughGeometry& g, double scale, float threshold, const std::int64_t* rowStart,
+                 std::int64_t capacity, kernels::CellValue* out);
 
 }  // namespace hf::detect::detail

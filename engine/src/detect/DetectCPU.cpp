@@ -6,6 +6,7 @@
 
 #include "detect/DetectBackends.h"
 #include "detect/DetectImpl.h"
+#include "detect/HoughReduceImpl.h"
 #include "detect/WalkSimd.h"
 
 namespace hf::detect::detail {
@@ -217,6 +218,24 @@ void meanShiftCpu(const u64* sat, const HoughGeometry& g, int spacing, int radiu
   // Dynamic schedule: most starts stop at once, a few climb for many iterations.
 #pragma omp parallel for schedule(dynamic, 64)
   for (int k = 0; k < starts; ++k) kernels::meanShiftStart(sat, g, spacing, radius, maxIterations, k, out[k]);
+}
+
+void walkAtDepthCpu(const kernels::WalkNode* full, const std::int32_t* nodeDepth, std::int64_t nodeCount, int maxDepth,
+                    kernels::WalkNode* walk) {
+  walkAtDepthImpl<Backend::Cpu>(full, nodeDepth, nodeCount, maxDepth, walk);
+}
+
+void projectionCpu(const u64* grid, const HoughGeometry& g, bool alongZ, double scale, float* out) {
+  projectionImpl<Backend::Cpu>(grid, g, alongZ, scale, out);
+}
+
+void rowCountsCpu(const u64* grid, const HoughGeometry& g, double scale, float threshold, std::int32_t* counts) {
+  rowCountsImpl<Backend::Cpu>(grid, g, scale, threshold, counts);
+}
+
+void compactCpu(const u64* grid, const HoughGeometry& g, double scale, float threshold, const std::int64_t* rowStart,
+                std::int64_t capacity, kernels::CellValue* out) {
+  compactImpl<Backend::Cpu>(grid, g, scale, threshold, rowStart, capacity, out);
 }
 
 }  // namespace hf::detect::detail

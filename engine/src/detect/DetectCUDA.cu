@@ -1,5 +1,6 @@
 #include "detect/DetectBackends.h"
 #include "detect/DetectImpl.h"
+#include "detect/HoughReduceImpl.h"
 #include "hf/core/CudaCheck.h"
 
 namespace hf::detect::detail {
@@ -110,6 +111,24 @@ void meanShiftCuda(const u64* sat, const HoughGeometry& g, int spacing, int radi
   meanShiftKernel<<<blocksFor(starts, kMeanShiftThreads), kMeanShiftThreads>>>(sat, g, spacing, radius, maxIterations,
                                                                                starts, out);
   HF_CUDA_CHECK_LAUNCH();
+}
+
+void walkAtDepthCuda(const kernels::WalkNode* full, const std::int32_t* nodeDepth, std::int64_t nodeCount, int maxDepth,
+                     kernels::WalkNode* walk) {
+  walkAtDepthImpl<Backend::Cuda>(full, nodeDepth, nodeCount, maxDepth, walk);
+}
+
+void projectionCuda(const u64* grid, const HoughGeometry& g, bool alongZ, double scale, float* out) {
+  projectionImpl<Backend::Cuda>(grid, g, alongZ, scale, out);
+}
+
+void rowCountsCuda(const u64* grid, const HoughGeometry& g, double scale, float threshold, std::int32_t* counts) {
+  rowCountsImpl<Backend::Cuda>(grid, g, scale, threshold, counts);
+}
+
+void compactCuda(const u64* grid, const HoughGeometry& g, double scale, float threshold, const std::int64_t* rowStart,
+                 std::int64_t capacity, kernels::CellValue* out) {
+  compactImpl<Backend::Cuda>(grid, g, scale, threshold, rowStart, capacity, out);
 }
 
 }  // namespace hf::detect::detail

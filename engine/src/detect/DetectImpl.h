@@ -3,6 +3,7 @@
 // pixel of one tree); DetectCPU.cpp and DetectCUDA.cu instantiate them.
 
 #include "detect/DetectKernels.h"
+#include "detect/WalkKernels.h"
 #include "hf/core/ParallelFor.h"
 
 namespace hf::detect::detail {
@@ -41,6 +42,15 @@ void blockClassesImpl(const kernels::ForestView& forest, const forest::FeatureIm
   parallelFor<B>(n, [=] HF_HD(std::int64_t i) {
     kernels::blockClassElement(forest, images, p, i, reached, blockSize, bx, by, classCount, blockClass);
   });
+}
+
+/// A tree's walk nodes at `maxDepth` from those at the leaves (kernels::walkNodeAtDepth).
+template <Backend B>
+void walkAtDepthImpl(const kernels::WalkNode* full,  // [nodeCount]
+                     const std::int32_t* nodeDepth,  // [nodeCount], root = 1
+                     std::int64_t nodeCount, int maxDepth,
+                     kernels::WalkNode* walk) {  // [nodeCount]
+  parallelFor<B>(nodeCount, [=] HF_HD(std::int64_t i) { walk[i] = kernels::walkNodeAtDepth(full[i], nodeDepth[i], maxDepth); });
 }
 
 }  // namespace hf::detect::detail

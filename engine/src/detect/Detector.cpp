@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "detect/DetectBackends.h"
+#include "detect/DetectorState.h"
 #include "detect/ForestTables.h"
 #include "detect/OrientationEstimate.h"
 #include "detect/WalkSimd.h"
@@ -24,11 +25,14 @@
 
 namespace hf::detect {
 
-using kernels::u64;
+using detail::colourScaleOf;
+using detail::ensureSize;
+using detail::ensureZeroedOnce;
+#if !HF_HAVE_CUDA
+using detail::noCuda;
+#endif
 
 namespace {
-
-constexpr double kFixedToVotes = 1.0 / double(kernels::kFixedScale);
 
 std::string treeName(const forest::Tree& tree) { return "tree-" + std::to_string(tree.index); }
 
@@ -57,12 +61,6 @@ std::string parameterDifference(const forest::TrainingParameters& a, const fores
   HF_DIFF(orientation.bins)
 #undef HF_DIFF
   return {};
-}
-
-Eigen::Vector3f metricPoint(const HoughGeometry& g, double fx, double fy, double fz) {
-  float x, y, z;
-  pointAt(g, float(fx), float(fy), float(fz), x, y, z);
-  return {x, y, z};
 }
 
 kernels::RegionKernel regionKernelOf(const HoughRegion& region, const HoughGeometry& g) {
@@ -98,95 +96,6 @@ kernels::RegionKernel regionKernelOf(const HoughRegion& region, const HoughGeome
   k.boundRadius = bound * 1.001f + 1e-4f;
   return k;
 }
-
-}  // namespace
-
-struct Detector::State {
-  std::vector<forest::Tree> trees;
-  std::vector<ForestTables> totals;
-  int depth = 0;
-  int deepest = 0;                // the deepest node of any tree
-  std::int64_t treeUploads = 0;   // times the trees went to the backend's memory
-  int classCount = 0;
-  int orientationBins = 0;
-  forest::FeatureImageOptions featureOptions;
-  kernels::ForestView hostForest;
-
-  // The last frame.
-  bool hasFrame = false;
-  kernels::VoteParams params;
-  u64 total = 0;
-
-  // The feature planes of the last frame (forest/FeatureImages.h), in buffers kept
-  // across frames: views of hostPlanes/hostDepth or devicePlanes/deviceFilledDepth.
-  forest::FeatureImagesView images;
-
-  // CPU buffers, allocated on the first frame and reused.
-  std::vector<std::uint32_t> hostPlanes;
-  std::vector<float> hostDepth;
-  std::vector<std::int32_t> reached;
-  std::vector<u64> grid;
-  std::vector<u64> sat;  // the grid's summed-area table (MeanShiftKernels.h)
-  detail::CpuVoteScratch voteScratch;
-
-  // CUDA buffers (empty on the CPU), likewise kept across frames.
-  kernels::ForestView deviceForest;
-  std::vector<forest::DeviceTree> deviceTrees;
-  std::vector<DeviceForestTables> deviceTables;
-  DeviceBuffer<float> deviceLinear;  // the sRGB → linear table of the CIELab planes
-  DeviceBuffer<Rgb8> deviceColor;
-  DeviceBuffer<float> deviceDepth, deviceFilledDepth;
-  DeviceBuffer<std::uint32_t> devicePlanes;
-  DeviceBuffer<std::int32_t> deviceReached;
-  DeviceBuffer<u64> deviceGrid, deviceSat;
-  DeviceBuffer<kernels::MeanShiftResult> deviceMeanShift;
-  DeviceBuffer<kernels::RegionKernel> deviceRegions;
-  // Second-pass sums of up to kMaxRegions regions in one buffer (one zeroing, one copy):
-  // [mass: R][class: R·C][orientation: R·M].
-  DeviceBuffer<u64> deviceRegionSums, deviceBlockClass;
-
-  const std::int32_t* reachedData(const Device& device) const {
-    return device.isCuda() ? deviceReached.data() : reached.data();
-  }
-  const kernels::ForestView& forestView(const Device& device) const {
-    return device.isCuda() ? deviceForest : hostForest;
-  }
-  std::vector<u64> gridToHost(const Device& device) const {
-    return device.isCuda() ? deviceGrid.toHost() : grid;
-  }
-};
-
-namespace {
-
-template <class T>
-void ensureSize(DeviceBuffer<T>& buffer, std::size_t count, const Device& device) {
-  if (buffer.size() != count) buffer = DeviceBuffer<T>(count, device);
-}
-
-/// A summed-area table's buffer: its X, Y or Z = 0 corners must be zero, and the kernels
-/// never write them, so it is zeroed when (re)allocated only.
-template <class Buffer>
-void ensureZeroedOnce(Buffer& buffer, std::size_t count, const Device& device) {
-  if constexpr (std::is_same_v<Buffer, std::vector<u64>>) {
-    (void)device;
-    if (buffer.size() != count) buffer.assign(count, 0);
-  } else {
-    if (buffer.size() != count) {
-      buffer = Buffer(count, device);
-      buffer.zero();
-    }
-  }
-}
-
-float colourScaleOf(const forest::FeatureImageOptions& options) {
-  return options.useCIELab ? 1.0f / float(forest::kLabFixedPointScale) : 1.0f;
-}
-
-#if !HF_HAVE_CUDA
-[[noreturn]] void noCuda(const Device& device) {
-  throw Error("detection on " + device.toString() + " needs CUDA, but this build of HoughFusion was built without CUDA");
-}
-#endif
 
 }  // namespace
 
@@ -298,6 +207,9 @@ Detector::Detector(std::vector<forest::Tree> trees, DetectorOptions options, Dev
   } else {
 #if HF_HAVE_CUDA
     allocateGrid(s.deviceGrid, s.deviceSat, options_.grid, device_);
+    // Each thread has its own default stream: finish this thread's work, so that the
+    // next call may come from another thread.
+    synchronize(device_);
 #endif
   }
 }
@@ -365,6 +277,7 @@ void Detector::setOptions(const DetectorOptions& options) {
     }
     s.hasFrame = false;
   }
+  synchronize(device_);  // as in the constructor: the next call may come from another thread
   options_ = options;
 }
 
@@ -377,6 +290,7 @@ const std::vector<forest::Tree>& Detector::trees() const { return state_->trees;
 FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& depth, const Intrinsics& camera,
                                  StageTimings* timings) {
   State& s = *state_;
+  const DeviceGuard guard(device_);
   HF_REQUIRE(!depth.empty() && depth.sameSize(color),
              "detector: colour (" + std::to_string(color.width()) + "x" + std::to_string(color.height()) +
                  ") and depth (" + std::to_string(depth.width()) + "x" + std::to_string(depth.height()) +
@@ -551,6 +465,7 @@ FrameDetections Detector::detect(const Image<Rgb8>& color, const Image<float>& d
 
 std::vector<RegionVotes> Detector::retrieve(const std::vector<HoughRegion>& regions) {
   State& s = *state_;
+  const DeviceGuard guard(device_);
   HF_REQUIRE(s.hasFrame || regions.empty(), "detector: retrieve() needs a frame; call detect() first");
   std::vector<RegionVotes> out;
   const int C = s.classCount, M = s.orientationBins;
@@ -612,73 +527,6 @@ std::vector<RegionVotes> Detector::retrieve(const std::vector<HoughRegion>& regi
                                   : modalOrientation(orientation, histogram.data(), v.orientation);
       out.push_back(std::move(v));
     }
-  }
-  return out;
-}
-
-HoughSpace Detector::houghSpace() const {
-  const State& s = *state_;
-  HF_REQUIRE(s.hasFrame, "detector: houghSpace() needs a frame; call detect() first");
-  HoughSpace space;
-  space.geometry = s.params.grid;
-  space.totalVotes = double(s.total) * kFixedToVotes;
-  const std::vector<u64> grid = s.gridToHost(device_);
-  space.mass.resize(grid.size());
-  const double scale = s.total > 0 ? 1.0 / double(s.total) : 0.0;
-  for (std::size_t i = 0; i < grid.size(); ++i) space.mass[i] = float(double(grid[i]) * scale);
-  return space;
-}
-
-std::vector<EvaluationBlock> Detector::evaluationBlocks(int blockSize) {
-  State& s = *state_;
-  HF_REQUIRE(s.hasFrame, "detector: evaluationBlocks() needs a frame; call detect() first");
-  HF_REQUIRE(blockSize >= 1, "detector: the evaluation block size must be >= 1");
-  const HoughGeometry& g = s.params.grid;
-  const int bx = (g.nx + blockSize - 1) / blockSize, by = (g.ny + blockSize - 1) / blockSize,
-            bz = (g.nz + blockSize - 1) / blockSize;
-  const std::size_t blocks = std::size_t(bx) * by * bz;
-  const int C = s.classCount;
-  std::vector<u64> blockClass(blocks * C, 0);
-  if (device_.isCpu()) {
-    detail::blockClassesCpu(s.hostForest, s.images, s.params, s.reached.data(), blockSize, bx, by, C,
-                            blockClass.data());
-  } else {
-#if HF_HAVE_CUDA
-    ensureSize(s.deviceBlockClass, blocks * C, device_);
-    s.deviceBlockClass.zero();
-    detail::blockClassesCuda(s.deviceForest, s.images, s.params, s.deviceReached.data(), blockSize, bx, by,
-                             C, s.deviceBlockClass.data());
-    blockClass = s.deviceBlockClass.toHost();
-#else
-    noCuda(device_);
-#endif
-  }
-  const std::vector<u64> grid = s.gridToHost(device_);
-  std::vector<double> m(blocks, 0.0), mx(blocks, 0.0), my(blocks, 0.0), mz(blocks, 0.0);
-  for (int iz = 0; iz < g.nz; ++iz)
-    for (int iy = 0; iy < g.ny; ++iy) {
-      const u64* line = grid.data() + cellIndex(g, 0, iy, iz);
-      const std::size_t rowBlock = std::size_t(bx) * (std::size_t(iy / blockSize) + std::size_t(by) * (iz / blockSize));
-      for (int ix = 0; ix < g.nx; ++ix) {
-        if (line[ix] == 0) continue;
-        const double w = double(line[ix]);
-        const std::size_t b = rowBlock + std::size_t(ix / blockSize);
-        m[b] += w;
-        mx[b] += w * (ix + 0.5);
-        my[b] += w * (iy + 0.5);
-        mz[b] += w * (iz + 0.5);
-      }
-    }
-  std::vector<EvaluationBlock> out;
-  for (std::size_t b = 0; b < blocks; ++b) {
-    if (m[b] <= 0.0) continue;
-    EvaluationBlock block;
-    block.centre = metricPoint(g, mx[b] / m[b], my[b] / m[b], mz[b] / m[b]);
-    block.mass = float(m[b] / double(s.total));
-    std::vector<double> scores(static_cast<std::size_t>(C));
-    for (int c = 0; c < C; ++c) scores[std::size_t(c)] = double(blockClass[b * C + c]);
-    block.classId = eval::argmaxObjectClass(scores);
-    out.push_back(block);
   }
   return out;
 }

@@ -36,11 +36,14 @@ std::vector<eval::DepthEvaluation> evaluateForest(const std::vector<forest::Tree
   if (options.maxFrames > 0) frames = std::min(frames, options.maxFrames);
   HF_REQUIRE(frames > 0, "evaluation: the test set " + testFolder.string() + " has no frames");
 
-  // Check every depth before the long work starts.
+  // One detector for every depth (the trees are copied to the device once); every
+  // depth is checked before the long work starts.
+  DetectorOptions detectorOptions = options.detector;
+  detectorOptions.depth = options.startDepth;
+  Detector detector(trees, detectorOptions, device);
   for (int depth = options.startDepth; depth <= options.maxDepth; ++depth) {
-    DetectorOptions o = options.detector;
-    o.depth = depth;
-    Detector(trees, o, Device::cpu());
+    detectorOptions.depth = depth;
+    detector.checkOptions(detectorOptions);
   }
 
   std::vector<eval::DepthEvaluation> results;
@@ -49,9 +52,8 @@ std::vector<eval::DepthEvaluation> evaluateForest(const std::vector<forest::Tree
     const int k = depth - options.startDepth;
     const Progress part = progress.portion(double(k) / depthCount, double(k + 1) / depthCount,
                                            "depth " + std::to_string(depth));
-    DetectorOptions detectorOptions = options.detector;
     detectorOptions.depth = depth;
-    Detector detector(trees, detectorOptions, device);
+    detector.setOptions(detectorOptions);
 
     std::vector<eval::FrameCandidates> candidates(static_cast<std::size_t>(frames));
     eval::DepthEvaluation result;

@@ -1,14 +1,22 @@
 #include "detect/ForestTables.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <limits>
+
+#include "detect/DetectBackends.h"
+#include "hf/Config.h"
+#include "hf/core/Error.h"
 
 namespace hf::detect {
 
 ForestTables forestTablesOf(const forest::Tree& tree, int depth) {
   ForestTables totals;
   totals.walk = kernels::walkNodesOf(tree, depth);
+  totals.fullWalk = kernels::walkNodesOf(tree, INT_MAX);
+  totals.nodeDepth.reserve(tree.nodes.size());
+  for (const forest::TreeNode& node : tree.nodes) totals.nodeDepth.push_back(node.depth);
   const int n = tree.statisticsCount();
   totals.voteScale.assign(std::size_t(n), 0.0f);
   totals.classTotal.assign(std::size_t(n), 0);
@@ -59,6 +67,22 @@ ForestTables forestTablesOf(const forest::Tree& tree, int depth) {
     }
   }
   return totals;
+}
+
+void setWalkDepth(ForestTables& tables, int depth) {
+  detail::walkAtDepthCpu(tables.fullWalk.data(), tables.nodeDepth.data(), std::int64_t(tables.fullWalk.size()), depth,
+                         tables.walk.data());
+}
+
+void setWalkDepth(DeviceForestTables& tables, int depth) {
+#if HF_HAVE_CUDA
+  detail::walkAtDepthCuda(tables.fullWalk.data(), tables.nodeDepth.data(), std::int64_t(tables.fullWalk.size()), depth,
+                          tables.walk.data());
+#else
+  (void)tables;
+  (void)depth;
+  throw DeviceError("detector: changing the depth on a CUDA device needs CUDA, which this build lacks");
+#endif
 }
 
 }  // namespace hf::detect

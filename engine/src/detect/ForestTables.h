@@ -2,7 +2,9 @@
 // What the detector derives from each tree once (kernels::NodeTotalsView): per statistics
 // node the vote scale (object probability / votes in the cube), class and orientation
 // totals, the box of its votes' offsets and the weight of its orientation histogram; per vote entry the bin's centre
-// (kernels::VoteEntry); per node the walk node (WalkKernels.h) at the chosen depth.
+// (kernels::VoteEntry); per node the walk node (WalkKernels.h) at the chosen depth, and
+// what re-derives it for another depth without the tree: the walk node at the leaves and
+// the node's depth.
 
 #include <cstdint>
 #include <vector>
@@ -18,7 +20,9 @@ struct ForestTables {
   std::vector<float> voteScale;
   std::vector<std::uint32_t> classTotal, orientationTotal;
   std::vector<kernels::VoteEntry> votes;
-  std::vector<kernels::WalkNode> walk;
+  std::vector<kernels::WalkNode> walk;      // [nodeCount], at the chosen depth
+  std::vector<kernels::WalkNode> fullWalk;  // [nodeCount], at the leaves
+  std::vector<std::int32_t> nodeDepth;      // [nodeCount], root = 1
   std::vector<float> voteBox;  // [statisticsCount, 6]
   std::vector<std::uint32_t> orientationWeight;  // [statisticsCount], 2^-16
 
@@ -34,7 +38,8 @@ struct DeviceForestTables {
   DeviceBuffer<float> voteScale;
   DeviceBuffer<std::uint32_t> classTotal, orientationTotal;
   DeviceBuffer<kernels::VoteEntry> votes;
-  DeviceBuffer<kernels::WalkNode> walk;
+  DeviceBuffer<kernels::WalkNode> walk, fullWalk;
+  DeviceBuffer<std::int32_t> nodeDepth;
   DeviceBuffer<float> voteBox;
   DeviceBuffer<std::uint32_t> orientationWeight;
 
@@ -45,6 +50,8 @@ struct DeviceForestTables {
     d.orientationTotal = DeviceBuffer<std::uint32_t>::fromHost(host.orientationTotal, device);
     d.votes = DeviceBuffer<kernels::VoteEntry>::fromHost(host.votes, device);
     d.walk = DeviceBuffer<kernels::WalkNode>::fromHost(host.walk, device);
+    d.fullWalk = DeviceBuffer<kernels::WalkNode>::fromHost(host.fullWalk, device);
+    d.nodeDepth = DeviceBuffer<std::int32_t>::fromHost(host.nodeDepth, device);
     d.voteBox = DeviceBuffer<float>::fromHost(host.voteBox, device);
     d.orientationWeight = DeviceBuffer<std::uint32_t>::fromHost(host.orientationWeight, device);
     return d;
@@ -58,5 +65,11 @@ struct DeviceForestTables {
 
 /// The tables of `tree` walked to depth `depth` (root = 1).
 ForestTables forestTablesOf(const forest::Tree& tree, int depth);
+
+/// Re-derives `tables.walk` for depth `depth` from its fullWalk and nodeDepth, on the
+/// host (kernels::walkNodeAtDepth over parallelFor).
+void setWalkDepth(ForestTables& tables, int depth);
+/// The same on the device: `tables.walk` from its fullWalk and nodeDepth, no upload.
+void setWalkDepth(DeviceForestTables& tables, int depth);
 
 }  // namespace hf::detect

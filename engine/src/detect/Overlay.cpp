@@ -54,18 +54,12 @@ Image<Rgb8> renderDetectionOverlay(const Image<Rgb8>& colour, const std::vector<
   return image;
 }
 
-Image<Rgb8> renderHoughProjection(const HoughSpace& space, int scale, HoughView view) {
+namespace {
+
+/// `sum` ([h, w]) as a heat map normalised to its maximum, `scale` pixels per value.
+Image<Rgb8> heatMap(const std::vector<double>& sum, int w, int h, int scale) {
   HF_REQUIRE(scale >= 1, "Hough projection: the scale must be >= 1");
-  const HoughGeometry& g = space.geometry;
-  HF_REQUIRE(std::int64_t(space.mass.size()) == g.cellCount(), "Hough projection: the space has the wrong size");
-  const bool alongZ = view == HoughView::AlongZ;
-  const int w = g.nx, h = alongZ ? g.ny : g.nz;
-  std::vector<double> sum(std::size_t(w) * h, 0.0);
-  for (int iz = 0; iz < g.nz; ++iz)
-    for (int iy = 0; iy < g.ny; ++iy)
-      for (int ix = 0; ix < g.nx; ++ix)
-        sum[std::size_t(alongZ ? iy : iz) * w + ix] += space.mass[std::size_t(cellIndex(g, ix, iy, iz))];
-  const double peak = *std::max_element(sum.begin(), sum.end());
+  const double peak = sum.empty() ? 0.0 : *std::max_element(sum.begin(), sum.end());
   Image<Rgb8> image(w * scale, h * scale);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -75,6 +69,49 @@ Image<Rgb8> renderHoughProjection(const HoughSpace& space, int scale, HoughView 
       eval::fillRect(image, x * scale, y * scale, scale, scale, Rgb8{ramp(0.0), ramp(1.0), ramp(2.0)});
     }
   return image;
+}
+
+/// The space's cell masses summed along one axis, in double.
+std::vector<double> projectedSums(const HoughSpace& space, HoughView view) {
+  const HoughGeometry& g = space.geometry;
+  HF_REQUIRE(std::int64_t(space.mass.size()) == g.cellCount(), "Hough projection: the space has the wrong size");
+  const bool alongZ = view == HoughView::AlongZ;
+  const int w = g.nx, h = alongZ ? g.ny : g.nz;
+  std::vector<double> sum(std::size_t(w) * h, 0.0);
+  for (int iz = 0; iz < g.nz; ++iz)
+    for (int iy = 0; iy < g.ny; ++iy)
+      for (int ix = 0; ix < g.nx; ++ix)
+        sum[std::size_t(alongZ ? iy : iz) * w + ix] += space.mass[std::size_t(cellIndex(g, ix, iy, iz))];
+  return sum;
+}
+
+}  // namespace
+
+HoughProjection projectHoughSpace(const HoughSpace& space, HoughView view) {
+  const std::vector<double> sum = projectedSums(space, view);
+  HoughProjection projection;
+  projection.view = view;
+  projection.geometry = space.geometry;
+  projection.width = space.geometry.nx;
+  projection.height = view == HoughView::AlongZ ? space.geometry.ny : space.geometry.nz;
+  projection.totalVotes = space.totalVotes;
+  projection.mass.assign(sum.begin(), sum.end());
+  return projection;
+}
+
+Image<Rgb8> renderHoughProjection(const HoughSpace& space, int scale, HoughView view) {
+  HF_REQUIRE(scale >= 1, "Hough projection: the scale must be >= 1");
+  const bool alongZ = view == HoughView::AlongZ;
+  return heatMap(projectedSums(space, view), space.geometry.nx, alongZ ? space.geometry.ny : space.geometry.nz, scale);
+}
+
+Image<Rgb8> renderHoughProjection(const HoughProjection& projection, int scale) {
+  HF_REQUIRE(projection.width >= 0 && projection.height >= 0 &&
+                 projection.mass.size() == std::size_t(projection.width) * std::size_t(projection.height),
+             "Hough projection: " + std::to_string(projection.mass.size()) + " values for " +
+                 std::to_string(projection.width) + "x" + std::to_string(projection.height) + " pixels");
+  const std::vector<double> sum(projection.mass.begin(), projection.mass.end());
+  return heatMap(sum, projection.width, projection.height, scale);
 }
 
 }  // namespace hf::detect

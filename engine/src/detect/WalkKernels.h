@@ -57,6 +57,17 @@ inline std::vector<WalkNode> walkNodesOf(const forest::Tree& tree, int maxDepth)
   return out;
 }
 
+/// Walk node i of a tree descended to `maxDepth`, from its node descended to the leaves
+/// (`full` = walkNodesOf(tree, INT_MAX)[i]) and its depth (root = 1): the same node
+/// walkNodesOf(tree, maxDepth) makes, so a detector can change its depth on the device
+/// without the trees (Detector::setOptions).
+HF_HD_INLINE WalkNode walkNodeAtDepth(const WalkNode& full, std::int32_t nodeDepth, int maxDepth) {
+  if (full.left < 0 || nodeDepth < maxDepth) return full;
+  WalkNode stopped;
+  stopped.statistics = full.statistics;
+  return stopped;
+}
+
 /// forest::regionMeanDepthMm (depth) or regionMeanColour (colour) of a clipped region,
 /// without branches: a depth region without valid pixels sums 0 over 0 pixels, and
 /// 0/0 is the NaN that regionMeanDepthMm returns.

@@ -6,11 +6,15 @@
 #include <cstring>
 #include <exception>
 #include <optional>
+#include <set>
+#include <unistd.h>
 
 #include "hf/core/Error.h"
 #include "hf/core/NumberedName.h"
+#include "hf/forest/TrainingSchema.h"
 #include "hf/io/AtomicFile.h"
 #include "hf/io/Json.h"
+#include "hf/io/ParameterJson.h"
 
 namespace hf::forest {
 
@@ -18,78 +22,6 @@ namespace {
 
 constexpr const char* kFormat = "houghfusion-tree";
 constexpr int kVersion = 1;
-
-void writeParameters(io::JsonWriter& w, const TrainingParameters& p) {
-  w.beginObject();
-  w.field("trees", p.trees);
-  w.field("maxTrainingSamples", p.maxTrainingSamples);
-  w.field("featureCount", p.featureCount);
-  w.field("numThresholds", p.numThresholds);
-  w.field("samplesPerImage", p.samplesPerImage);
-  w.field("maxDepth", p.maxDepth);
-  w.field("minSampleCount", p.minSampleCount);
-  w.field("boxRadius", p.boxRadius);
-  w.field("regionSize", p.regionSize);
-  w.field("useCIELab", p.useCIELab);
-  w.field("useDepthFilling", p.useDepthFilling);
-  w.field("cacheSizeLimit", p.cacheSizeLimitMiB);
-  w.field("maxAdditionalSamples", p.maxAdditionalSamples);
-  w.field("percentageUsageOfDispersion", p.percentageUsageOfDispersion);
-  w.field("trainAllDepths", p.trainAllDepths);
-  w.field("randomBucketEachTree", p.randomBucketEachTree);
-  w.field("subsamplingType", toString(p.subsamplingType));
-  w.field("backgroundWeight", p.backgroundWeight);
-  w.field("relaxedOffsetUncertainty", p.relaxedOffsetUncertainty);
-  w.field("randomSeed", std::to_string(p.randomSeed));
-  w.field("voteBins", p.voteCube.bins);
-  w.field("voteCubeSize", p.voteCube.size);
-  w.field("orientationBins", p.orientation.bins);
-  w.endObject();
-}
-
-TrainingParameters readParameters(const io::JsonValue& v) {
-  v.requireOnlyKeys({"trees", "maxTrainingSamples", "featureCount", "numThresholds", "samplesPerImage", "maxDepth",
-                     "minSampleCount", "boxRadius", "regionSize", "useCIELab", "useDepthFilling", "cacheSizeLimit",
-                     "maxAdditionalSamples", "percentageUsageOfDispersion", "trainAllDepths", "randomBucketEachTree",
-                     "subsamplingType", "backgroundWeight", "relaxedOffsetUncertainty", "randomSeed", "voteBins",
-                     "voteCubeSize", "orientationBins"});
-  TrainingParameters p;
-  p.trees = v.field("trees").int32(1);
-  p.maxTrainingSamples = v.field("maxTrainingSamples").int32(1);
-  p.featureCount = v.field("featureCount").int32(1);
-  p.numThresholds = v.field("numThresholds").int32(1);
-  p.samplesPerImage = v.field("samplesPerImage").int32(1);
-  p.maxDepth = v.field("maxDepth").int32(1);
-  p.minSampleCount = v.field("minSampleCount").int32(1);
-  p.boxRadius = v.field("boxRadius").int32(0);
-  p.regionSize = v.field("regionSize").int32(1);
-  p.useCIELab = v.field("useCIELab").boolean();
-  p.useDepthFilling = v.field("useDepthFilling").boolean();
-  p.cacheSizeLimitMiB = v.field("cacheSizeLimit").integer(0);
-  p.maxAdditionalSamples = v.field("maxAdditionalSamples").int32(0);
-  p.percentageUsageOfDispersion = v.field("percentageUsageOfDispersion").number();
-  p.trainAllDepths = v.field("trainAllDepths").boolean();
-  p.randomBucketEachTree = v.field("randomBucketEachTree").boolean();
-  try {
-    p.subsamplingType = parseSubsamplingType(v.field("subsamplingType").string());
-  } catch (const Error& e) {
-    v.field("subsamplingType").fail(e.what());
-  }
-  p.backgroundWeight = v.field("backgroundWeight").number();
-  p.relaxedOffsetUncertainty = v.field("relaxedOffsetUncertainty").boolean();
-  const std::string seed = v.field("randomSeed").string();
-  try {
-    std::size_t used = 0;
-    p.randomSeed = std::stoull(seed, &used);
-    if (used != seed.size()) throw std::invalid_argument("trailing");
-  } catch (const std::exception&) {
-    v.field("randomSeed").fail("must be a decimal integer in a string, got '" + seed + "'");
-  }
-  p.voteCube.bins = v.field("voteBins").int32(1, 64);
-  p.voteCube.size = float(v.field("voteCubeSize").positiveNumber());
-  p.orientation.bins = v.field("orientationBins").int32(1, 64);
-  return p;
-}
 
 void writeRange(io::JsonWriter& w, const std::vector<std::uint32_t>& bins, const std::vector<std::uint32_t>& counts,
                 std::uint32_t begin, std::uint32_t end) {
@@ -161,7 +93,7 @@ std::string treeToJson(const Tree& tree) {
   w.field("tree", tree.index);
   w.field("classCount", tree.classCount);
   w.key("parameters");
-  writeParameters(w, tree.parameters);
+  io::writeParameters(w, trainingSchema(), tree.parameters);
   w.key("voteCube");
   w.beginObject();
   w.field("bins", tree.parameters.voteCube.bins);
@@ -221,7 +153,8 @@ Tree treeFromJson(std::string_view text, const std::string& name) {
   Tree tree;
   tree.index = root.field("tree").int32(0);
   tree.classCount = root.field("classCount").int32(1, 256);
-  tree.parameters = readParameters(root.field("parameters"));
+  tree.parameters = io::readParameters(root.field("parameters"), trainingSchema(), TrainingParameters(),
+                                       io::MissingParameters::Refuse);
   const io::JsonValue cube = root.field("voteCube");
   cube.requireOnlyKeys({"bins", "size_m"});
   if (cube.field("bins").int32() != tree.parameters.voteCube.bins ||
@@ -309,6 +242,64 @@ void writeForest(const std::filesystem::path& folder, const std::vector<Tree>& t
   for (std::size_t i = 0; i < trees.size(); ++i) {
     if (errors[i]) std::rethrow_exception(errors[i]);
     io::writeFileAtomic(folder / treeFileName(trees[i].index), bytes[i]);
+  }
+}
+
+namespace {
+
+/// `folder` as an absolute path without a trailing separator or ".", so that its name
+/// and its parent are the folder's own.
+std::filesystem::path folderPath(const std::filesystem::path& folder) {
+  std::filesystem::path path = std::filesystem::absolute(folder).lexically_normal();
+  if (path.filename().empty()) path = path.parent_path();
+  return path;
+}
+
+void moveFile(const std::filesystem::path& from, const std::filesystem::path& to) {
+  std::error_code ec;
+  std::filesystem::rename(from, to, ec);
+  if (ec) throw IoError("cannot move " + from.string() + " to " + to.string() + ": " + ec.message());
+}
+
+}  // namespace
+
+std::filesystem::path stagingFolder(const std::filesystem::path& folder) {
+  const std::filesystem::path target = folderPath(folder);
+  std::string name = ".";
+  name += target.filename().string();
+  name += ".staging-" + std::to_string(::getpid());
+  return target.parent_path() / name;
+}
+
+void replaceForest(const std::filesystem::path& folder, const std::vector<Tree>& trees) {
+  const std::filesystem::path target = folderPath(folder);
+  const std::filesystem::path staging = stagingFolder(folder);
+  HF_REQUIRE(!std::filesystem::exists(target) || std::filesystem::is_directory(target),
+             "cannot write the forest to " + target.string() + ": it exists and is not a folder");
+  std::error_code ec;
+  std::filesystem::remove_all(staging, ec);  // left by a process of the same id that died
+  try {
+    writeForest(staging, trees);
+    if (!std::filesystem::exists(target)) {
+      moveFile(staging, target);
+      return;
+    }
+    // An existing folder keeps its other files. The trees move in one by one (each move
+    // atomic), then its tree files that are not part of the new forest go, so that
+    // reading the folder gives exactly the new forest.
+    std::set<std::string> names;
+    for (const Tree& t : trees) names.insert(treeFileName(t.index));
+    for (const std::string& name : names) moveFile(staging / name, target / name);
+    std::vector<std::filesystem::path> stale;
+    for (const auto& e : std::filesystem::directory_iterator(target)) {
+      const std::string name = e.path().filename().string();
+      if (numberInName(name, "tree-", ".json.gz") && !names.count(name)) stale.push_back(e.path());
+    }
+    for (const auto& path : stale) std::filesystem::remove(path, ec);
+    std::filesystem::remove_all(staging, ec);
+  } catch (...) {
+    std::filesystem::remove_all(staging, ec);
+    throw;
   }
 }
 

@@ -215,21 +215,44 @@ std::size_t automaticCacheBytes(const Device& device) {
   return limit;
 }
 
+// Shares of a tree's work (hf::Progress and TrainingReport::treeFraction). The levels'
+// histograms and feature responses are most of it (Fast Forest on 2 cores: histograms
+// ~85 % of the wall, feature responses ~3 %; image loading, integral images and sampling
+// ~8 %, most of it in the first tree; leaf statistics < 1 %: docs/forest.md), and a
+// level's cost is in proportion to the samples of the nodes it splits.
+constexpr double kSamplingShare = 0.06;
+constexpr double kLeafShare = 0.01;
+constexpr double kLevelShare = 1.0 - kSamplingShare - kLeafShare;
+
+/// The work done of a tree's levels so far, in [0, 1], for a level about to split
+/// `samples` samples with `levelsLeft` splitting levels left (itself included). Levels
+/// further down split at most as many samples as this one (their nodes' samples are a
+/// subset of it), so the estimate of the rest is an upper bound that shrinks as levels
+/// finish: the fraction never goes back.
+double levelWorkDone(std::int64_t samplesDone, std::int64_t samples, int levelsLeft) {
+  const double rest = double(samples) * double(std::max(levelsLeft, 0));
+  const double total = double(samplesDone) + rest;
+  return total > 0.0 ? double(samplesDone) / total : 1.0;
+}
+
 /// Everything one tree's training needs.
 class TreeTrainer {
  public:
   TreeTrainer(const io::DatasetReader& reader, const TrainingParameters& p, int tree, int classCount,
               const Device& device, detail::ImageStore& store, detail::LevelBackend& backend,
-              const Progress& progress, StageTimings* timings)
+              const Progress& progress, StageTimings* timings, const TrainingObserver& observer, int trees)
       : reader_(reader), p_(p), treeIndex_(tree), classCount_(classCount), device_(device), store_(store),
-        backend_(backend), progress_(progress), timings_(timings) {}
+        backend_(backend), progress_(progress), timings_(timings), observer_(observer), trees_(trees) {}
 
   Tree run() {
     frames_ = framesOfTree(reader_.frameCount(), p_, treeIndex_);
     batches_ = store_.batches(frames_);
     drawSamples();
     grow();
-    return finish();
+    report(TrainingReport::Stage::LeafStatistics, kSamplingShare + kLevelShare);
+    Tree tree = finish();
+    report(TrainingReport::Stage::TreeDone, 1.0);
+    return tree;
   }
 
  private:
@@ -247,8 +270,28 @@ class TreeTrainer {
     return first;
   }
 
+  /// Sets the tree's fraction done and tells the observer where training is.
+  void report(TrainingReport::Stage stage, double treeFraction, int level = 0, std::int64_t nodesOpen = 0,
+              std::int64_t samples = 0) {
+    progress_.update(treeFraction);
+    if (!observer_) return;
+    TrainingReport r;
+    r.stage = stage;
+    r.tree = treeIndex_;
+    r.trees = trees_;
+    r.level = level;
+    r.maxDepth = p_.maxDepth;
+    r.nodesOpen = nodesOpen;
+    r.samples = samples;
+    r.treeSamples = std::int64_t(samples_.size());
+    r.nodes = std::int64_t(nodes_.size());
+    r.treeFraction = treeFraction;
+    observer_(r);
+  }
+
   void drawSamples() {
     progress_.setStage("loading images");
+    report(TrainingReport::Stage::Sampling, 0.0);
     for (std::size_t b = 0; b < batches_.size(); ++b) {
       const std::vector<const detail::CachedImage*> images = store_.acquire(batches_[b]);
       ScopedTimer timer(timings_, "sampling");
@@ -280,6 +323,7 @@ class TreeTrainer {
         quats_.insert(quats_.end(), perImageQ[i].begin(), perImageQ[i].end());
       }
       progress_.throwIfCancelled();
+      report(TrainingReport::Stage::Sampling, kSamplingShare * double(b + 1) / double(batches_.size()));
     }
     HF_REQUIRE(!samples_.empty(), reader_.folder().string() + ": no training samples: none of the " +
                                       std::to_string(frames_.size()) + " images has a pixel with valid depth");
@@ -334,10 +378,10 @@ class TreeTrainer {
       backend_.setSamples(samples_);
     }
 
+    std::int64_t samplesDone = 0;  // the samples of the levels split so far (their work)
     for (int level = 1; !current.empty(); ++level) {
       progress_.throwIfCancelled();
       progress_.setStage("level " + std::to_string(level));
-      progress_.update(double(level - 1) / double(p_.maxDepth));
       // The level's bookkeeping (class counts, objectives, features) counts as partition.
       ScopedTimer setupTimer(timings_, "partition");
       // Which nodes split, and with which objective.
@@ -363,6 +407,12 @@ class TreeTrainer {
         objective.push_back(offset ? detail::kOffsetObjective : detail::kClassObjective);
       }
       if (active.empty()) break;
+      std::int64_t levelSamples = 0;
+      for (int node : active) levelSamples += count_[std::size_t(node)];
+      report(TrainingReport::Stage::Level,
+             kSamplingShare + kLevelShare * levelWorkDone(samplesDone, levelSamples, p_.maxDepth - level), level,
+             std::int64_t(active.size()), levelSamples);
+      samplesDone += levelSamples;
 
       std::vector<Feature> features(static_cast<std::size_t>(F));
       for (int f = 0; f < F; ++f) features[std::size_t(f)] = randomFeature(p_, treeIndex_, level, f);
@@ -508,7 +558,6 @@ class TreeTrainer {
       backend_.permuteSamples(source);
       current = std::move(next);
     }
-    progress_.update(1.0);
   }
 
   /// v[i] = former v[source[i]], through `scratch` (kept, so its memory is not fresh at
@@ -654,6 +703,8 @@ class TreeTrainer {
   detail::LevelBackend& backend_;
   Progress progress_;
   StageTimings* timings_;
+  const TrainingObserver& observer_;
+  int trees_;
 
   std::vector<std::int64_t> frames_;
   std::vector<std::vector<std::int64_t>> batches_;
@@ -710,14 +761,15 @@ struct Session {
 }  // namespace
 
 std::vector<Tree> trainForest(const std::filesystem::path& folder, const TrainingParameters& parameters,
-                              const Device& device, const Progress& progress, StageTimings* timings) {
+                              const Device& device, const Progress& progress, StageTimings* timings,
+                              const TrainingObserver& observer) {
   Session session(folder, parameters, device, timings);
   std::vector<Tree> trees;
   for (int t = 0; t < parameters.trees; ++t) {
     const Progress part = progress.portion(double(t) / parameters.trees, double(t + 1) / parameters.trees,
                                            "tree " + std::to_string(t + 1) + "/" + std::to_string(parameters.trees));
     TreeTrainer trainer(session.reader, parameters, t, session.classCount, device, *session.store, *session.backend,
-                        part, timings);
+                        part, timings, observer, parameters.trees);
     trees.push_back(trainer.run());
     part.finish();
   }
@@ -725,12 +777,13 @@ std::vector<Tree> trainForest(const std::filesystem::path& folder, const Trainin
 }
 
 Tree trainTree(const std::filesystem::path& folder, const TrainingParameters& parameters, int treeIndex,
-               const Device& device, const Progress& progress, StageTimings* timings) {
+               const Device& device, const Progress& progress, StageTimings* timings,
+               const TrainingObserver& observer) {
   HF_REQUIRE(treeIndex >= 0 && treeIndex < parameters.trees, "trainTree: tree index " + std::to_string(treeIndex) +
                                                                  " outside [0, " + std::to_string(parameters.trees) + ")");
   Session session(folder, parameters, device, timings);
   TreeTrainer trainer(session.reader, parameters, treeIndex, session.classCount, device, *session.store,
-                      *session.backend, progress, timings);
+                      *session.backend, progress, timings, observer, parameters.trees);
   return trainer.run();
 }
 

@@ -125,6 +125,7 @@ std::int64_t DatasetWriter::write(DatasetFrame frame) {
   notFull_.wait(lock, [&] { return queue_.size() < options_.queueCapacity || error_; });
   rethrowIfFailed();
   queue_.push_back(std::move(frame));
+  ++pending_;
   notEmpty_.notify_one();
   return index;
 }
@@ -151,6 +152,11 @@ std::int64_t DatasetWriter::framesWritten() const {
   return written_;
 }
 
+std::int64_t DatasetWriter::queued() const {
+  std::lock_guard lock(mutex_);
+  return pending_;
+}
+
 void DatasetWriter::workerLoop() {
   for (;;) {
     DatasetFrame frame;
@@ -166,10 +172,12 @@ void DatasetWriter::workerLoop() {
       writeFrame(frame);
       std::lock_guard lock(mutex_);
       ++written_;
+      --pending_;
     } catch (...) {
       std::lock_guard lock(mutex_);
       if (!error_) error_ = std::current_exception();
       // Frames still queued would be written after a gap; drop them and wake writers.
+      pending_ -= std::int64_t(queue_.size()) + 1;
       queue_.clear();
       notFull_.notify_all();
     }

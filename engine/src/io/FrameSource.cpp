@@ -17,7 +17,8 @@ namespace {
 
 constexpr const char* kExpected =
     "expected a TUM folder (rgb.txt), a 7-Scenes folder (frame-*.pose.txt), a dataset folder "
-    "(camera.json + frame-*.json, or a folder of such folders), an .oni file, or 'openni' for the first live device";
+    "(camera.json + frame-*.json, or a folder of such folders), an .oni file, 'openni' for the first live device "
+    "or 'openni:<uri>' for a given one";
 
 bool endsWithOni(const std::string& location) {
   if (location.size() < 4) return false;
@@ -48,7 +49,7 @@ FrameRead FrameSource::read(std::chrono::milliseconds) {
 }
 
 SourceKind detectSourceKind(const std::string& location) {
-  if (location == "openni") return SourceKind::OpenNIDevice;
+  if (location == "openni" || location.rfind("openni:", 0) == 0) return SourceKind::OpenNIDevice;
   const std::filesystem::path path(location);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw Error("'" + location + "' does not exist; " + kExpected);

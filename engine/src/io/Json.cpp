@@ -110,6 +110,14 @@ void JsonValue::requireOnlyKeys(std::initializer_list<std::string_view> known) c
   }
 }
 
+std::vector<std::string> JsonValue::keys() const {
+  requireObject();
+  std::vector<std::string> result;
+  for (auto member = value_->MemberBegin(); member != value_->MemberEnd(); ++member)
+    result.emplace_back(member->name.GetString(), member->name.GetStringLength());
+  return result;
+}
+
 bool JsonValue::has(std::string_view key) const {
   requireObject();
   return value_->FindMember(rapidjson::Value(rapidjson::StringRef(key.data(), key.size()))) !=

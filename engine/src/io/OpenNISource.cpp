@@ -10,7 +10,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -116,6 +118,44 @@ Intrinsics intrinsicsFromFov(int width, int height, float hfov, float vfov) {
   return intrinsics;
 }
 
+using Clock = std::chrono::steady_clock;
+
+constexpr std::chrono::milliseconds kWaitSlice{50};       // how soon interrupt() is seen
+constexpr std::chrono::milliseconds kRecordingWait{2000};  // longer means the recording ended
+constexpr std::chrono::milliseconds kLiveNextWait{5000};   // next() on a live device
+
+constexpr const char* kDevicePrefix = "openni:";
+
+// OpenNI2 lists every recording opened in this process among its devices, and keeps it
+// there after it is closed, so ANY_DEVICE could mean a file. Sensors have URIs such as
+// "1d27/0601@1/4"; recordings have absolute paths.
+bool isLiveDeviceUri(const std::string& uri) {
+  std::error_code error;
+  return !uri.empty() && uri.front() != '/' && !std::filesystem::is_regular_file(uri, error);
+}
+
+// Called with the runtime up (an OpenNIRuntimeLease alive).
+std::vector<OpenNIDeviceInfo> liveDevices() {
+  openni::Array<openni::DeviceInfo> devices;
+  openni::OpenNI::enumerateDevices(&devices);
+  std::vector<OpenNIDeviceInfo> live;
+  for (int i = 0; i < devices.getSize(); ++i) {
+    const openni::DeviceInfo& device = devices[i];
+    if (!isLiveDeviceUri(device.getUri())) continue;
+    live.push_back(OpenNIDeviceInfo{device.getUri(), device.getName(), device.getVendor(), device.getUsbVendorId(),
+                                    device.getUsbProductId()});
+  }
+  return live;
+}
+
+std::string deviceList(const std::vector<OpenNIDeviceInfo>& devices) {
+  if (devices.empty()) return "none is connected";
+  std::string list = "connected: ";
+  for (std::size_t i = 0; i < devices.size(); ++i)
+    list += (i ? ", " : "") + devices[i].uri + " (" + devices[i].vendor + " " + devices[i].name + ")";
+  return list;
+}
+
 struct FileDescriptor {
   int fd = -1;
   FileDescriptor() = default;
@@ -128,7 +168,9 @@ struct FileDescriptor {
 
 class OpenNISource final : public FrameSource {
  public:
-  OpenNISource(std::string location, bool live) : location_(std::move(location)), live_(live) {
+  // `deviceUri`: the live device to open; empty for the first one (or a recording).
+  OpenNISource(std::string location, bool live, std::string deviceUri)
+      : location_(std::move(location)), live_(live), deviceUri_(std::move(deviceUri)) {
     if (!live_) openFile();
     lease_ = std::make_unique<OpenNIRuntimeLease>();
     start();
@@ -137,23 +179,23 @@ class OpenNISource final : public FrameSource {
   OpenNISource(const OpenNISource&) = delete;
   OpenNISource& operator=(const OpenNISource&) = delete;
 
+  // A recording's next() ignores interrupt() (it never waits long); the flag stays for
+  // the next read().
   std::optional<Frame> next() override {
-    if (ended_ || (frameCount_ && position_ >= *frameCount_)) return std::nullopt;
-    if (!readPair()) {
-      ended_ = true;  // a recording short of its frame count: do not wait again per call
-      return std::nullopt;
+    FrameRead result = readFrame(kLiveNextWait, live_);
+    switch (result.status) {
+      case ReadStatus::Frame: return std::move(result.frame);
+      case ReadStatus::End: return std::nullopt;
+      case ReadStatus::Timeout:
+        throw Error("no frame from the OpenNI2 device " + location_ + " within 5 s: " + extendedError());
+      case ReadStatus::Interrupted: throw Cancelled();
     }
-    Frame frame;
-    frame.index = position_;
-    frame.timestamp = double(pairedDepth_.getTimestamp()) * 1e-6;
-    frame.depth = convertDepth(pairedDepth_);
-    frame.color = hasColor_ ? convertColor(pairedColor_)
-                            : Image<Rgb8>(frame.depth.width(), frame.depth.height());
-    pairedDepth_.release();
-    pairedColor_.release();
-    ++position_;
-    return frame;
+    return std::nullopt;
   }
+
+  FrameRead read(std::chrono::milliseconds timeout) override { return readFrame(timeout, true); }
+
+  void interrupt() override { interrupted_.store(true); }
 
   std::optional<std::int64_t> frameCount() const override { return frameCount_; }
 
@@ -170,7 +212,7 @@ class OpenNISource final : public FrameSource {
       start();
     }
     while (position_ < index) {
-      if (!readPair())
+      if (readPair(Clock::time_point::max(), false) != Wait::Frame)
         throw Error("cannot seek in " + location_ + " to frame " + std::to_string(index) +
                     ": the recording ended at frame " + std::to_string(position_));
       pairedDepth_.release();
@@ -225,7 +267,7 @@ class OpenNISource final : public FrameSource {
     // is closed before that (a source opened and dropped at once on a busy machine), the
     // flag is set again after close() cleared it, close() kills the thread after 3 s and
     // the process crashes later. A first frame proves the thread runs; it stays queued.
-    if (!live_) waitForFrame();
+    if (!live_) waitForFrame(Clock::now() + kRecordingWait, false);
   }
 
   void stop() noexcept {
@@ -246,11 +288,7 @@ class OpenNISource final : public FrameSource {
 
   void openDevice() {
     if (live_) {
-      const std::string uri = firstLiveDeviceUri();
-      if (uri.empty())
-        throw Error(
-            "no OpenNI2 device found: is the sensor plugged in and powered, and may this user open "
-            "it (udev rules for /dev/bus/usb)? To play a recording, pass the path of an .oni file");
+      const std::string uri = liveDeviceUri();
       if (device_.open(uri.c_str()) != openni::STATUS_OK)
         throw Error("cannot open the OpenNI2 device " + uri + ": " + extendedError());
     } else if (device_.open(uri_.c_str()) != openni::STATUS_OK) {
@@ -261,18 +299,20 @@ class OpenNISource final : public FrameSource {
     if (live_) device_.setDepthColorSyncEnabled(true);
   }
 
-  // OpenNI2 lists every recording opened in this process among its devices, and keeps it
-  // there after it is closed, so ANY_DEVICE could mean a file. Sensors have URIs such as
-  // "1d27/0601@1/4"; recordings have absolute paths.
-  static std::string firstLiveDeviceUri() {
-    openni::Array<openni::DeviceInfo> devices;
-    openni::OpenNI::enumerateDevices(&devices);
-    for (int i = 0; i < devices.getSize(); ++i) {
-      const std::string uri = devices[i].getUri();
-      std::error_code error;
-      if (!uri.empty() && uri.front() != '/' && !std::filesystem::is_regular_file(uri, error)) return uri;
+  // The URI of the device asked for: the first live one, or deviceUri_ if connected.
+  std::string liveDeviceUri() const {
+    const std::vector<OpenNIDeviceInfo> devices = liveDevices();
+    if (deviceUri_.empty()) {
+      if (devices.empty())
+        throw Error(
+            "no OpenNI2 device found: is the sensor plugged in and powered, and may this user open "
+            "it (udev rules for /dev/bus/usb)? To play a recording, pass the path of an .oni file");
+      return devices.front().uri;
     }
-    return {};
+    for (const OpenNIDeviceInfo& device : devices)
+      if (device.uri == deviceUri_) return device.uri;
+    throw Error("no OpenNI2 device with URI \"" + deviceUri_ + "\" is connected (" + deviceList(devices) +
+                "): is it plugged in and powered, and may this user open it (udev rules for /dev/bus/usb)?");
   }
 
   void createStreams() {
@@ -337,16 +377,49 @@ class OpenNISource final : public FrameSource {
     intrinsics_.validate(location_);
   }
 
+  enum class Wait { Frame, Timeout, Interrupted };
+
+  // One read: the next frame, End at the end of a recording, Timeout when a live device
+  // sent nothing within `timeout`, Interrupted after interrupt() when `interruptible`.
+  FrameRead readFrame(std::chrono::milliseconds timeout, bool interruptible) {
+    FrameRead result;
+    if (ended_ || (frameCount_ && position_ >= *frameCount_)) return result;
+    const Clock::time_point deadline = Clock::now() + std::max(timeout, std::chrono::milliseconds(0));
+    switch (readPair(deadline, interruptible)) {
+      case Wait::Interrupted: result.status = ReadStatus::Interrupted; return result;
+      case Wait::Timeout:
+        if (live_) {
+          result.status = ReadStatus::Timeout;
+          return result;
+        }
+        ended_ = true;  // a recording short of its frame count: do not wait again per call
+        return result;
+      case Wait::Frame: break;
+    }
+    Frame frame;
+    frame.index = position_;
+    frame.timestamp = double(pairedDepth_.getTimestamp()) * 1e-6;
+    frame.depth = convertDepth(pairedDepth_);
+    frame.color = hasColor_ ? convertColor(pairedColor_) : Image<Rgb8>(frame.depth.width(), frame.depth.height());
+    pairedDepth_.release();
+    pairedColor_.release();
+    ++position_;
+    result.status = ReadStatus::Frame;
+    result.frame = std::move(frame);
+    return result;
+  }
+
   // Waits for the next depth frame and its colour partner. A recording numbers the frames
   // of its streams alike, so partners share a frame index; a live sensor's counters are
   // independent, so there partners are the frames closest in time (within half a frame
-  // period). A frame without a partner is dropped. False at the end of a recording.
-  bool readPair() {
+  // period). A frame without a partner is dropped. A live device waits until `deadline`;
+  // a recording up to kRecordingWait per frame (Timeout: it ended).
+  Wait readPair(Clock::time_point deadline, bool interruptible) {
     for (;;) {
       if (!hasColor_ && !depthQueue_.empty()) {
         pairedDepth_ = depthQueue_.front();
         depthQueue_.pop_front();
-        return true;
+        return Wait::Frame;
       }
       while (!depthQueue_.empty() && !colorQueue_.empty()) {
         const openni::VideoFrameRef& d = depthQueue_.front();
@@ -359,36 +432,44 @@ class OpenNISource final : public FrameSource {
           pairedColor_ = c;
           depthQueue_.pop_front();
           colorQueue_.pop_front();
-          return true;
+          return Wait::Frame;
         }
         const bool depthOlder = live_ ? d.getTimestamp() < c.getTimestamp() : d.getFrameIndex() < c.getFrameIndex();
         (depthOlder ? depthQueue_ : colorQueue_).pop_front();
       }
-      if (!waitForFrame()) return false;
+      const Wait wait = waitForFrame(live_ ? deadline : Clock::now() + kRecordingWait, interruptible);
+      if (wait != Wait::Frame) return wait;
     }
   }
 
-  bool waitForFrame() {
+  // Queues the next frame of either stream. Waits in slices of kWaitSlice, so that an
+  // interrupt() is seen soon; the frames already queued are kept either way.
+  Wait waitForFrame(Clock::time_point deadline, bool interruptible) {
     openni::VideoStream* streams[2] = {&depth_, &color_};
-    int ready = -1;
-    // A recording in manual playback answers at once; waiting longer means it ended.
-    const int timeoutMs = live_ ? 5000 : 2000;
-    const openni::Status status = openni::OpenNI::waitForAnyStream(streams, hasColor_ ? 2 : 1, &ready, timeoutMs);
-    if (status == openni::STATUS_TIME_OUT) {
-      if (live_) throw Error("no frame from the OpenNI2 device within 5 s: " + extendedError());
-      return false;
+    for (;;) {
+      if (interruptible && interrupted_.exchange(false)) return Wait::Interrupted;
+      const Clock::time_point now = Clock::now();
+      const auto left = deadline > now ? std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now)
+                                       : std::chrono::milliseconds(0);
+      int ready = -1;
+      const int sliceMs = int(std::min(left, kWaitSlice).count());
+      const openni::Status status = openni::OpenNI::waitForAnyStream(streams, hasColor_ ? 2 : 1, &ready, sliceMs);
+      if (status == openni::STATUS_TIME_OUT) {
+        if (Clock::now() >= deadline) return Wait::Timeout;
+        continue;
+      }
+      if (status != openni::STATUS_OK || ready < 0 || ready > 1)
+        throw Error("waiting for a frame of " + location_ + " failed: " + extendedError());
+      openni::VideoFrameRef frame;
+      if (streams[ready]->readFrame(&frame) != openni::STATUS_OK)
+        throw Error("cannot read a frame of " + location_ + ": " + extendedError());
+      auto& queue = ready == 0 ? depthQueue_ : colorQueue_;
+      queue.push_back(frame);
+      // A stream that runs ahead of the other cannot have partners that far back.
+      constexpr std::size_t kMaxQueued = 8;
+      if (queue.size() > kMaxQueued) queue.pop_front();
+      return Wait::Frame;
     }
-    if (status != openni::STATUS_OK || ready < 0 || ready > 1)
-      throw Error("waiting for a frame of " + location_ + " failed: " + extendedError());
-    openni::VideoFrameRef frame;
-    if (streams[ready]->readFrame(&frame) != openni::STATUS_OK)
-      throw Error("cannot read a frame of " + location_ + ": " + extendedError());
-    auto& queue = ready == 0 ? depthQueue_ : colorQueue_;
-    queue.push_back(frame);
-    // A stream that runs ahead of the other cannot have partners that far back.
-    constexpr std::size_t kMaxQueued = 8;
-    if (queue.size() > kMaxQueued) queue.pop_front();
-    return true;
   }
 
   void checkFrameSize(const openni::VideoFrameRef& frame, int bytesPerPixel, const char* what) const {
@@ -436,6 +517,8 @@ class OpenNISource final : public FrameSource {
   std::unique_ptr<OpenNIRuntimeLease> lease_;
   std::string location_;
   bool live_ = false;
+  std::string deviceUri_;  // the live device asked for; empty: the first
+  std::atomic<bool> interrupted_{false};
   FileDescriptor file_;  // the recording, held open so that uri_ stays unique
   std::string uri_;  // what OpenNI2 opens
   openni::Device device_;
@@ -456,8 +539,19 @@ class OpenNISource final : public FrameSource {
 
 }  // namespace
 
+std::vector<OpenNIDeviceInfo> listOpenNIDevices() {
+  OpenNIRuntimeLease lease;
+  return liveDevices();
+}
+
 std::unique_ptr<FrameSource> openOpenNISource(const std::string& location) {
-  return std::make_unique<OpenNISource>(location, location == "openni");
+  if (location == "openni") return std::make_unique<OpenNISource>(location, true, std::string());
+  if (location.rfind(kDevicePrefix, 0) == 0) {
+    const std::string uri = location.substr(std::string(kDevicePrefix).size());
+    if (uri.empty()) throw Error("cannot open " + location + ": no device URI after \"openni:\"");
+    return std::make_unique<OpenNISource>(location, true, uri);
+  }
+  return std::make_unique<OpenNISource>(location, false, std::string());
 }
 
 }  // namespace hf::io
@@ -476,6 +570,8 @@ extern "C" const char* __lsan_default_options() { return "print_suppressions=0";
 #else  // HF_HAVE_OPENNI2
 
 namespace hf::io {
+
+std::vector<OpenNIDeviceInfo> listOpenNIDevices() { return {}; }
 
 std::unique_ptr<FrameSource> openOpenNISource(const std::string& location) {
   throw Error("cannot open " + location +

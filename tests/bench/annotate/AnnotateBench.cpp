@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "hf/annotate/AnnotationPipeline.h"
+#include "hf/session/AnnotateSource.h"
 #include "hf/annotate/Mask.h"
 #include "hf/annotate/ObjectPose.h"
 #include "hf/core/DeviceBuffer.h"
@@ -255,7 +256,7 @@ void BM_AnnotateSynthetic(benchmark::State& state) {
       io::DatasetWriter::Options writerOptions;
       annotate::DatasetSink sink(out, io::DatasetInfo{source.intrinsics(), 0.001}, writerOptions);
       state.ResumeTiming();
-      const annotate::AnnotationSummary summary = annotate::annotateSource(source, project, sink, device, run);
+      const annotate::AnnotationSummary summary = session::annotateSource(source, project, sink, device, run);
       state.PauseTiming();
       lost += summary.framesLost;
       seconds += summary.seconds - callbackSeconds;

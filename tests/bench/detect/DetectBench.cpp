@@ -7,6 +7,12 @@
 // trees of depth 15 whose nodes all carry statistics (48 voting bins each), which cost
 // the same to traverse and vote with as trained ones. Counters: ms per stage and frame,
 // frames/s, votes cast, CPU time of all threads per frame.
+//
+// BM_HoughView*: what a Hough-space view costs per frame after detection: the whole
+// grid downloaded and projected on the host (houghSpace + projectHoughSpace) against
+// the projection reduced where the grid lies (houghProjection), and the cells above a
+// threshold compacted there (houghCellsAbove). Time per view; counters: bytes brought
+// back, cells found.
 
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -18,6 +24,7 @@
 
 #include "../../engine/detect/DetectTestSupport.h"
 #include "hf/detect/Detector.h"
+#include "hf/detect/Overlay.h"
 #include "hf/forest/FeatureImages.h"
 #include "hf/forest/ForestFile.h"
 #include "hf/io/DatasetReader.h"
@@ -119,6 +126,47 @@ void BM_DetectCuda(benchmark::State& state) {
   detectFrame(state, Device::cuda());
 }
 BENCHMARK(BM_DetectCuda)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// Args: 0 = houghSpace + projectHoughSpace on the host, 1 = houghProjection, 2 =
+/// houghCellsAbove (cells of at least 2e-6 of the votes, about 8x a uniform cell's share).
+void houghView(benchmark::State& state, Device device) {
+  Fixture& f = fixture();
+  detect::Detector detector(f.trees, {}, device);
+  detector.detect(f.colour, f.depth, f.camera);
+  const int way = int(state.range(0));
+  double bytes = 0.0;
+  for (auto _ : state) {
+    if (way == 0) {
+      const detect::HoughSpace space = detector.houghSpace();
+      const detect::HoughProjection projection = detect::projectHoughSpace(space, detect::HoughView::AlongZ);
+      benchmark::DoNotOptimize(projection.mass.data());
+      bytes = double(space.mass.size() * sizeof(std::uint64_t));
+    } else if (way == 1) {
+      const detect::HoughProjection projection = detector.houghProjection(detect::HoughView::AlongZ);
+      benchmark::DoNotOptimize(projection.mass.data());
+      bytes = double(projection.mass.size() * sizeof(float));
+    } else {
+      const std::vector<detect::HoughCell> cells = detector.houghCellsAbove(2e-6f, 100000);
+      benchmark::DoNotOptimize(cells.data());
+      const detect::HoughGeometry& g = detector.options().grid;
+      bytes = double(std::size_t(g.ny) * g.nz * sizeof(std::int32_t) + cells.size() * 16);
+      state.counters["cells"] = double(cells.size());
+    }
+  }
+  state.counters["bytes_back"] = bytes;
+}
+
+void BM_HoughViewCpu(benchmark::State& state) { houghView(state, Device::cpu()); }
+BENCHMARK(BM_HoughViewCpu)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_HoughViewCuda(benchmark::State& state) {
+  if (cudaDeviceCount() == 0) {
+    state.SkipWithError("no CUDA GPU");
+    return;
+  }
+  houghView(state, Device::cuda());
+}
+BENCHMARK(BM_HoughViewCuda)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace hf::bench

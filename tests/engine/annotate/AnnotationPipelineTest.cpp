@@ -1,8 +1,9 @@
 // The annotation pipeline on a small synthetic TUM sequence with Kinect noise: masks
 // against the generator's exact masks, poses, appending and refusing, a failing writer
-// mid-run, cancelling, and one-click placement.
+// mid-run, cancelling, click parsing and one-click placement.
 
 #include "hf/annotate/AnnotationPipeline.h"
+#include "hf/session/AnnotateSource.h"
 #include "hf/annotate/BopExport.h"
 
 #include <gtest/gtest.h>
@@ -75,7 +76,7 @@ RunResult annotateInto(const fs::path& out, AnnotationProject project, bool appe
   io::DatasetWriter::Options options = writerOptions();
   options.append = append;
   DatasetSink sink(out, io::DatasetInfo{source->intrinsics(), 0.001}, options);
-  return RunResult{annotateSource(*source, project, sink, Device::cpu(), run), out};
+  return RunResult{session::annotateSource(*source, project, sink, Device::cpu(), run), out};
 }
 
 double meanIou(const fs::path& annotated, const fs::path& truth) {
@@ -210,6 +211,7 @@ class FailingSink : public FrameSink {
   }
   void close() override { inner_.close(); }
   std::int64_t framesWritten() const override { return inner_.framesWritten(); }
+  std::int64_t framesQueued() const override { return inner_.framesQueued(); }
   std::string location() const override { return inner_.location(); }
 
  private:
@@ -226,7 +228,7 @@ TEST(AnnotationPipeline, AFailingWriterStopsWithAClearErrorAndKeepsTheFramesWrit
   try {
     AnnotationRun run;
     run.maxFrames = kFrames;
-    annotateSource(*source, project, sink, Device::cpu(), run);
+    session::annotateSource(*source, project, sink, Device::cpu(), run);
     FAIL() << "the writer failure must stop the run";
   } catch (const Error& e) {
     const std::string message = e.what();
@@ -285,7 +287,7 @@ TEST(AnnotationPipeline, AFileSystemThatFillsUpMidRunStopsWithAClearErrorAndLeav
   };
   std::string message;
   try {
-    annotateSource(*source, project, sink, Device::cpu(), run);
+    session::annotateSource(*source, project, sink, Device::cpu(), run);
   } catch (const Error& e) {
     message = e.what();
   }
@@ -324,8 +326,28 @@ TEST(AnnotationPipeline, CancellingKeepsTheFramesWritten) {
   AnnotationProject project = projectFor("tiny-orbit", true);
   const auto source = io::openFrameSource(project.source);
   DatasetSink sink(out, io::DatasetInfo{source->intrinsics(), 0.001}, writerOptions());
-  EXPECT_THROW(annotateSource(*source, project, sink, Device::cpu(), run, progress), Cancelled);
+  EXPECT_THROW(session::annotateSource(*source, project, sink, Device::cpu(), run, progress), Cancelled);
   EXPECT_EQ(io::DatasetReader(out).frameCount(), 2);
+}
+
+TEST(AnnotationPipeline, ClicksParseAsPixelAndOptionalFrame) {
+  const ClickRequest plain = parseClick("320,240");
+  EXPECT_EQ(plain.u, 320);
+  EXPECT_EQ(plain.v, 240);
+  EXPECT_EQ(plain.frame, 0);
+  const ClickRequest atFrame = parseClick("12,7@15");
+  EXPECT_EQ(atFrame.u, 12);
+  EXPECT_EQ(atFrame.v, 7);
+  EXPECT_EQ(atFrame.frame, 15);
+  EXPECT_EQ(atFrame.classId, 1) << "the rest keeps its defaults";
+  for (const char* bad : {"middle", "1,2,3", "-1,5", "4,5@-2", "4,5@", "4,5@6x", ""}) {
+    try {
+      parseClick(bad);
+      ADD_FAILURE() << "'" << bad << "' is no click";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("'") + bad + "' is not a pixel"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(AnnotationPipeline, AClickPlacesABoxFromItsFrameOn) {
@@ -350,7 +372,7 @@ TEST(AnnotationPipeline, AClickPlacesABoxFromItsFrameOn) {
   const fs::path out = hf::test::freshTempDir("click") / "out";
   const auto source = io::openFrameSource(project.source);
   DatasetSink sink(out, io::DatasetInfo{k, 0.001}, writerOptions());
-  const AnnotationSummary summary = annotateSource(*source, project, sink, Device::cpu(), run);
+  const AnnotationSummary summary = session::annotateSource(*source, project, sink, Device::cpu(), run);
   EXPECT_EQ(summary.framesWritten, 4) << "frames 0 and 1 have no box yet";
   ASSERT_EQ(project.boxesAt(2).size(), 1u);
   EXPECT_EQ(project.boxesAt(2)[0].classId, 4);

@@ -28,6 +28,34 @@ TEST(AnnotationProject, EditsApplyFromTheirFirstFrameOn) {
   EXPECT_EQ(p.boxesAt(30)[0].id, 1);
 }
 
+// A box dragged at one frame leaves one edit there, not one per move; edits at other
+// frames and of other boxes stay.
+TEST(AnnotationProject, AnEditOfTheSameBoxAtTheSameFrameReplacesTheEarlierOne) {
+  AnnotationProject p;
+  p.setBox(0, box(1, 0.0f));
+  p.setBox(0, box(2, 1.0f));
+  p.setBox(5, box(1, 0.1f));
+  p.setBox(5, box(1, 0.2f));
+  p.setBox(5, box(1, 0.3f));
+  ASSERT_EQ(p.edits.size(), 3u);
+  EXPECT_FLOAT_EQ(p.boxesAt(5)[0].worldFromObject.translation().x(), 0.3f);
+  EXPECT_FLOAT_EQ(p.boxesAt(4)[0].worldFromObject.translation().x(), 0.0f);
+  p.removeBox(5, 1);  // the move at frame 5 is undone by the removal there
+  ASSERT_EQ(p.edits.size(), 3u);
+  EXPECT_EQ(p.edits.back().kind, BoxEdit::Kind::Remove);
+  ASSERT_EQ(p.boxesAt(5).size(), 1u);
+  EXPECT_EQ(p.boxesAt(5)[0].id, 2);
+  EXPECT_EQ(p.boxesAt(4).size(), 2u);
+}
+
+TEST(AnnotationProject, NextFreeIdIsAboveEveryIdAnEditNames) {
+  AnnotationProject p;
+  EXPECT_EQ(p.nextFreeId(), 1);
+  p.setBox(0, box(3, 0.0f));
+  p.removeBox(4, 7);
+  EXPECT_EQ(p.nextFreeId(), 8);
+}
+
 TEST(AnnotationProject, WriteThenReadGivesTheSameProject) {
   const auto folder = hf::test::freshTempDir("project");
   AnnotationProject p;

@@ -2,12 +2,17 @@
 // and identical integer counts (so identical visible fractions), on the tiny synthetic
 // scene from several viewpoints, with and without live-depth agreement and live points,
 // with live-depth holes and surfaces behind the model (the live-depth checks),
-// from a vertex map and from a model depth with holes (the gap fill). Skipped without a GPU.
+// from a vertex map and from a model depth with holes (the gap fill). A renderer built for
+// cuda:1 runs there when called with cuda:0 current, and leaves cuda:0 current (skipped
+// with fewer than 2 GPUs). Skipped without a GPU.
 
+#include <cuda_runtime_api.h>
 #include <gtest/gtest.h>
 
 #include "AnnotateTestScene.h"
 #include "TestSupport.h"
+#include "hf/core/CudaCheck.h"
+#include "hf/core/DeviceGuard.h"
 
 namespace hf::annotate {
 namespace {
@@ -62,6 +67,36 @@ TEST(MaskAgreementCuda, RendererKeepsWorkingWhenTheFrameSizeChanges) {
     EXPECT_EQ(gpu.render(vertices, truth.depth, scene.camera(), pose, scene.boxes).mask,
               renderMask(Device::cpu(), vertices, truth.depth, scene.camera(), pose, scene.boxes).mask);
   }
+}
+
+TEST(MaskAgreementCuda, RendererRunsOnTheDeviceItWasBuiltForAndKeepsTheCallersDevice) {
+  HF_REQUIRE_CUDA();
+  if (cudaDeviceCount() < 2)
+    GTEST_SKIP() << "needs 2 GPUs (a renderer on cuda:1 called with cuda:0 current); " << cudaDeviceCount()
+                 << " present";
+  const test::TinyScene scene(320, 240);
+  const Pose pose = test::TinyScene::viewFrom(40.0f, 1.6f);
+  const synth::RenderResult truth = scene.render(pose);
+  const auto vertices = backProjectToWorld(truth.depth, scene.camera(), pose);
+  const MaskResult expected = renderMask(Device::cpu(), vertices, truth.depth, scene.camera(), pose, scene.boxes);
+  HF_CUDA_CHECK(cudaSetDevice(0));
+  {
+    MaskRenderer gpu(Device::cuda(1));
+    EXPECT_EQ(currentCudaDevice(), 0) << "after construction";
+    for (int k = 0; k < 2; ++k) {  // the second call reuses the buffers made on cuda:1
+      EXPECT_EQ(gpu.render(vertices, truth.depth, scene.camera(), pose, scene.boxes).mask, expected.mask);
+      EXPECT_EQ(currentCudaDevice(), 0) << "after render " << k;
+      EXPECT_EQ(gpu.renderFromDepth(truth.depth, truth.depth, scene.camera(), pose, scene.boxes).objects.size(),
+                expected.objects.size());
+      EXPECT_EQ(currentCudaDevice(), 0) << "after renderFromDepth " << k;
+    }
+    MaskRenderer other(Device::cuda(0));
+    other.render(vertices, truth.depth, scene.camera(), pose, scene.boxes);
+    other = std::move(gpu);  // frees cuda:0's buffers, takes cuda:1's
+    EXPECT_EQ(currentCudaDevice(), 0) << "after move assignment";
+    EXPECT_EQ(other.render(vertices, truth.depth, scene.camera(), pose, scene.boxes).mask, expected.mask);
+  }
+  EXPECT_EQ(currentCudaDevice(), 0) << "after destruction";
 }
 
 }  // namespace

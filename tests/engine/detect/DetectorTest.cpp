@@ -330,7 +330,7 @@ TEST(Detector, RejectsADepthBeyondTheTrainedDepthOrAboveTheLeaves) {
   forest::Tree leavesOnly = all;
   leavesOnly.parameters.trainAllDepths = false;
   options.depth = 1;
-  EXPECT_NE(errorOf([&] { Detector({leavesOnly}, options, Device::cpu()); }).find("--trainAllDepths"),
+  EXPECT_NE(errorOf([&] { Detector({leavesOnly}, options, Device::cpu()); }).find("trainAllDepths"),
             std::string::npos);
 }
 

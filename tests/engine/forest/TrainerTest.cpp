@@ -210,7 +210,7 @@ TEST(Trainer, ZeroValidDepthIsAClearError) {
   }
 }
 
-TEST(Trainer, BadParametersNameTheOption) {
+TEST(Trainer, BadParametersNameTheParameter) {
   const auto train = toySet("train", {.frames = 1});
   TrainingParameters p = smallParameters();
   p.numThresholds = 0;
@@ -218,7 +218,9 @@ TEST(Trainer, BadParametersNameTheOption) {
     trainForest(train, p, Device::cpu());
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("--numThresholds"), std::string::npos) << e.what();
+    // In the engine's terms (the parameter's name), not a command-line flag.
+    EXPECT_NE(std::string(e.what()).find("numThresholds must be in [1, 128], got 0"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
   }
 }
 

@@ -289,6 +289,47 @@ TEST(DatasetWriter, ASmallQueueBlocksTheProducerAndNeverDropsFrames) {
   for (int i = 0; i < kFrames; ++i) EXPECT_EQ(reader.read(i).color, frames[std::size_t(i)].color) << i;
 }
 
+TEST(DatasetWriter, QueuedCountsFramesAcceptedButNotYetWritten) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  constexpr int kFrames = 40;
+  DatasetWriter writer(dir, smallCamera(64, 48), test::writerOptions(1, 2));
+  EXPECT_EQ(writer.queued(), 0);
+  std::int64_t maxQueued = 0;
+  for (int i = 0; i < kFrames; ++i) {
+    writer.write(syntheticFrame(64, 48, i));
+    // queued() first: frames can only move from queued to written in between.
+    const std::int64_t queued = writer.queued();
+    const std::int64_t written = writer.framesWritten();
+    EXPECT_GE(queued + written, i + 1) << i;
+    EXPECT_LE(queued, 2 + 1) << i;  // the queue's capacity plus the frame being encoded
+    maxQueued = std::max(maxQueued, queued);
+  }
+  EXPECT_GE(maxQueued, 1);  // encoding is slower than handing over a frame
+  writer.close();
+  EXPECT_EQ(writer.queued(), 0);
+  EXPECT_EQ(writer.framesWritten(), kFrames);
+}
+
+TEST(DatasetWriter, QueuedIsZeroAfterAWorkerFailure) {
+  const auto dir = hf::test::freshTempDir("dataset");
+  DatasetWriter writer(dir, smallCamera(), test::writerOptions(1, 4));
+  std::filesystem::create_directories(dir / "frame-000000.color.png" / "blocker");
+  // Writes after the failure throw its error; those queued before it are dropped.
+  for (int i = 0; i < 3; ++i) {
+    try {
+      writer.write(syntheticFrame(32, 24, i));
+    } catch (const Error&) {
+      break;
+    }
+  }
+  try {
+    writer.close();
+  } catch (const Error&) {
+  }
+  EXPECT_EQ(writer.queued(), 0);  // the failed frame and those dropped after it
+  EXPECT_EQ(writer.framesWritten(), 0);
+}
+
 TEST(DatasetWriter, WriteAfterCloseIsAnError) {
   const auto dir = hf::test::freshTempDir("dataset");
   DatasetWriter writer(dir, smallCamera());

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "hf/core/Error.h"
 #include "hf/io/DatasetFrame.h"
@@ -94,6 +96,25 @@ inline DatasetInfo smallCamera(int width = 32, int height = 24) {
   DatasetInfo info;
   info.intrinsics = Intrinsics{30.5f, 31.25f, 15.5f, 11.5f, width, height};
   return info;
+}
+
+// A TUM folder as the benchmark ships it (rgb/, depth/, rgb.txt, depth.txt), built from
+// tum/fr1-360-5frames by listing its file names; the images are linked, not copied.
+inline std::filesystem::path buildFr1Folder(const std::filesystem::path& data, const std::filesystem::path& parent) {
+  const std::filesystem::path folder = parent / "rgbd_dataset_freiburg1_360";
+  std::filesystem::create_directories(folder);
+  const std::filesystem::path images = data / "data_examples" / "TUM";
+  std::filesystem::create_directory_symlink(images / "color", folder / "rgb");
+  std::filesystem::create_directory_symlink(images / "depth", folder / "depth");
+  for (const auto& [list, sub] : {std::pair{"rgb.txt", "rgb"}, std::pair{"depth.txt", "depth"}}) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(folder / sub)) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    std::string text = std::string("# ") + sub + " images\n# file: 'rgbd_dataset_freiburg1_360.bag'\n# timestamp filename\n";
+    for (const auto& name : names) text += name.substr(0, name.size() - 4) + " " + sub + "/" + name + "\n";
+    writeText(folder / list, text);
+  }
+  return folder;
 }
 
 }  // namespace hf::io::test

@@ -1,15 +1,21 @@
 #include "hf/io/OpenNISource.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <thread>
 #include <vector>
 
+#include "IoTestHelpers.h"
 #include "TestSupport.h"
 #include "hf/Config.h"
 #include "hf/core/Error.h"
 
 namespace hf::io {
 namespace {
+
+using test::errorOf;
 
 constexpr const char* kTestOni = "oni/bin/data/test.oni";
 
@@ -197,6 +203,76 @@ TEST(OpenNISource, AnOpenRecordingIsNotTakenForALiveDevice) {
   } catch (const Error& error) {
     EXPECT_NE(std::string(error.what()).find("no OpenNI2 device found"), std::string::npos) << error.what();
   }
+}
+
+TEST(OpenNISource, InterruptOnARecordingLosesNoFrame) {
+  HF_REQUIRE_OPENNI2();
+  HF_REQUIRE_SHARED_DATA(path, kTestOni);
+  auto source = openOpenNISource(path.string());
+  // An interrupt before a read makes that read return at once, the frame left for the next.
+  source->interrupt();
+  const FrameRead interrupted = source->read(std::chrono::milliseconds(1000));
+  EXPECT_EQ(interrupted.status, ReadStatus::Interrupted);
+  EXPECT_FALSE(interrupted.frame.has_value());
+  EXPECT_EQ(source->position(), 0);
+  // Interrupts from another thread while playing: every frame still comes, once, in order.
+  std::atomic<bool> done{false};
+  std::thread interrupter([&] {
+    while (!done) {
+      source->interrupt();
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  });
+  std::vector<std::int64_t> indices;
+  int interruptions = 0;
+  for (int reads = 0; reads < 10000; ++reads) {
+    const FrameRead read = source->read(std::chrono::milliseconds(1000));
+    if (read.status == ReadStatus::End) break;
+    if (read.status == ReadStatus::Interrupted) {
+      ++interruptions;
+      continue;
+    }
+    ASSERT_EQ(read.status, ReadStatus::Frame);
+    indices.push_back(read.frame->index);
+  }
+  done = true;
+  interrupter.join();
+  ASSERT_EQ(indices.size(), 12u) << interruptions << " interruptions";
+  for (std::size_t i = 0; i < indices.size(); ++i) EXPECT_EQ(indices[i], std::int64_t(i));
+}
+
+TEST(OpenNISource, NextOnARecordingIgnoresInterrupt) {
+  HF_REQUIRE_OPENNI2();
+  HF_REQUIRE_SHARED_DATA(path, kTestOni);
+  auto source = openOpenNISource(path.string());
+  source->interrupt();
+  EXPECT_EQ(readAll(*source).size(), 12u);
+}
+
+TEST(OpenNISource, ListingDevicesWithoutOneIsEmptyAndSkipsRecordings) {
+  // An open recording is among OpenNI2's devices; the listing is of sensors only.
+  const std::filesystem::path path = hf::test::sharedData(kTestOni);
+  std::unique_ptr<FrameSource> recording;
+  if (HF_HAVE_OPENNI2 && !path.empty()) recording = openOpenNISource(path.string());
+  const std::vector<OpenNIDeviceInfo> devices = listOpenNIDevices();
+  for (const OpenNIDeviceInfo& device : devices) {
+    EXPECT_FALSE(device.uri.empty());
+    EXPECT_NE(device.uri.front(), '/') << device.uri;
+  }
+  if (!HF_HAVE_OPENNI2) {
+    EXPECT_TRUE(devices.empty());
+  }
+}
+
+TEST(OpenNISource, AnUnknownDeviceUriIsAClearError) {
+  HF_REQUIRE_OPENNI2();
+  const std::string message = errorOf([] { openOpenNISource("openni:ffff/ffff@99/99"); });
+  EXPECT_NE(message.find("no OpenNI2 device with URI \"ffff/ffff@99/99\""), std::string::npos) << message;
+  if (listOpenNIDevices().empty()) {
+    EXPECT_NE(message.find("none is connected"), std::string::npos) << message;
+  }
+  EXPECT_NE(errorOf([] { openOpenNISource("openni:"); }).find("no device URI"), std::string::npos);
+  EXPECT_EQ(detectSourceKind("openni:ffff/ffff@99/99"), SourceKind::OpenNIDevice);
 }
 
 TEST(OpenNISource, WithoutOpenNI2TheErrorSaysHowToGetIt) {

@@ -5,9 +5,11 @@
 // to a dataset folder. Writing is asynchronous on the writer's threads behind a
 // bounded queue (back-pressure: the pipeline waits, frames are never dropped).
 //
-//   Annotator     one frame at a time, no I/O: what a GUI's engine worker drives
+//   Annotator     one frame at a time, no I/O (session::AnnotationSession drives it)
 //   FrameSink     where annotated frames go; DatasetSink writes a dataset folder
-//   annotateSource  the whole loop over a source, with progress, cancel and clicks
+//   session::annotateSource (hf/session/AnnotateSource.h) runs the whole loop over a
+//                 source with progress, cancel and clicks: an AnnotationSession stepped
+//                 to the end (hf annotate)
 //
 // Frames where tracking is lost are not written (their pose would be wrong); frames
 // before any box exists are not written. Objects whose visible fraction is below the
@@ -19,6 +21,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "hf/annotate/AnnotationProject.h"
@@ -97,6 +100,7 @@ class Annotator {
 
   /// The reconstruction (for renders from other viewpoints, meshes, reset).
   fusion::KinectFusion& fusion();
+  const fusion::KinectFusion& fusion() const;
   const AnnotatorOptions& options() const { return options_; }
   /// Stage times: "fusion" (track, integrate and raycast), "model" (the model view's copy
   /// to the host), "mask".
@@ -121,6 +125,8 @@ class FrameSink {
   virtual void close() = 0;
   /// Frames completely written so far.
   virtual std::int64_t framesWritten() const = 0;
+  /// Frames accepted by write() and not yet completely written (safe from any thread).
+  virtual std::int64_t framesQueued() const = 0;
   /// Where frames go, for messages.
   virtual std::string location() const = 0;
 };
@@ -136,6 +142,7 @@ class DatasetSink : public FrameSink {
   std::int64_t write(io::DatasetFrame frame, const Pose& worldFromCamera) override;
   void close() override;
   std::int64_t framesWritten() const override { return writer_.framesWritten(); }
+  std::int64_t framesQueued() const override { return writer_.queued(); }
   std::string location() const override { return writer_.folder().string(); }
 
  private:
@@ -145,7 +152,7 @@ class DatasetSink : public FrameSink {
   bool closed_ = false;
 };
 
-/// A box to place with one click when the pipeline reaches `frame` (--click u,v@frame).
+/// A box to place with one click when the pipeline reaches `frame` ("u,v@frame").
 struct ClickRequest {
   int u = 0, v = 0;             ///< pixel of the model render from the frame's pose
   std::int64_t frame = 0;       ///< source frame index
@@ -153,6 +160,11 @@ struct ClickRequest {
   int classId = 1;
   Eigen::Vector3f size = Eigen::Vector3f(0.5f, 0.5f, 0.9f);  ///< metres
 };
+
+/// Parses a click as "u,v" (frame 0) or "u,v@frame" (pixels, a source frame index), e.g.
+/// "320,240@15"; the other fields keep their defaults. Throws hf::Error quoting the text
+/// when it is neither or has a negative number.
+ClickRequest parseClick(std::string_view text);
 
 struct AnnotationRun {
   std::int64_t maxFrames = 0;  ///< source frames to read at most; 0: all (a live source needs a limit)
@@ -190,12 +202,5 @@ inline constexpr float kFittedVolumeMargin = 0.15f;
 /// clicks (they may lie outside the boxes known at the start).
 AnnotatorOptions annotatorOptionsFor(const AnnotationProject& project, const std::optional<Pose>& firstGroundTruthPose,
                                      bool fitToBoxes = true);
-
-/// Annotates the source with the project's boxes into `sink`. Clicks add box edits to
-/// `project` at their frame. Reports progress per frame and stops with hf::Cancelled
-/// when asked (frames written so far stay complete). When writing fails (e.g. a full
-/// disk) it stops with hf::Error saying how many frames were written completely.
-AnnotationSummary annotateSource(io::FrameSource& source, AnnotationProject& project, FrameSink& sink,
-                                 const Device& device, const AnnotationRun& run, const Progress& progress = Progress());
 
 }  // namespace hf::annotate

@@ -78,10 +78,15 @@ struct AnnotationProject {
   /// The boxes that hold at source frame `frame`: every edit with firstFrame <= frame,
   /// applied in list order.
   std::vector<WorldBox> boxesAt(std::int64_t frame) const;
-  /// Records an edit that sets (adds or replaces) a box from `firstFrame` on.
+  /// Records an edit that sets (adds or replaces) a box from `firstFrame` on. An earlier
+  /// edit of the same box at the same first frame is dropped: the new one overrides it at
+  /// every frame it applied to, so a dragged box leaves one edit, not one per move.
   void setBox(std::int64_t firstFrame, const WorldBox& box);
-  /// Records an edit that removes box `id` from `firstFrame` on.
+  /// Records an edit that removes box `id` from `firstFrame` on (dropping an earlier edit
+  /// of that box at that frame, as setBox does).
   void removeBox(std::int64_t firstFrame, int id);
+  /// One more than the highest box id any edit names (1 for none).
+  int nextFreeId() const;
   /// Throws hf::Error starting with `context` for a bad setting or box.
   void validate(const std::string& context) const;
 };

@@ -97,7 +97,8 @@ struct MaskResult {
 };
 
 /// Renders masks on one device, keeping its buffers from frame to frame. Not
-/// thread-safe; one per worker.
+/// thread-safe; one per worker. Each call makes the renderer's CUDA device current for
+/// its length and restores the caller's (core/DeviceGuard.h), so any thread may use it.
 class MaskRenderer {
  public:
   explicit MaskRenderer(const Device& device = Device::cpu(), const MaskOptions& options = {});

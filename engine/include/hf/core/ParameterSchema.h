@@ -43,6 +43,9 @@ struct ParameterSpec {
   std::vector<std::string> choices;  ///< Choice: the allowed values
   std::string meaning;  ///< one or two sentences: what it does (the thesis's meaning)
   std::string group;    ///< a heading for forms and --help, e.g. "Sampling"
+  /// Integer: held in JSON files as a decimal string (a 64-bit seed survives readers that
+  /// keep numbers as doubles); reading takes a string or a number.
+  bool integerAsText = false;
 };
 
 /// A parameter of the options struct P: its spec and how to read and write it.
@@ -59,8 +62,8 @@ std::string parameterValueText(const ParameterValue& value);
 /// Checks a value against a spec (type, range, choice); returns why not, or "" when fine.
 std::string checkParameterValue(const ParameterSpec& spec, const ParameterValue& value);
 
-/// Parses text as a value of the spec's type; throws hf::Error "<name>: ..." when it is
-/// not one or is out of range.
+/// Parses text as a value of the spec's type (booleans: true/false, 1/0, yes/no, on/off,
+/// any case); throws hf::Error "<name>: ..." when it is not one or is out of range.
 ParameterValue parseParameterValue(const ParameterSpec& spec, std::string_view text);
 
 template <class P>

@@ -1,6 +1,7 @@
 #pragma once
 // What the detector finds in a frame, as plain values: objects (class, centre,
-// orientation, score, box) and, on request, the normalised Hough space.
+// orientation, score, box) and, on request, the normalised Hough space, its projections
+// and its strongest cells.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -26,6 +27,30 @@ struct HoughSpace {
   HoughGeometry geometry;
   std::vector<float> mass;  ///< [nz, ny, nx], sums to 1 (all 0 without votes)
   double totalVotes = 0.0;  ///< the vote mass before normalisation
+};
+
+/// Which way a Hough-space picture looks: along z (x right, y down, as the image) or
+/// along y (x right, z down: near the camera at the top).
+enum class HoughView { AlongZ, AlongY };
+
+/// The normalised Hough space of one frame summed along one axis: what a 2D view of
+/// the vote grid shows, without the grid (Detector::houghProjection).
+struct HoughProjection {
+  HoughView view = HoughView::AlongZ;
+  HoughGeometry geometry;
+  int width = 0;            ///< geometry.nx
+  int height = 0;           ///< geometry.ny (AlongZ) or geometry.nz (AlongY)
+  std::vector<float> mass;  ///< [height, width], x fastest; sums to 1 (all 0 without votes)
+  double totalVotes = 0.0;  ///< the vote mass before normalisation
+
+  float at(int x, int y) const { return mass[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
+};
+
+/// One cell of the Hough space with its normalised mass (Detector::houghCellsAbove).
+struct HoughCell {
+  int ix = 0, iy = 0, iz = 0;
+  float mass = 0.0f;                                 ///< cell mass / frame's vote mass
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();  ///< the cell centre, camera frame, metres
 };
 
 /// What the second pass found for one region of the Hough space.

@@ -17,8 +17,11 @@
 //   detect::FrameDetections found = detector.detect(frame.color, frame.depth, intrinsics);
 //
 // A Detector keeps its working buffers (on the device) and the last frame's votes, so
-// that houghSpace(), retrieve() and evaluationBlocks() can look at them; use one per
-// thread.
+// that houghSpace(), houghProjection(), houghCellsAbove(), retrieve() and
+// evaluationBlocks() can look at them. Options change between frames with setOptions()
+// without copying the trees again. Not thread-safe: one thread at a time; any thread may
+// be that one, since every call makes the detector's CUDA device current for its length
+// and restores the caller's (core/DeviceGuard.h).
 
 #include <Eigen/Core>
 #include <filesystem>
@@ -41,7 +44,7 @@ struct MeanShiftOptions {
   int startSpacing = 8;      ///< starts every this many cells in x, y and z
   int maxIterations = 100;
   float mergeDistance = 0.05f;  ///< metres
-  float threshold = 0.02f;      ///< minimum normalised vote mass of a detection
+  float threshold = 0.02f;      ///< minimum normalised vote mass of a detection, in [0, 1]
   int maxDetections = 32;
 };
 
@@ -90,14 +93,37 @@ class Detector {
   Detector(Detector&&) noexcept;
   Detector& operator=(Detector&&) noexcept;
 
+  /// Applies new options from the next detect() on, checked as the constructor checks
+  /// them (throws hf::Error naming the field; nothing changes then). The trees stay in
+  /// the backend's memory: a depth change re-derives the walk nodes there (on the device
+  /// for CUDA) from tables made at construction; threshold, stride, mean shift,
+  /// orientation and box sizes need nothing. New grid cell counts reallocate the grid and
+  /// drop the last frame (houghSpace() etc. then need a new detect()).
+  void setOptions(const DetectorOptions& options);
+  /// Throws hf::Error when setOptions(options) would.
+  void checkOptions(const DetectorOptions& options) const;
+  /// How many times the trees were copied into the backend's memory (host tables on the
+  /// CPU, device memory on CUDA): 1 after construction, and setOptions() adds none.
+  std::int64_t treeUploads() const;
+
   /// Detects objects in one frame: colour and depth (metres, 0 = none) of the same size
   /// as `camera`. A frame without depth gives no detections. Stage times go to `timings`
   /// ("upload", "preprocessing", "voting", "mean shift", "second pass").
   FrameDetections detect(const Image<Rgb8>& color, const Image<float>& depth, const Intrinsics& camera,
                          StageTimings* timings = nullptr);
 
-  /// The normalised Hough space of the last frame.
+  /// The normalised Hough space of the last frame (downloads the whole grid: 32 MB at
+  /// the default size).
   HoughSpace houghSpace() const;
+  /// The last frame's normalised Hough space summed along z or y, reduced on the device;
+  /// only the 2D image (nx × ny or nx × nz floats) is downloaded.
+  HoughProjection houghProjection(HoughView view = HoughView::AlongZ) const;
+  /// The last frame's cells whose normalised mass is >= `threshold` (cells without votes
+  /// never count), in index order (x fastest, z slowest), compacted on the device; at
+  /// most `maxCells` (the first in that order). `cellsAbove`, when given, gets how many
+  /// cells passed before the cap.
+  std::vector<HoughCell> houghCellsAbove(float threshold, std::size_t maxCells,
+                                         std::int64_t* cellsAbove = nullptr) const;
   /// Second pass of the last frame over any regions (e.g. ground-truth spheres).
   std::vector<RegionVotes> retrieve(const std::vector<HoughRegion>& regions);
   /// The evaluation grid of the last frame: every block with votes.
@@ -111,6 +137,7 @@ class Detector {
   const std::vector<forest::Tree>& trees() const;
 
  private:
+  int resolvedDepth(const DetectorOptions& options) const;
   struct State;
   DetectorOptions options_;
   Device device_;

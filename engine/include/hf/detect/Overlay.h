@@ -1,6 +1,6 @@
 #pragma once
 // Pictures of detection results: the colour image with each detection's 3D box
-// projected on it, and the Hough space seen along z.
+// projected on it, and the Hough space seen along z or y.
 
 #include <vector>
 
@@ -23,12 +23,14 @@ std::vector<Eigen::Vector3f> boxCorners(const Detection& detection);
 Image<Rgb8> renderDetectionOverlay(const Image<Rgb8>& colour, const std::vector<Detection>& detections,
                                    const Intrinsics& camera);
 
-/// Which way a Hough-space picture looks: along z (x right, y down, as the image) or
-/// along y (x right, z down: near the camera at the top).
-enum class HoughView { AlongZ, AlongY };
+/// The Hough space's mass summed along one axis (HoughView, Detection.h) on the host:
+/// the reference for Detector::houghProjection, which sums on the device instead.
+HoughProjection projectHoughSpace(const HoughSpace& space, HoughView view = HoughView::AlongZ);
 
 /// The Hough space's mass summed along one axis, `scale` pixels per cell, as a heat map
 /// normalised to its maximum (black: no votes).
 Image<Rgb8> renderHoughProjection(const HoughSpace& space, int scale = 4, HoughView view = HoughView::AlongZ);
+/// The same heat map from a projection (Detector::houghProjection: no grid download).
+Image<Rgb8> renderHoughProjection(const HoughProjection& projection, int scale = 4);
 
 }  // namespace hf::detect

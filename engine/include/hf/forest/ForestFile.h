@@ -3,7 +3,7 @@
 // CURFIL wrote them), written atomically. Format (docs/forest.md):
 //
 //   {"format":"houghfusion-tree","version":1,"tree":n,"classCount":C,
-//    "parameters":{ every TrainingParameters field by its option name },
+//    "parameters":{ every TrainingParameters field, io::writeParameters of trainingSchema() },
 //    "voteCube":{"bins":8,"size_m":1.0},"orientation":{"bins":11},
 //    "nodes":[[depth,left,statistics,threshold,type,channel1,channel2,
 //              o1x,o1y,r1x,r1y,o2x,o2y,r2x,r2y], ...],        // breadth first, root first
@@ -41,6 +41,14 @@ Tree readTreeFile(const std::filesystem::path& path);
 std::string treeFileName(int index);
 /// Writes every tree as folder/tree-<index>.json.gz (creating the folder).
 void writeForest(const std::filesystem::path& folder, const std::vector<Tree>& trees);
+/// Writes the trees as the whole forest at `folder`: into stagingFolder(folder) first,
+/// moved into place once every file is written, so a failure leaves no half forest (and
+/// no staging folder) and an existing forest at `folder` untouched. A new folder appears
+/// at once; into an existing one the trees move file by file, and its tree-<n>.json.gz
+/// files that are not part of the new forest are removed (other files stay).
+void replaceForest(const std::filesystem::path& folder, const std::vector<Tree>& trees);
+/// Where replaceForest stages `folder`: ".<name>.staging-<process id>" beside it.
+std::filesystem::path stagingFolder(const std::filesystem::path& folder);
 /// Reads the given tree files, or every tree-*.json.gz of a folder (sorted by n).
 std::vector<Tree> readForest(const std::vector<std::filesystem::path>& filesOrFolder);
 

@@ -1,6 +1,8 @@
 #pragma once
 // Everything that shapes a trained forest, named as CURFIL's curfil_train options
-// (thesis Appendix B). Stored in every tree file.
+// (thesis Appendix B). Stored in every tree file. Units, ranges, meanings and the presets
+// are described once, in forest::trainingSchema() (TrainingSchema.h); the functions
+// below are thin wrappers over it.
 
 #include <cstdint>
 #include <string>
@@ -53,14 +55,15 @@ struct TrainingParameters {
   VoteCubeGeometry voteCube;         ///< --voteBins, --voteCubeSize
   OrientationGeometry orientation;   ///< --orientationBins
 
-  /// Table 7.2 of the thesis ("Fast Forest").
+  /// Table 7.2 of the thesis ("Fast Forest"): trainingSchema().preset("fast").
   static TrainingParameters fast();
-  /// Table 7.1 of the thesis ("standard forest").
+  /// Table 7.1 of the thesis ("standard forest"): trainingSchema().preset("standard").
   static TrainingParameters standard();
-  /// "fast" or "standard"; throws hf::Error otherwise.
+  /// A preset of trainingSchema() by name; throws hf::Error naming the presets otherwise.
   static TrainingParameters preset(const std::string& name);
 
-  /// Throws hf::Error naming the option for any value out of range.
+  /// Checks every field against trainingSchema(); throws hf::Error naming the first one
+  /// out of range.
   void validate() const;
 
   friend bool operator==(const TrainingParameters&, const TrainingParameters&) = default;

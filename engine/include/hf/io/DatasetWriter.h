@@ -65,6 +65,9 @@ class DatasetWriter {
 
   /// Frames whose files are completely written so far.
   std::int64_t framesWritten() const;
+  /// Frames write() has accepted whose files are not completely written yet: those
+  /// waiting in the queue plus those a worker is writing. Safe from any thread.
+  std::int64_t queued() const;
   /// The dataset folder written to.
   const std::filesystem::path& folder() const { return folder_; }
 
@@ -85,6 +88,7 @@ class DatasetWriter {
   std::set<std::int64_t> usedIndices_;
   std::int64_t nextIndex_ = 0;
   std::int64_t written_ = 0;
+  std::int64_t pending_ = 0;  // queued or being written; what queued() reports
   std::exception_ptr error_;
   bool errorReported_ = false;
   bool stopping_ = false;

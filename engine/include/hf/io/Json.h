@@ -68,6 +68,8 @@ class JsonValue {
   /// Throws for a key of this object that is not in `known`, naming it and the known keys.
   void requireOnlyKeys(std::initializer_list<std::string_view> known) const;
 
+  /// The keys of this object, in file order.
+  std::vector<std::string> keys() const;
   /// True when this object has the key.
   bool has(std::string_view key) const;
   /// A required field of this object.

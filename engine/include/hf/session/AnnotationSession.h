@@ -84,7 +84,8 @@ struct AnnotationSnapshot {
 struct AnnotationSessionOptions {
   /// Parts of the model view copied into each snapshot (depth is always copied).
   fusion::ModelViewPart modelParts = fusion::ModelViewPart::All;
-  /// Frames to read at most (0: all; a live source gets no limit and runs until stopped).
+  /// Frames to read at most (0: all; a live source gets no limit and runs until stopped):
+  /// step() reads no source frame at or after index maxFrames.
   std::int64_t maxFrames = 0;
   /// Fit the volume to the boxes known at the start (annotatorOptionsFor's fitToBoxes);
   /// a window that places boxes while playing turns it off.
@@ -95,8 +96,12 @@ class AnnotationSession {
  public:
   /// Validates the project (throws hf::Error naming the bad setting); the volume is
   /// allocated at the first step() (it may be placed from the first frame's ground truth).
+  /// A project without intrinsics gets the source's.
   AnnotationSession(std::unique_ptr<io::FrameSource> source, annotate::AnnotationProject project,
                     const Device& device, const AnnotationSessionOptions& options = {});
+  /// The same over a source the caller owns; it must outlive the session.
+  AnnotationSession(io::FrameSource& source, annotate::AnnotationProject project, const Device& device,
+                    const AnnotationSessionOptions& options = {});
   ~AnnotationSession();
   AnnotationSession(const AnnotationSession&) = delete;
   AnnotationSession& operator=(const AnnotationSession&) = delete;
@@ -106,6 +111,9 @@ class AnnotationSession {
   /// and hands it to the writer when writing and annotated. nullopt at the end of the
   /// source (or after maxFrames). Throws hf::Error for a bad frame; writing errors stop
   /// writing and throw, saying how many frames are complete.
+  /// Frames are taken every project.every-th counting from the start or the last seek();
+  /// a live source's read waits in short timeouts and ends the step with nullopt when
+  /// FrameSource::interrupt() is called (the next step() waits again).
   std::optional<AnnotationSnapshot> step();
   /// The next step() reads source frame `frame`. With ground-truth poses the model is
   /// kept; when tracking, the model is kept and tracking goes on from the last pose.
@@ -127,11 +135,18 @@ class AnnotationSession {
   annotate::PlacementResult placeBoxAtClick(int u, int v, int classId, const Eigen::Vector3f& size, int id = 0);
   /// The next free box id.
   int nextFreeId() const;
+  /// A click to place when step() reaches click.frame: on the first tracked frame at or
+  /// after it, after tracking and before that frame is annotated and written, through
+  /// placeBoxAtClick (the box holds from that frame on). Clicks are placed in frame order.
+  void addClick(const annotate::ClickRequest& click);
 
   // --- writing -------------------------------------------------------------------------
   /// From the next step() on, annotated frames go to the dataset folder (created; refused
   /// when it holds another dataset unless options.append). Throws when already writing.
   void startWriting(const std::filesystem::path& folder, const io::DatasetWriter::Options& options = {});
+  /// The same into a sink the caller owns (it must outlive stopWriting()); stopWriting()
+  /// closes it.
+  void startWriting(annotate::FrameSink& sink);
   /// Waits for the queued frames, closes the writer (camera-poses.txt written) and
   /// returns the final status; throws the first writing error.
   WriterStatus stopWriting();
@@ -150,8 +165,9 @@ class AnnotationSession {
   const io::FrameSource& source() const;
   io::FrameSource& source();
   const Device& device() const;
-  /// Stage times so far ("read", "fusion", "model", "mask", "queue").
-  StageTimings timings() const;
+  /// Stage times so far: the session's ("read", "queue", "close": stopWriting()) then the
+  /// annotator's ("fusion", "model", "mask"), each in the order first reported.
+  std::vector<StageTiming> timings() const;
 
  private:
   struct State;

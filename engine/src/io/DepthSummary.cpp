@@ -1,10 +1,10 @@
-#include "DepthSummary.h"
+#include "hf/io/DepthSummary.h"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-namespace hf::cli {
+namespace hf::io {
 
 DepthSummary summarizeDepth(const Image<float>& depth) {
   std::vector<float> valid;
@@ -26,4 +26,4 @@ DepthSummary summarizeDepth(const Image<float>& depth) {
   return summary;
 }
 
-}  // namespace hf::cli
+}  // namespace hf::io

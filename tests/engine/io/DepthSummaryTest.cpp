@@ -1,11 +1,11 @@
-#include "DepthSummary.h"
+#include "hf/io/DepthSummary.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-namespace hf::cli {
+namespace hf::io {
 namespace {
 
 TEST(DepthSummary, IgnoresZeroNegativeAndNonFiniteDepth) {
@@ -31,4 +31,4 @@ TEST(DepthSummary, AnImageWithoutDepthIsAllZero) {
 }
 
 }  // namespace
-}  // namespace hf::cli
+}  // namespace hf::io

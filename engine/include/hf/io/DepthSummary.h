@@ -1,11 +1,12 @@
 #pragma once
-// Statistics of one depth image, as `hf info` shows them.
+// Statistics of one depth image: the depth range and share of valid pixels that
+// `hf info` and a window's source panel show for a source's first frame.
 
 #include <cstdint>
 
 #include "hf/core/Image.h"
 
-namespace hf::cli {
+namespace hf::io {
 
 struct DepthSummary {
   std::int64_t validPixels = 0;  ///< finite depth > 0
@@ -18,4 +19,4 @@ struct DepthSummary {
 /// Min, median and max of the valid depths (metres) and the share of valid pixels.
 DepthSummary summarizeDepth(const Image<float>& depth);
 
-}  // namespace hf::cli
+}  // namespace hf::io

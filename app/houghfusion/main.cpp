@@ -1,0 +1,98 @@
+// houghfusion: the HoughFusion window. Interactive by default; with a script of options
+// (--play, --write-training-data, --screenshot) it runs the same window, typically with
+// `-platform offscreen`, and exits when the script is done (ui/app/HeadlessRun.h).
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTextStream>
+#include <QTimer>
+#include <cstring>
+#include <memory>
+
+#include "ui/app/CommandLine.h"
+#include "ui/app/HeadlessRun.h"
+#include "ui/app/MainWindow.h"
+#include "ui/app/Settings.h"
+#include "ui/engine/EngineController.h"
+
+namespace {
+
+bool asksForTextOnly(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    for (const char* flag : {"--help", "-h", "--help-all", "--version", "-v"})
+      if (std::strcmp(argv[i], flag) == 0) return true;
+  return false;
+}
+
+// --help and --version need no display: answered with a QCoreApplication.
+int printText(int argc, char** argv) {
+  QCoreApplication app(argc, argv);
+  QCommandLineParser parser;
+  hf::ui::addCommandLineOptions(parser);
+  parser.parse(app.arguments());
+  if (parser.isSet("version")) {
+    QTextStream(stdout) << hf::ui::versionLine() << "\n";
+    return 0;
+  }
+  QTextStream(stdout) << parser.helpText();
+  return 0;
+}
+
+hf::ui::OpenRequest requestFrom(const hf::ui::CommandLineOptions& options, const QSettings& settings) {
+  hf::ui::OpenRequest request;
+  request.location = options.open;
+  request.projectPath = options.project;
+  request.boxesPath = options.boxes;
+  request.device =
+      options.device.isEmpty() ? hf::ui::settings::get(settings, hf::ui::settings::kDevice) : options.device;
+  request.groundTruthPoses = options.groundTruthPoses;
+  request.presetFrames = options.presetFrames;
+  request.presetWidth = options.presetWidth;
+  request.presetHeight = options.presetHeight;
+  return request;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (asksForTextOnly(argc, argv)) return printText(argc, argv);
+
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("HoughFusion"));
+  QApplication::setApplicationName(QStringLiteral("houghfusion"));
+  QTextStream out(stdout), err(stderr);
+
+  QCommandLineParser parser;
+  hf::ui::addCommandLineOptions(parser);
+  hf::ui::CommandLineOptions options;
+  if (!parser.parse(app.arguments())) {
+    err << "houghfusion: " << parser.errorText() << "\n";
+    return 2;
+  }
+  if (const auto problem = hf::ui::readCommandLineOptions(parser, options)) {
+    err << "houghfusion: " << *problem << "\n";
+    return 2;
+  }
+
+  // A scripted run neither reads nor changes the user's settings: it must do the same
+  // on every machine.
+  QTemporaryDir scratch;
+  std::unique_ptr<QSettings> settings =
+      options.scripted() ? std::make_unique<QSettings>(scratch.filePath("settings.ini"), QSettings::IniFormat)
+                         : std::make_unique<QSettings>();
+
+  hf::ui::EngineController engine;
+  hf::ui::MainWindow window(engine, *settings, !options.scripted());
+  window.show();
+  const hf::ui::OpenRequest request = requestFrom(options, *settings);
+  if (!options.scripted()) {
+    if (!request.location.isEmpty() || !request.projectPath.isEmpty()) engine.open(request);
+    return app.exec();
+  }
+  hf::ui::HeadlessRun run(window, engine, options, request, out, err);
+  QObject::connect(&run, &hf::ui::HeadlessRun::finished, &app, [](int code) { QCoreApplication::exit(code); });
+  QTimer::singleShot(0, &run, &hf::ui::HeadlessRun::start);
+  return app.exec();
+}

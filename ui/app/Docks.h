@@ -1,0 +1,45 @@
+#pragma once
+// The window's docks, made in one place: each view in a QDockWidget with a stable
+// object name ("dock-<name>", what saveState() records) and a short name for the
+// command line's --dock (rgb, depth, model, mask, timeline, source, boxes).
+
+#include <QList>
+#include <QString>
+#include <QStringList>
+
+class QDockWidget;
+class QMainWindow;
+class QWidget;
+
+namespace hf::ui {
+
+class DepthView;
+class EngineController;
+class MaskView;
+class ModelView;
+class RgbView;
+class SourcePanel;
+class Timeline;
+
+struct Docks {
+  RgbView* rgb = nullptr;
+  DepthView* depth = nullptr;
+  ModelView* model = nullptr;
+  MaskView* mask = nullptr;
+  Timeline* timeline = nullptr;
+  SourcePanel* source = nullptr;
+  QList<QDockWidget*> all;  ///< in the order of dockNames()
+
+  /// The dock with short name `name`, nullptr for none.
+  QDockWidget* byName(const QString& name) const;
+};
+
+/// The short names, in the order the docks are made.
+QStringList dockNames();
+/// Makes the views and their docks in `window`, in the default layout (all but "boxes").
+Docks createDocks(QMainWindow& window, EngineController& engine);
+/// Adds the "boxes" dock with the annotation's side panel (made by its owner, which needs
+/// the other docks first), tabbed with the source dock.
+void addBoxesDock(QMainWindow& window, Docks& docks, QWidget* boxPanel);
+
+}  // namespace hf::ui
