@@ -14,8 +14,11 @@
 #include "ui/app/CommandLine.h"
 #include "ui/app/HeadlessRun.h"
 #include "ui/app/MainWindow.h"
+#include "ui/app/Modes.h"
 #include "ui/app/Settings.h"
 #include "ui/engine/EngineController.h"
+#include "ui/train/TrainHeadless.h"
+#include "ui/train/TrainPage.h"
 
 namespace {
 
@@ -31,6 +34,7 @@ int printText(int argc, char** argv) {
   QCoreApplication app(argc, argv);
   QCommandLineParser parser;
   hf::ui::addCommandLineOptions(parser);
+  hf::ui::addTrainOptions(parser);
   parser.parse(app.arguments());
   if (parser.isSet("version")) {
     QTextStream(stdout) << hf::ui::versionLine() << "\n";
@@ -66,6 +70,7 @@ int main(int argc, char** argv) {
 
   QCommandLineParser parser;
   hf::ui::addCommandLineOptions(parser);
+  hf::ui::addTrainOptions(parser);
   hf::ui::CommandLineOptions options;
   if (!parser.parse(app.arguments())) {
     err << "houghfusion: " << parser.errorText() << "\n";
@@ -75,17 +80,30 @@ int main(int argc, char** argv) {
     err << "houghfusion: " << *problem << "\n";
     return 2;
   }
+  hf::ui::TrainCommandLine train;  // --train: the Train page's script (ui/train/TrainHeadless.h)
+  if (const auto problem = hf::ui::readTrainOptions(parser, train)) {
+    err << "houghfusion: " << *problem << "\n";
+    return 2;
+  }
+  const bool scripted = options.scripted() || train.requested();
 
   // A scripted run neither reads nor changes the user's settings: it must do the same
   // on every machine.
   QTemporaryDir scratch;
   std::unique_ptr<QSettings> settings =
-      options.scripted() ? std::make_unique<QSettings>(scratch.filePath("settings.ini"), QSettings::IniFormat)
-                         : std::make_unique<QSettings>();
+      scripted ? std::make_unique<QSettings>(scratch.filePath("settings.ini"), QSettings::IniFormat)
+               : std::make_unique<QSettings>();
 
   hf::ui::EngineController engine;
-  hf::ui::MainWindow window(engine, *settings, !options.scripted());
+  hf::ui::MainWindow window(engine, *settings, !scripted);
   window.show();
+  if (train.requested()) {  // instead of the annotation and detection scripts
+    window.modes()->setMode(hf::ui::Mode::Train);
+    hf::ui::TrainHeadless trainRun(*window.trainPage(), train, out, err, &window);
+    QObject::connect(&trainRun, &hf::ui::TrainHeadless::finished, &app, [](int code) { QCoreApplication::exit(code); });
+    QTimer::singleShot(0, &trainRun, &hf::ui::TrainHeadless::start);
+    return app.exec();
+  }
   const hf::ui::OpenRequest request = requestFrom(options, *settings);
   if (!options.scripted()) {
     if (!request.location.isEmpty() || !request.projectPath.isEmpty()) engine.open(request);

@@ -226,15 +226,24 @@ class MainWindowTest : public QObject {
     QVERIFY(banner.isHidden());
   }
 
-  void trainAndDetectAreDisabledAndSaySo() {
+  void theModesAreEnabledAndSwitchTheDocks() {
     QSettings settings(settingsFile("modes"), QSettings::IniFormat);
     EngineController engine;
     MainWindow window(engine, settings, false);
+    window.show();
     QVERIFY(window.modeBar()->annotate()->isChecked());
-    QVERIFY(!window.modeBar()->train()->isEnabled());
-    QVERIFY(!window.modeBar()->detect()->isEnabled());
-    QVERIFY(window.modeBar()->train()->toolTip().contains(QStringLiteral("training")));
-    QVERIFY(window.modeBar()->detect()->toolTip().contains(QStringLiteral("detection")));
+    for (QAction* mode : {window.modeBar()->train(), window.modeBar()->detect(), window.modeBar()->evaluate()})
+      QVERIFY(mode->isEnabled());
+    QVERIFY(window.docks().byName("rgb")->isVisible());
+    QVERIFY(!window.docks().byName("hough")->isVisible());
+    window.modeBar()->detect()->trigger();
+    QVERIFY(window.modeBar()->detect()->isChecked());
+    QVERIFY(window.docks().byName("hough")->isVisible());
+    QVERIFY(window.docks().byName("detect-rgb")->isVisible());
+    QVERIFY(!window.docks().byName("rgb")->isVisible());
+    window.modeBar()->annotate()->trigger();
+    QVERIFY(window.docks().byName("rgb")->isVisible());
+    QVERIFY(!window.docks().byName("hough")->isVisible());
   }
 
   void recentSourcesPutTheNewestFirstWithoutRepeats() {

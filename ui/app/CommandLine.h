@@ -4,6 +4,8 @@
 //
 //   houghfusion -platform offscreen --open synth:tiny --boxes boxes.json --play 20
 //               --write-training-data out/ --screenshot shot.png --dock model
+//   houghfusion -platform offscreen --detect-forest trees/ --detect-source synth:tiny --detect 10
+//               --screenshot detect.png --dock hough
 
 #include <QCommandLineParser>
 #include <QString>
@@ -27,9 +29,23 @@ struct CommandLineOptions {
   bool groundTruthPoses = false;
   int presetFrames = 0;                   ///< synthetic presets: frames per sequence (0: the preset's)
   int presetWidth = 0, presetHeight = 0;  ///< synthetic presets: image size (0: the preset's)
+  QString mode;                           ///< the mode shown: annotate, train, detect, evaluate; empty: annotate
+  // Detect mode (a scripted detection instead of the annotation script).
+  QString detectForest;                       ///< forest folder for Detect
+  QString detectSource;                       ///< source to detect in; empty: --open
+  std::optional<std::int64_t> detectFrames;   ///< frames to detect in, then stop
+  std::optional<float> detectThreshold;       ///< normalised vote mass in [0, 1]
+  std::optional<int> detectDepth, detectStride;
+  QString detectBoxes;                        ///< dataset whose annotations give the class box sizes
+  bool detectVerbose = false;                 ///< print Appendix C's verbose readout per frame
+  bool hough3d = false;                       ///< the Hough dock shows its 3D tab (where OpenGL exists)
 
+  /// True when the options run a detection script.
+  bool detecting() const { return detectFrames.has_value(); }
   /// True when the options make a script that runs and exits.
-  bool scripted() const { return !screenshot.isEmpty() || play.has_value() || !writeTrainingData.isEmpty(); }
+  bool scripted() const {
+    return !screenshot.isEmpty() || play.has_value() || !writeTrainingData.isEmpty() || detecting();
+  }
 };
 
 /// Declares the options on `parser` (with --help and --version).

@@ -17,22 +17,36 @@ QStringList dockNames() {
           QStringLiteral("timeline"), QStringLiteral("source"), QStringLiteral("boxes")};
 }
 
+QString dockName(const QDockWidget* dock) { return dock->objectName().mid(int(qstrlen("dock-"))); }
+
 QDockWidget* Docks::byName(const QString& name) const {
-  const int index = dockNames().indexOf(name);
-  return index >= 0 && index < all.size() ? all[index] : nullptr;
+  for (QDockWidget* dock : all)
+    if (dockName(dock) == name) return dock;
+  return nullptr;
+}
+
+QStringList Docks::names() const {
+  QStringList out;
+  for (const QDockWidget* dock : all) out << dockName(dock);
+  return out;
+}
+
+QDockWidget* makeDock(QMainWindow& window, const QString& name, const QString& title, QWidget* view,
+                      Qt::DockWidgetArea area) {
+  auto* dock = new QDockWidget(title, &window);
+  dock->setObjectName(QStringLiteral("dock-") + name);
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable |
+                    QDockWidget::DockWidgetFloatable);
+  dock->setWidget(view);
+  window.addDockWidget(area, dock);
+  return dock;
 }
 
 namespace {
 
 QDockWidget* addDock(QMainWindow& window, const char* name, const QString& title, QWidget* view,
                      Qt::DockWidgetArea area) {
-  auto* dock = new QDockWidget(title, &window);
-  dock->setObjectName(QStringLiteral("dock-") + QLatin1String(name));
-  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetClosable |
-                    QDockWidget::DockWidgetFloatable);
-  dock->setWidget(view);
-  window.addDockWidget(area, dock);
-  return dock;
+  return makeDock(window, QLatin1String(name), title, view, area);
 }
 
 }  // namespace

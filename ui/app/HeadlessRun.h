@@ -3,6 +3,9 @@
 // (CI, scripted annotation): open the source, start writing, play N frames, stop
 // writing, wait for the model view's render, write the screenshots, and finish with an
 // exit code (0 done, 1 an engine error, printed as "houghfusion: <kind> error: ...").
+// With --detect N it runs the Detect mode instead: open the forest and source, apply
+// the threshold, depth and stride, detect in N frames (printing each frame's detections
+// with --detect-verbose), write the screenshots.
 
 #include <QObject>
 #include <QString>
@@ -35,7 +38,10 @@ class HeadlessRun : public QObject {
  private:
   void played(qint64 frames, bool atEnd);
   void writerStopped(const session::WriterStatus& status);
+  void startDetection();
+  void detected(qint64 frames, bool atEnd);
   void takeScreenshots();
+  void shootNow();
   bool grabTo(QWidget* widget, const QString& path);
   void fail(const QString& message);
   void done(int exitCode);

@@ -19,10 +19,16 @@
 #include "ui/app/AnnotationController.h"
 #include "ui/app/Banner.h"
 #include "ui/app/ModeBar.h"
+#include "ui/app/Modes.h"
 #include "ui/app/Resources.h"
 #include "ui/app/Settings.h"
 #include "ui/app/StatusBar.h"
+#include "ui/detect/DetectMode.h"
+#include "ui/detect/DetectionController.h"
 #include "ui/engine/EngineController.h"
+#include "ui/evaluate/EvaluatePage.h"
+#include "ui/review/ReviewDock.h"
+#include "ui/train/TrainPage.h"
 #include "ui/views/DepthView.h"
 #include "ui/views/MaskView.h"
 #include "ui/views/ModelView.h"
@@ -64,6 +70,7 @@ MainWindow::MainWindow(EngineController& engine, QSettings& settings, bool inter
   annotation_ = new AnnotationController(engine_, docks_, this, interactive_);
   annotation_->setParent(this);
   addBoxesDock(*this, docks_, annotation_->panel());
+  addReviewDock(*this, docks_, engine_, *annotation_->document());  // Review and Refine (ui/review/)
   status_ = new StatusBar(this);
   setStatusBar(status_);
 
@@ -76,7 +83,9 @@ MainWindow::MainWindow(EngineController& engine, QSettings& settings, bool inter
   redo->setShortcut(QKeySequence::Redo);
   edit->addAction(undo);
   edit->addAction(redo);
-  playbackActions_ = new PlaybackActions(context, menus->addMenu(tr("&Playback")), playbackBar, this);
+  QMenu* playbackMenu = menus->addMenu(tr("&Playback"));
+  playbackActions_ = new PlaybackActions(context, playbackMenu, playbackBar, this);
+  addModes(playbackMenu, playbackBar);
   viewActions_ = new ViewActions(context, menus->addMenu(tr("&View")), this);
   engineActions_ = new EngineActions(context, menus->addMenu(tr("&Engine")), this);
 
@@ -87,6 +96,29 @@ MainWindow::MainWindow(EngineController& engine, QSettings& settings, bool inter
 
 MainWindow::~MainWindow() {
   delete annotation_;  // before the views it is the tool of
+}
+
+void MainWindow::addModes(QMenu* playbackMenu, QToolBar* playbackBar) {
+  ModeParts parts;
+  parts.window = this;
+  parts.bar = modeBar_;
+  parts.engine = &engine_;
+  parts.annotateDocks = docks_.all;
+  parts.playbackMenu = playbackMenu;
+  parts.playbackBar = playbackBar;
+  detect_ = new DetectMode(*this, interactive_, this);
+  train_ = new TrainPage;
+  evaluate_ = new EvaluatePage;
+  parts.detect = detect_;
+  parts.train = train_;
+  parts.evaluate = evaluate_;
+  parts.trainDock = makeDock(*this, QStringLiteral("train"), tr("Train"), train_, Qt::LeftDockWidgetArea);
+  parts.evaluateDock = makeDock(*this, QStringLiteral("evaluate"), tr("Evaluate"), evaluate_, Qt::LeftDockWidgetArea);
+  docks_.all << detect_->docks() << parts.trainDock << parts.evaluateDock;
+  modes_ = new Modes(parts, this);
+  connect(detect_->controller(), &DetectionController::failed, banner_, &Banner::showError);
+  connect(train_, &TrainPage::failed, banner_, &Banner::showError);
+  connect(evaluate_, &EvaluatePage::failed, banner_, &Banner::showError);
 }
 
 void MainWindow::connectEngine() {
@@ -148,16 +180,18 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   }
   if (interactive_) saveLayout();
   engine_.close();
+  detect_->controller()->close();
   event->accept();
 }
 
 void MainWindow::keyPressEvent(QKeyEvent* event) {
-  if (annotation_->keyPress(*event)) return;
+  // Appendix A's keys are the Annotate mode's; Detect's (Appendix C) are actions of DetectMode.
+  if (modes_->mode() == Mode::Annotate && annotation_->keyPress(*event)) return;
   QMainWindow::keyPressEvent(event);
 }
 
 void MainWindow::keyReleaseEvent(QKeyEvent* event) {
-  annotation_->keyRelease(*event);
+  if (modes_->mode() == Mode::Annotate) annotation_->keyRelease(*event);
   QMainWindow::keyReleaseEvent(event);
 }
 

@@ -1,8 +1,10 @@
 #pragma once
 // MainWindow: assembles the window (STYLE.md: it only assembles). The docks come from
 // createDocks(), the actions from the themed sets in ui/actions/, the engine from an
-// EngineController owned by the caller; this class wires the engine's results to the
-// views, the status bar and the banner, and keeps the layout in the settings.
+// EngineController owned by the caller; the Train and Evaluate pages and the Detect mode
+// (ui/train, ui/evaluate, ui/detect) are switched by Modes (ui/app/Modes.h). This class
+// wires the engine's results to the views, the status bar and the banner, and keeps the
+// layout in the settings.
 
 #include <QMainWindow>
 
@@ -10,12 +12,18 @@
 #include "ui/app/Docks.h"
 #include "ui/engine/EngineTypes.h"
 
+class QMenu;
 class QSettings;
+class QToolBar;
 
 namespace hf::ui {
 
 class AnnotationController;
 class Banner;
+class DetectMode;
+class EvaluatePage;
+class Modes;
+class TrainPage;
 class EngineActions;
 class FileActions;
 class ModeBar;
@@ -38,6 +46,11 @@ class MainWindow : public QMainWindow {
   ModeBar* modeBar() const { return modeBar_; }
   FileActions* fileActions() const { return fileActions_; }
   AnnotationController* annotation() const { return annotation_; }
+  /// The modes (Annotate, Train, Detect, Evaluate) and their parts.
+  Modes* modes() const { return modes_; }
+  DetectMode* detectMode() const { return detect_; }
+  TrainPage* trainPage() const { return train_; }
+  EvaluatePage* evaluatePage() const { return evaluate_; }
   /// Writes the dock layout and geometry to the settings.
   void saveLayout();
   /// Restores the layout saved by saveLayout(); false when there is none or it does not fit.
@@ -51,6 +64,7 @@ class MainWindow : public QMainWindow {
 
  private:
   void connectEngine();
+  void addModes(QMenu* playbackMenu, QToolBar* playbackBar);
   void showSnapshot(const SnapshotPtr& snapshot, const PlaybackStats& stats);
 
   EngineController& engine_;
@@ -61,6 +75,10 @@ class MainWindow : public QMainWindow {
   Banner* banner_ = nullptr;
   ModeBar* modeBar_ = nullptr;
   AnnotationController* annotation_ = nullptr;
+  DetectMode* detect_ = nullptr;
+  TrainPage* train_ = nullptr;
+  EvaluatePage* evaluate_ = nullptr;
+  Modes* modes_ = nullptr;
   FileActions* fileActions_ = nullptr;
   PlaybackActions* playbackActions_ = nullptr;
   ViewActions* viewActions_ = nullptr;

@@ -1,6 +1,6 @@
 #pragma once
-// The mode bar: Annotate · Train · Detect. Training and detection come with the window's
-// training and detection part; until then their modes are shown disabled, saying so.
+// The mode bar: Annotate · Train · Detect · Evaluate, one checked at a time. The bar
+// only offers the choice; ui/app/Modes switches the docks and pages.
 
 #include <QToolBar>
 
@@ -16,9 +16,10 @@ class ModeBar : public QToolBar {
   QAction* annotate() const { return annotate_; }
   QAction* train() const { return train_; }
   QAction* detect() const { return detect_; }
+  QAction* evaluate() const { return evaluate_; }
 
  private:
-  QAction *annotate_, *train_, *detect_;
+  QAction *annotate_, *train_, *detect_, *evaluate_;
 };
 
 }  // namespace hf::ui

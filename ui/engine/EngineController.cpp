@@ -6,6 +6,7 @@ namespace hf::ui {
 
 EngineController::EngineController(QObject* parent) : QObject(parent) {
   registerEngineTypes();
+  registerReviewTypes();
   worker_ = new EngineWorker(gate_);
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
@@ -44,6 +45,10 @@ void EngineController::connectCommands() {
   connect(this, &EngineController::commandStartWriting, worker_, &EngineWorker::startWriting, queued);
   connect(this, &EngineController::commandStopWriting, worker_, &EngineWorker::stopWriting, queued);
   connect(this, &EngineController::commandRender, worker_, &EngineWorker::render, queued);
+  connect(this, &EngineController::commandRewrite, worker_, &EngineWorker::rewriteFrames, queued);
+  connect(this, &EngineController::commandCancelRewrite, worker_, &EngineWorker::cancelRewrite, queued);
+  connect(this, &EngineController::commandRefine, worker_, &EngineWorker::refineBox, queued);
+  connect(this, &EngineController::commandListWritten, worker_, &EngineWorker::listWrittenFrames, queued);
 }
 
 void EngineController::connectResults() {
@@ -87,6 +92,16 @@ void EngineController::connectResults() {
     emit writerChanged(status);
   });
   connect(worker_, &EngineWorker::failed, this, &EngineController::failed);
+  connect(worker_, &EngineWorker::rewriteProgress, this, [this](const RewriteProgress& progress) {
+    rewriting_ = true;
+    emit rewriteProgress(progress);
+  });
+  connect(worker_, &EngineWorker::rewriteFinished, this, [this](qint64 done, qint64 total, bool cancelled) {
+    rewriting_ = false;
+    emit rewriteFinished(done, total, cancelled);
+  });
+  connect(worker_, &EngineWorker::refined, this, &EngineController::refined);
+  connect(worker_, &EngineWorker::writtenFramesListed, this, &EngineController::writtenFramesListed);
 }
 
 }  // namespace hf::ui

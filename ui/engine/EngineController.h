@@ -16,6 +16,7 @@
 
 #include "ui/engine/EngineTypes.h"
 #include "ui/engine/FrameGate.h"
+#include "ui/engine/ReviewTypes.h"
 
 namespace hf::ui {
 
@@ -45,6 +46,16 @@ class EngineController : public QObject {
   void placeInView(const PlaceInViewRequest& request) { emit commandPlaceInView(request); }
   void startWriting(const QString& folder) { emit commandStartWriting(folder); }
   void stopWriting() { emit commandStopWriting(); }
+  /// Review: writes `request.frames` (none: all written so far) again with `request.boxes` holding from
+  /// `request.fromFrame` on; rewriteProgress / rewriteFinished report it.
+  void rewriteFrames(const RewriteRequest& request) { emit commandRewrite(request); }
+  /// Asks for the source frames written so far: writtenFramesListed() answers.
+  void listWrittenFrames() { emit commandListWritten(); }
+  /// Stops a re-write between two frames.
+  void cancelRewrite() { emit commandCancelRewrite(); }
+  /// Refine: asks for `box` aligned to the model; refined() answers (the box is not changed).
+  void refineBox(const annotate::WorldBox& box) { emit commandRefine(box); }
+  bool isRewriting() const { return rewriting_; }
   /// Asks for a free-view render; returns the id that rendered() will carry.
   quint64 render(const Pose& worldFromCamera, const Intrinsics& intrinsics);
 
@@ -70,6 +81,10 @@ class EngineController : public QObject {
   void playbackStopped(qint64 framesPlayed, bool atEnd);
   void writerChanged(const hf::session::WriterStatus& status);
   void failed(hf::ErrorKind kind, const QString& message);
+  void rewriteProgress(const hf::ui::RewriteProgress& progress);
+  void rewriteFinished(qint64 done, qint64 total, bool cancelled);
+  void refined(const hf::ui::RefineOutcome& outcome);
+  void writtenFramesListed(const QList<qint64>& sourceFrames);
 
   // Commands, connected to the worker (queued); call the methods above instead.
   void commandOpen(const hf::ui::OpenRequest& request);
@@ -87,6 +102,10 @@ class EngineController : public QObject {
   void commandStartWriting(const QString& folder);
   void commandStopWriting();
   void commandRender(const hf::ui::RenderRequest& request);
+  void commandRewrite(const hf::ui::RewriteRequest& request);
+  void commandCancelRewrite();
+  void commandListWritten();
+  void commandRefine(const hf::annotate::WorldBox& box);
 
  private:
   void connectCommands();
@@ -101,6 +120,7 @@ class EngineController : public QObject {
   session::WriterStatus writer_;
   std::optional<VolumeInfo> volume_;
   bool playing_ = false;
+  bool rewriting_ = false;
   quint64 nextRenderId_ = 1;
 };
 

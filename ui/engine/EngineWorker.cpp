@@ -110,6 +110,11 @@ void EngineWorker::close() {
 }
 
 void EngineWorker::closeSession() {
+  if (rewriting_) {  // closing ends it; there is no frame left to show
+    rewriting_ = false;
+    rewriteQueue_.clear();
+    emit rewriteFinished(rewriteDone_, rewriteTotal_, true);
+  }
   playing_ = false;
   if (timer_) timer_->stop();
   {
@@ -123,6 +128,10 @@ void EngineWorker::closeSession() {
 
 void EngineWorker::play(qint64 frames) {
   if (!requireSession("play")) return;
+  if (rewriting_) {
+    emit failed(ErrorKind::BadInput, QStringLiteral("cannot play while frames are being re-written: cancel it first"));
+    return;
+  }
   playLimit_ = frames;
   played_ = 0;
   if (!playing_) {
@@ -319,6 +328,86 @@ void EngineWorker::renderNewest() {
   }
   // Always answered, so a view waiting for its request never waits forever.
   emit rendered(images, request.id);
+}
+
+void EngineWorker::rewriteFrames(const RewriteRequest& request) {
+  if (!requireSession("re-write frames")) return;
+  if (rewriting_) {
+    emit failed(ErrorKind::BadInput, QStringLiteral("frames are already being re-written"));
+    return;
+  }
+  if (playing_) stopPlayback(false);
+  bool ok = false;
+  guarded([&] {
+    for (const annotate::WorldBox& box : request.boxes) session_->setBoxFrom(request.fromFrame, box);
+    ok = true;
+  });
+  if (!ok) {
+    emit rewriteFinished(0, 0, true);
+    return;
+  }
+  if (request.frames.isEmpty()) {  // every frame written so far
+    const std::vector<std::int64_t> all = session_->writtenFrames();
+    rewriteQueue_.assign(all.begin(), all.end());
+  } else {
+    rewriteQueue_.assign(request.frames.begin(), request.frames.end());
+  }
+  rewriteDone_ = 0;
+  rewriteTotal_ = qint64(rewriteQueue_.size());
+  rewriting_ = true;
+  emit rewriteProgress(RewriteProgress{0, rewriteTotal_, -1});
+  QMetaObject::invokeMethod(this, &EngineWorker::rewriteNext, Qt::QueuedConnection);
+}
+
+void EngineWorker::rewriteNext() {
+  if (!rewriting_) return;
+  if (rewriteQueue_.empty()) {
+    finishRewrite(false);
+    return;
+  }
+  const std::int64_t frame = rewriteQueue_.front();
+  rewriteQueue_.pop_front();
+  bool ok = false;
+  guarded([&] {
+    session_->rewrite(std::vector<std::int64_t>{frame});
+    ok = true;
+  });
+  if (!ok) {  // the error came as failed(); the frames done stay written
+    finishRewrite(true);
+    return;
+  }
+  ++rewriteDone_;
+  emit rewriteProgress(RewriteProgress{rewriteDone_, rewriteTotal_, frame});
+  emit writerChanged(session_->writerStatus());
+  // Queued, not looped: a cancel (or any command) sent meanwhile runs before the next frame.
+  QMetaObject::invokeMethod(this, &EngineWorker::rewriteNext, Qt::QueuedConnection);
+}
+
+void EngineWorker::cancelRewrite() {
+  if (rewriting_) finishRewrite(true);
+}
+
+void EngineWorker::finishRewrite(bool cancelled) {
+  rewriting_ = false;
+  rewriteQueue_.clear();
+  emit rewriteFinished(rewriteDone_, rewriteTotal_, cancelled);
+  // The edited boxes now hold at the current frame too: show it with them.
+  if (session_ && session_->current()) publish(*session_->current(), true);
+}
+
+void EngineWorker::listWrittenFrames() {
+  if (!session_) return;
+  QList<qint64> frames;
+  for (std::int64_t frame : session_->writtenFrames()) frames << frame;
+  emit writtenFramesListed(frames);
+}
+
+void EngineWorker::refineBox(const annotate::WorldBox& box) {
+  if (!requireSession("refine a box")) return;
+  guarded([&] {
+    HF_REQUIRE(session_->current().has_value(), "cannot refine a box: no frame has been processed yet");
+    emit refined(RefineOutcome{box, session_->refineBox(box)});
+  });
 }
 
 }  // namespace hf::ui

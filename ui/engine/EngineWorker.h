@@ -19,6 +19,7 @@
 
 #include "ui/engine/EngineTypes.h"
 #include "ui/engine/FrameGate.h"
+#include "ui/engine/ReviewTypes.h"
 
 class QTimer;
 
@@ -62,6 +63,19 @@ class EngineWorker : public QObject {
   /// wins). Every request that is rendered is answered, with null images when there is no
   /// model yet or the render failed.
   void render(const hf::ui::RenderRequest& request);
+  /// Review: makes the request's boxes hold from its fromFrame on and writes its frames
+  /// (none: every frame written so far) again (AnnotationSession::setBoxFrom, rewrite;
+  /// each frame is its own rewrite, so frames done stay written), one frame per turn of this thread's
+  /// event loop, so cancelRewrite() and other commands are handled between two frames.
+  /// Playback pauses; rewriteProgress after each frame, rewriteFinished at the end.
+  void rewriteFrames(const hf::ui::RewriteRequest& request);
+  /// Answers writtenFramesListed() with the source frames written so far (ascending).
+  void listWrittenFrames();
+  /// Stops a re-write after the frame being written; the frames done stay written.
+  void cancelRewrite();
+  /// Refine: aligns `box` to the model (AnnotationSession::refineBox) without changing
+  /// it: refined() carries the refined box, its fitness and RMSE for the user to accept.
+  void refineBox(const hf::annotate::WorldBox& box);
 
  signals:
   void opened(const hf::ui::SourceInfo& info);
@@ -78,6 +92,12 @@ class EngineWorker : public QObject {
   void playbackStopped(qint64 framesPlayed, bool atEnd);
   void writerChanged(const hf::session::WriterStatus& status);
   void failed(hf::ErrorKind kind, const QString& message);
+  void rewriteProgress(const hf::ui::RewriteProgress& progress);
+  /// A re-write ended: `done` of `total` frames written again; `cancelled` when stopped
+  /// early (by cancelRewrite() or an error, which came as failed()).
+  void rewriteFinished(qint64 done, qint64 total, bool cancelled);
+  void refined(const hf::ui::RefineOutcome& outcome);
+  void writtenFramesListed(const QList<qint64>& sourceFrames);
 
  private:
   void advance();
@@ -87,6 +107,8 @@ class EngineWorker : public QObject {
   void stopPlayback(bool atEnd);
   void renderNewest();
   void closeSession();
+  void rewriteNext();
+  void finishRewrite(bool cancelled);
   bool requireSession(const char* what);
   template <class Work>
   void guarded(Work&& work);
@@ -107,6 +129,9 @@ class EngineWorker : public QObject {
   bool renderScheduled_ = false;
   std::optional<VolumeInfo> volume_;
   std::optional<Intrinsics> projectIntrinsics_;  // asked for at open, checked at the first frame
+  std::deque<std::int64_t> rewriteQueue_;        // source frames still to re-write
+  qint64 rewriteDone_ = 0, rewriteTotal_ = 0;
+  bool rewriting_ = false;
 };
 
 }  // namespace hf::ui

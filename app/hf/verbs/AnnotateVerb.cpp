@@ -24,6 +24,7 @@
 #include "hf/annotate/AnnotationSchema.h"
 #include "hf/annotate/BoxesFile.h"
 #include "hf/annotate/MaskSheet.h"
+#include "hf/annotate/Placement.h"
 #include "hf/io/Png.h"
 #include "hf/core/Error.h"
 #include "hf/core/Progress.h"
@@ -39,7 +40,7 @@ Eigen::Vector3f parseSize(const std::string& text) {
   char end = 0;
   if (std::sscanf(text.c_str(), "%f,%f,%f%c", &x, &y, &z, &end) != 3 || !(x > 0) || !(y > 0) || !(z > 0) ||
       !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-    throw UsageError("--box-size: '" + text + "' is not three positive lengths in metres (e.g. 0.5,0.5,0.9)");
+    throw UsageError("--box-size: '" + text + "' is not three positive lengths in metres (e.g. 0.5,0.5,0.9) or fit");
   return {x, y, z};
 }
 
@@ -117,7 +118,10 @@ void declareAnnotate(ArgParser& parser) {
       .option({"--boxes"}, "B.json", "world-frame boxes (the boxes.json hf synth writes)")
       .list({"--click"}, "U,V[@F]", "place a box with one click on the model render at pixel U,V of frame F (default 0)")
       .option({"--class"}, "C", "class of the boxes placed by --click", "1")
-      .option({"--box-size"}, "SX,SY,SZ", "edge lengths in metres of the boxes placed by --click", "0.5,0.5,0.9")
+      .option({"--box-size"}, "SX,SY,SZ|fit",
+              "edge lengths in metres of the boxes placed by --click, or fit: each box fitted to the clicked "
+              "object (yaw, size and centre from its model points above the floor)",
+              "0.5,0.5,0.9")
       .option({"--project"}, "P.json",
               "annotation project: read when it exists (source, volume, boxes and edits), written at the end")
       .group("Annotation");
@@ -161,7 +165,8 @@ int runAnnotate(const VerbContext& context) {
 
   annotate::AnnotationRun run;
   const int classId = int(args.integer("--class", 1, 65535));
-  const Eigen::Vector3f size = parseSize(args.value("--box-size"));
+  const bool fitSize = args.value("--box-size") == "fit";
+  const Eigen::Vector3f size = fitSize ? annotate::defaultBoxSize(classId) : parseSize(args.value("--box-size"));
   for (const std::string& text : args.values("--click")) {
     annotate::ClickRequest click;
     try {
@@ -171,6 +176,7 @@ int runAnnotate(const VerbContext& context) {
     }
     click.classId = classId;
     click.size = size;
+    click.fitSize = fitSize;
     run.clicks.push_back(click);
   }
   if (project.edits.empty() && run.clicks.empty())

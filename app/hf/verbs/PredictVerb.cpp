@@ -3,16 +3,13 @@
 // to MAX and writes performance.data, precision_recall.data, confusion_matrix.data,
 // report.json and precision_recall.png into STATSDIR.
 
-#include <cstdio>
-#include <filesystem>
 #include <string>
 
 #include "OrientationOptions.h"
 #include "ProgressBar.h"
 #include "Verb.h"
 #include "hf/core/Progress.h"
-#include "hf/detect/Evaluation.h"
-#include "hf/forest/ForestFile.h"
+#include "hf/session/EvaluationJob.h"
 
 namespace hf::cli {
 
@@ -58,33 +55,20 @@ int runPredict(const VerbContext& context) {
   options.blockSize = int(args.integer("--block", 1, 64));
   readOrientationOptions(args, options.detector);
   if (args.given("--frames")) options.maxFrames = args.integer("--frames", 1);
-  const std::vector<std::string> treeArgs = args.positionals("TREE");
-  const std::vector<std::filesystem::path> treePaths(treeArgs.begin(), treeArgs.end());
-  const std::vector<forest::Tree> trees = forest::readForest(treePaths);
+  session::EvaluationJobSettings settings;
+  settings.testFolder = args.positional("TESTDIR");
+  settings.trees = args.positionals("TREE");
+  settings.options = options;
+  settings.device = context.device;
+  session::EvaluationJob job(settings);
 
   ProgressBar bar(context.err, context.terminal);
-  Progress progress(bar.callback());
-  const std::vector<eval::DepthEvaluation> results =
-      detect::evaluateForest(trees, args.positional("TESTDIR"), options, context.device, progress);
+  job.onProgressText(bar.callback());
+  const session::EvaluationOutcome outcome = job.run();
   bar.finish();
 
-  eval::ReportContext report;
-  report.testFolder = args.positional("TESTDIR");
-  report.trees = treeArgs;
-  report.device = context.device.describe();
-  report.stride = options.detector.stride;
-  eval::writeEvaluationFiles(args.positional("STATSDIR"), results, report);
-
-  for (const eval::DepthEvaluation& r : results) {
-    char line[256];
-    std::snprintf(line, sizeof(line),
-                  "depth %d: AP %.4f (class-agnostic %.4f, class-aware %.4f), accuracy %.4f, orientation error "
-                  "%.2f deg (median %.1f), %ld objects in %ld frames, %.1f ms/frame\n",
-                  r.depth, r.curve.averagePrecision, r.averagePrecisionClassAgnostic, r.averagePrecisionClassAware,
-                  r.confusion.accuracy(), r.orientation.meanDegrees(), r.orientation.percentileDegrees(50.0), r.objects,
-                  r.frames, 1e3 * r.secondsPerFrame);
-    context.out << line;
-  }
+  session::writeEvaluationFiles(args.positional("STATSDIR"), outcome);
+  for (const eval::DepthEvaluation& r : outcome.depths) context.out << session::formatDepthSummary(r);
   context.out << "wrote performance.data, precision_recall.data, confusion_matrix.data, report.json and "
                  "precision_recall.png to "
               << args.positional("STATSDIR") << "\n";

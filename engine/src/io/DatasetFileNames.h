@@ -1,5 +1,5 @@
 #pragma once
-// File names of a dataset folder (DESIGN.md): frame-NNNNNN.{color.png,depth.png,mask.png,json}.
+// File names of a dataset folder (docs/architecture.md): frame-NNNNNN.{color.png,depth.png,mask.png,json}.
 
 #include <cstdint>
 #include <cstdio>

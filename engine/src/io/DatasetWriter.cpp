@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
+#include <string>
 #include <system_error>
 
 #include "DatasetFileNames.h"
@@ -203,6 +205,87 @@ void DatasetWriter::writeFrame(const DatasetFrame& frame) const {
     std::error_code ignored;
     for (const auto& path : {color, depth, mask, json}) std::filesystem::remove(path, ignored);
     throw;
+  }
+}
+
+namespace {
+
+struct PendingFile {
+  std::filesystem::path temporary, target;
+};
+
+// Writes `bytes` to `path` (a temporary beside the target), flushed; throws naming it.
+void writeWholeFile(const std::filesystem::path& path, std::string_view bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), std::streamsize(bytes.size()));
+  out.flush();
+  if (!out) throw Error("cannot write " + path.string());
+}
+
+}  // namespace
+
+bool datasetFrameComplete(const std::filesystem::path& folder, std::int64_t index) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(folder / (detail::frameStem(index) + ".json"), ec);
+}
+
+Image<std::uint16_t> readDatasetFrameDepth(const std::filesystem::path& folder, std::int64_t index) {
+  return readPngGray16(folder / (detail::frameStem(index) + ".depth.png"));
+}
+
+void rewriteFrameLabels(const std::filesystem::path& folder, const std::vector<FrameLabels>& frames,
+                        const PngWriteOptions& png) {
+  const std::string where = "re-writing dataset " + folder.string();
+  const DatasetInfo info = readCameraFile(folder / detail::kCameraFileName);
+  const Intrinsics& k = info.intrinsics;
+  // Everything that can be refused is checked, and encoded, before a file is touched.
+  std::vector<std::pair<std::vector<std::uint8_t>, std::string>> encoded;
+  std::set<std::int64_t> seen;
+  for (const FrameLabels& frame : frames) {
+    const std::string name = where + ": frame " + detail::frameStem(frame.index);
+    if (!seen.insert(frame.index).second) throw Error(name + " is given twice");
+    if (frame.index < 0 || !datasetFrameComplete(folder, frame.index)) throw Error(name + " is not in the folder");
+    if (!frame.mask.empty() && (frame.mask.width() != k.width || frame.mask.height() != k.height))
+      throw Error(name + ": the mask is " + sizeText(frame.mask.width(), frame.mask.height()) + ", camera.json says " +
+                  sizeText(k.width, k.height));
+    for (std::size_t i = 0; i < frame.objects.size(); ++i)
+      validateObjectAnnotation(frame.objects[i], name + " object " + std::to_string(i));
+    encoded.emplace_back(encodePng(frame.mask.empty() ? Image<std::uint16_t>(k.width, k.height, 0) : frame.mask, png),
+                         objectAnnotationsToJson(frame.objects));
+  }
+  std::vector<PendingFile> pending;
+  auto removeTemporaries = [&] {
+    std::error_code ignored;
+    for (const PendingFile& file : pending) std::filesystem::remove(file.temporary, ignored);
+  };
+  try {
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      const std::string stem = detail::frameStem(frames[i].index);
+      for (const char* suffix : {".mask.png", ".json"}) {
+        const std::filesystem::path target = folder / (stem + suffix);
+        pending.push_back({folder / ("." + stem + suffix + ".rewrite.tmp"), target});
+        const auto& bytes = encoded[i];
+        if (std::string_view(suffix) == ".json")
+          writeWholeFile(pending.back().temporary, bytes.second);
+        else
+          writeWholeFile(pending.back().temporary,
+                         std::string_view(reinterpret_cast<const char*>(bytes.first.data()), bytes.first.size()));
+      }
+    }
+  } catch (...) {
+    removeTemporaries();
+    throw;
+  }
+  // Renames replace each file atomically; the JSON of a frame goes after its mask.
+  for (std::size_t i = 0; i < pending.size(); ++i) {
+    std::error_code ec;
+    std::filesystem::rename(pending[i].temporary, pending[i].target, ec);
+    if (ec) {
+      std::error_code ignored;
+      for (std::size_t j = i; j < pending.size(); ++j) std::filesystem::remove(pending[j].temporary, ignored);
+      throw Error(where + ": cannot replace " + pending[i].target.string() + ": " + ec.message() + "; " +
+                  std::to_string(i / 2) + " of " + std::to_string(frames.size()) + " frames were re-written");
+    }
   }
 }
 

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <map>
+#include <thread>
 #include <utility>
 
 #include "hf/core/Error.h"
@@ -13,6 +16,57 @@ namespace {
 // A live read waits this long before looking again, so that interrupt() and a stop are
 // noticed without a frame.
 constexpr std::chrono::milliseconds kReadTimeout{200};
+
+// Model depth and live depth agree within this, or 3 sigma of the sensor's noise.
+constexpr float kAgreementTolerance = 0.02f;
+
+// Views of the model around a point, besides the current one, for fitting and refining:
+// the far side of an object is seen too.
+constexpr int kFitViews = 4;
+
+// The intrinsics the session annotates with: the project's when given (checked against
+// the source's image size), else the source's.
+Intrinsics chooseIntrinsics(const io::FrameSource& source, const std::optional<Intrinsics>& project) {
+  const Intrinsics own = source.intrinsics();
+  if (!project) return own;
+  project->validate("annotation project intrinsics");
+  if (project->width != own.width || project->height != own.height)
+    throw Error("annotation: the project's intrinsics are for " + std::to_string(project->width) + "x" +
+                std::to_string(project->height) + " images, " + source.location() + " has " +
+                std::to_string(own.width) + "x" + std::to_string(own.height));
+  return *project;
+}
+
+// T_world_camera of a camera at `eye` looking at `target`, image up along `up`.
+Pose lookAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target, const Eigen::Vector3f& up) {
+  const Eigen::Vector3f z = (target - eye).normalized();
+  Eigen::Vector3f y = -(up - up.dot(z) * z);
+  if (y.norm() < 1e-4f) y = z.unitOrthogonal();
+  y.normalize();
+  Pose pose = Pose::Identity();
+  pose.linear().col(0) = y.cross(z);
+  pose.linear().col(1) = y;
+  pose.linear().col(2) = z;
+  pose.translation() = eye;
+  return pose;
+}
+
+// Half the resolution: the extra views only add points to fit to.
+Intrinsics halved(const Intrinsics& k) {
+  Intrinsics h = k;
+  h.width = std::max(1, k.width / 2);
+  h.height = std::max(1, k.height / 2);
+  h.fx = k.fx * 0.5f;
+  h.fy = k.fy * 0.5f;
+  h.cx = (k.cx + 0.5f) * 0.5f - 0.5f;
+  h.cy = (k.cy + 0.5f) * 0.5f - 0.5f;
+  return h;
+}
+
+void appendValid(const Image<fusion::Float3>& vertices, std::vector<Eigen::Vector3f>& points) {
+  for (std::int64_t i = 0; i < vertices.pixelCount(); ++i)
+    if (vertices.data()[i].valid()) points.push_back(vertices.data()[i].toEigen());
+}
 
 }  // namespace
 
@@ -31,9 +85,16 @@ struct AnnotationSession::State {
   annotate::FrameSink* sink = nullptr;             // non-null while writing
   WriterStatus lastStatus;                         // what writerStatus() says when not writing
   StageTimings timings;                            // read, queue, close
+  // Frames written to dataset folders, by source frame (the last write): for rewrite().
+  struct WrittenFrame {
+    std::filesystem::path folder;
+    std::int64_t fileIndex = 0;
+    Pose worldFromCamera = Pose::Identity();
+  };
+  std::map<std::int64_t, WrittenFrame> written;
 
   State(io::FrameSource& s, annotate::AnnotationProject p, const Device& d, const AnnotationSessionOptions& o)
-      : source(&s), project(std::move(p)), device(d), options(o), intrinsics(s.intrinsics()) {
+      : source(&s), project(std::move(p)), device(d), options(o), intrinsics(chooseIntrinsics(s, project.intrinsics)) {
     project.validate("annotation project");
     if (!project.intrinsics) project.intrinsics = intrinsics;  // the project records the camera it was made with
     HF_REQUIRE(options.maxFrames >= 0, "annotation: the most frames to read must be >= 0");
@@ -52,7 +113,9 @@ struct AnnotationSession::State {
 
   std::optional<io::Frame> readNext();
   void makeAnnotator(const io::Frame& first);
-  annotate::PlacementResult place(int u, int v, int classId, const Eigen::Vector3f& size, int id);
+  annotate::PlacementResult place(int u, int v, int classId, const std::optional<Eigen::Vector3f>& size, int id) const;
+  std::vector<Eigen::Vector3f> modelPointsAround(const Eigen::Vector3f& target) const;
+  void measureAgreement();
   void placeDueClicks();
   void annotateCurrent();
   void writeCurrent();
@@ -83,8 +146,8 @@ void AnnotationSession::State::makeAnnotator(const io::Frame& first) {
   annotator = std::make_unique<annotate::Annotator>(intrinsics, annotatorOptions, device);
 }
 
-annotate::PlacementResult AnnotationSession::State::place(int u, int v, int classId, const Eigen::Vector3f& size,
-                                                          int id) {
+annotate::PlacementResult AnnotationSession::State::place(int u, int v, int classId,
+                                                          const std::optional<Eigen::Vector3f>& size, int id) const {
   if (!current) throw Error("annotation: no frame to place a box on yet; step to a frame first");
   if (!current->tracking.good() || current->model.depth.empty())
     throw Error("annotation: frame " + std::to_string(current->frameIndex) +
@@ -92,8 +155,32 @@ annotate::PlacementResult AnnotationSession::State::place(int u, int v, int clas
   // The model view is still the current frame's: no frame was integrated since.
   const fusion::RaycastImages& view =
       annotator->fusion().modelView(fusion::ModelViewPart::Vertices | fusion::ModelViewPart::Depth);
-  return annotate::placeBoxAtClick(view.vertices, current->worldFromCamera, u, v, id > 0 ? id : project.nextFreeId(),
-                                   classId, size);
+  const int boxId = id > 0 ? id : project.nextFreeId();
+  if (size) return annotate::placeBoxAtClick(view.vertices, current->worldFromCamera, u, v, boxId, classId, size);
+  // Fitting: the model from four more sides of the clicked point joins the current view.
+  std::vector<Eigen::Vector3f> more;
+  if (u >= 0 && v >= 0 && u < view.vertices.width() && v < view.vertices.height() && view.vertices(u, v).valid())
+    more = modelPointsAround(view.vertices(u, v).toEigen());
+  return annotate::placeBoxAtClick(view.vertices, current->worldFromCamera, u, v, boxId, classId, std::nullopt, {},
+                                   more);
+}
+
+std::vector<Eigen::Vector3f> AnnotationSession::State::modelPointsAround(const Eigen::Vector3f& target) const {
+  const Pose& camera = current->worldFromCamera;
+  const Eigen::Vector3f up = -(camera.linear() * Eigen::Vector3f::UnitY()).normalized();
+  const Eigen::Vector3f offset = camera.translation() - target;
+  const float rise = offset.dot(up);
+  const Eigen::Vector3f across = offset - rise * up;
+  const Intrinsics k = halved(intrinsics);
+  std::vector<Eigen::Vector3f> points;
+  for (int i = 0; i < kFitViews; ++i) {
+    // Quarter turns about the vertical through the target, starting an eighth from the
+    // current view, at the current camera's distance and height.
+    const float angle = (float(i) + 0.5f) * 2.0f * 3.14159265f / float(kFitViews);
+    const Eigen::Vector3f eye = target + Eigen::AngleAxisf(angle, up) * across + rise * up;
+    appendValid(annotator->fusion().raycast(lookAt(eye, target, up), k).vertices, points);
+  }
+  return points;
 }
 
 void AnnotationSession::State::placeDueClicks() {
@@ -101,7 +188,9 @@ void AnnotationSession::State::placeDueClicks() {
   while (!clicks.empty() && clicks.front().frame <= current->frameIndex) {
     const annotate::ClickRequest click = clicks.front();
     clicks.erase(clicks.begin());
-    project.setBox(current->frameIndex, place(click.u, click.v, click.classId, click.size, click.id).box);
+    const std::optional<Eigen::Vector3f> size =
+        click.fitSize ? std::nullopt : std::optional<Eigen::Vector3f>(click.size);
+    project.setBox(current->frameIndex, place(click.u, click.v, click.classId, size, click.id).box);
   }
 }
 
@@ -118,6 +207,44 @@ void AnnotationSession::State::annotateCurrent() {
   snapshot.mask = std::move(frame.mask);
   snapshot.objects = std::move(frame.objects);
   snapshot.annotated = frame.annotated;
+  measureAgreement();
+}
+
+void AnnotationSession::State::measureAgreement() {
+  AnnotationSnapshot& snapshot = *current;
+  const std::size_t boxes = snapshot.boxes.size();
+  snapshot.agreement.assign(boxes, 1.0f);
+  const Image<float>& model = snapshot.model.depth;
+  const Image<float>& live = snapshot.depth;
+  const Image<std::uint16_t>& mask = snapshot.mask.mask;
+  if (model.empty() || mask.empty() || live.empty()) {
+    snapshot.agreement.assign(boxes, 0.0f);
+  } else {
+    std::map<int, std::size_t> slot;
+    for (std::size_t i = 0; i < boxes; ++i) slot[snapshot.boxes[i].id] = i;
+    std::vector<std::int64_t> compared(boxes, 0), agreeing(boxes, 0);
+    for (std::int64_t p = 0; p < mask.pixelCount(); ++p) {
+      const int id = mask.data()[p];
+      if (id == 0) continue;
+      const float m = model.data()[p], d = live.data()[p];
+      if (!(m > 0.0f) || !(d > 0.0f)) continue;
+      const auto it = slot.find(id);
+      if (it == slot.end()) continue;
+      ++compared[it->second];
+      agreeing[it->second] +=
+          std::abs(m - d) <= std::max(kAgreementTolerance, 3.0f * annotate::kinectDepthSigma(d));
+    }
+    for (std::size_t i = 0; i < boxes; ++i) {
+      const bool inView = i < snapshot.mask.objects.size() &&
+                          snapshot.mask.objects[i].visibleFraction >= project.mask.minVisibleFraction;
+      if (compared[i] > 0)
+        snapshot.agreement[i] = float(double(agreeing[i]) / double(compared[i]));
+      else
+        snapshot.agreement[i] = inView ? 0.0f : 1.0f;
+    }
+  }
+  snapshot.minAgreement = 1.0f;
+  for (float a : snapshot.agreement) snapshot.minAgreement = std::min(snapshot.minAgreement, a);
 }
 
 void AnnotationSession::State::failWriting(const Error& error, std::int64_t frame) {
@@ -146,7 +273,8 @@ void AnnotationSession::State::writeCurrent() {
   out.objects = snapshot.objects;
   try {
     ScopedTimer timer(&timings, "queue");
-    sink->write(std::move(out), snapshot.worldFromCamera);
+    const std::int64_t fileIndex = sink->write(std::move(out), snapshot.worldFromCamera);
+    if (ownedSink) written[snapshot.frameIndex] = WrittenFrame{sink->location(), fileIndex, snapshot.worldFromCamera};
   } catch (const Error& e) {
     failWriting(e, snapshot.frameIndex);
   }
@@ -247,6 +375,37 @@ annotate::PlacementResult AnnotationSession::placeBoxAtClick(int u, int v, int c
   return placed;
 }
 
+annotate::PlacementResult AnnotationSession::proposeBoxAtClick(int u, int v, int classId,
+                                                               std::optional<Eigen::Vector3f> size, int id) const {
+  return state_->place(u, v, classId, size, id);
+}
+
+annotate::RefineResult AnnotationSession::refineBox(const annotate::WorldBox& box) const {
+  const State& s = *state_;
+  annotate::validateWorldBox(box, "annotation: refining box " + std::to_string(box.id));
+  if (!s.current || !s.current->tracking.good() || s.current->model.depth.empty())
+    throw Error("annotation: no model view to refine box " + std::to_string(box.id) +
+                " on; step to a tracked frame first");
+  std::vector<Eigen::Vector3f> points;
+  appendValid(s.annotator->fusion().modelView(fusion::ModelViewPart::Vertices | fusion::ModelViewPart::Depth).vertices,
+              points);
+  const std::vector<Eigen::Vector3f> more = s.modelPointsAround(annotate::boxCentreWorld(box));
+  points.insert(points.end(), more.begin(), more.end());
+  return annotate::refineBox(points, box);
+}
+
+std::optional<AnnotationSnapshot> AnnotationSession::setBoxFrom(std::int64_t firstFrame, const annotate::WorldBox& box) {
+  State& s = *state_;
+  HF_REQUIRE(firstFrame >= 0, "annotation: an edit's first frame must be >= 0, got " + std::to_string(firstFrame));
+  annotate::validateWorldBox(box, "annotation: box " + std::to_string(box.id));
+  s.project.setBox(firstFrame, box);
+  if (s.current && s.current->frameIndex >= firstFrame) {
+    s.annotateCurrent();
+    s.current->writer = s.status();
+  }
+  return s.current;
+}
+
 int AnnotationSession::nextFreeId() const { return state_->project.nextFreeId(); }
 
 void AnnotationSession::addClick(const annotate::ClickRequest& click) {
@@ -290,6 +449,50 @@ WriterStatus AnnotationSession::stopWriting() {
 }
 
 WriterStatus AnnotationSession::writerStatus() const { return state_->status(); }
+
+std::vector<std::int64_t> AnnotationSession::writtenFrames() const {
+  std::vector<std::int64_t> frames;
+  for (const auto& [frame, where] : state_->written) frames.push_back(frame);
+  return frames;
+}
+
+std::int64_t AnnotationSession::rewrite(const std::vector<std::int64_t>& sourceFrames, const Progress& progress) {
+  State& s = *state_;
+  const annotate::Annotator& annotator = s.requireAnnotator("re-writing");
+  // Annotate every frame first; files are replaced only when all are done.
+  std::map<std::filesystem::path, std::vector<io::FrameLabels>> labels;
+  std::int64_t done = 0;
+  for (const std::int64_t frame : sourceFrames) {
+    progress.throwIfCancelled();
+    const auto it = s.written.find(frame);
+    if (it == s.written.end())
+      throw Error("annotation: cannot re-write frame " + std::to_string(frame) +
+                  ": this session did not write it to a dataset folder");
+    const State::WrittenFrame& where = it->second;
+    // A frame still in the writer's queue is waited for (its JSON goes last).
+    while (!io::datasetFrameComplete(where.folder, where.fileIndex) && s.sink && s.ownedSink &&
+           s.sink->location() == where.folder.string() && s.sink->framesQueued() > 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (!io::datasetFrameComplete(where.folder, where.fileIndex))
+      throw Error("annotation: cannot re-write frame " + std::to_string(frame) + ": its files in " +
+                  where.folder.string() + " are not complete");
+    const Image<float> depth = io::depthImageFromMillimetres(io::readDatasetFrameDepth(where.folder, where.fileIndex));
+    annotate::AnnotatedFrame annotated;
+    annotated.sourceIndex = frame;
+    annotated.tracking.state = fusion::TrackingState::Tracked;
+    annotated.worldFromCamera = where.worldFromCamera;
+    annotated.model = annotator.fusion().raycast(where.worldFromCamera, s.intrinsics);
+    s.annotator->annotate(annotated, depth, s.project.boxesAt(frame));
+    labels[where.folder].push_back(io::FrameLabels{where.fileIndex, std::move(annotated.mask.mask),
+                                                   annotated.annotated ? std::move(annotated.objects)
+                                                                       : std::vector<io::ObjectAnnotation>{}});
+    progress.update(0.9 * double(++done) / double(std::max<std::size_t>(1, sourceFrames.size())));
+  }
+  progress.throwIfCancelled();
+  for (const auto& [folder, frames] : labels) io::rewriteFrameLabels(folder, frames);
+  progress.finish();
+  return done;
+}
 
 fusion::RaycastImages AnnotationSession::render(const Pose& worldFromCamera, const Intrinsics& intrinsics) const {
   return state_->requireAnnotator("render").fusion().raycast(worldFromCamera, intrinsics);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "AnnotateTestScene.h"
+#include "BoxFitTestSupport.h"
 #include "hf/core/Error.h"
 
 namespace hf::annotate {
@@ -41,6 +42,84 @@ TEST(Placement, BoxStandsOnTheFloorUnderTheClickedChair) {
     EXPECT_LT((r.box.worldFromObject.translation() - under).norm(), 0.005f) << "centred under the click";
     EXPECT_LT((boxCentreWorld(r.box) - boxCentreWorld(target)).head<2>().norm(), 0.35f) << "on the chair";
   }
+}
+
+// Sizes compared axis by axis, or x and y swapped when the yaws differ by a quarter turn
+// (a square footprint).
+float sizeError(const WorldBox& fitted, const WorldBox& truth) {
+  Eigen::Vector3f t = truth.size;
+  if (test::yawDifference(fitted, truth, 180.0f) > 45.0f) std::swap(t.x(), t.y());
+  return (fitted.size - t).cwiseAbs().maxCoeff();
+}
+
+TEST(Placement, WithoutASizeTheBoxIsFittedToTheClickedChairAndFacesTheCamera) {
+  const test::TinyScene scene(160, 120);
+  const std::vector<Eigen::Vector3f> around = test::scenePoints(scene, 0.0f, 4, 90.0f);
+  for (const float azimuth : {40.0f, 130.0f, -100.0f}) {
+    const Pose pose = test::TinyScene::viewFrom(azimuth);
+    const synth::RenderResult truth = scene.render(pose);
+    const auto vertices = backProjectToWorld(truth.depth, scene.camera(), pose);
+    for (const WorldBox& target : scene.boxes) {
+      const std::string where = "chair " + std::to_string(target.id) + " from " + std::to_string(azimuth) + " deg";
+      const Eigen::Vector2i pixel = test::pixelOnObject(truth.instanceId, target, pose, scene.camera());
+      if (pixel.x() < 0) continue;  // hidden from there
+      const PlacementResult r = placeBoxAtClick(vertices, pose, pixel.x(), pixel.y(), 9, 3, std::nullopt, {}, around);
+      EXPECT_TRUE(r.fitted);
+      EXPECT_EQ(r.box.id, 9);
+      EXPECT_GT(r.objectPoints, 100) << where;
+      EXPECT_LT(test::yawDifference(r.box, target, test::kBoxYawSymmetry), 10.0f)
+          << where << ": yaw " << test::yawDegrees(r.box) << " vs " << test::yawDegrees(target);
+      EXPECT_LT(sizeError(r.box, target), 0.10f) << where << ": size " << r.box.size.transpose() << " vs "
+                                                 << target.size.transpose();
+      EXPECT_LT((boxCentreWorld(r.box) - boxCentreWorld(target)).norm(), 0.05f) << where;
+      EXPECT_LT(std::abs(r.box.worldFromObject.translation().z()), 0.005f) << where << ": on the floor";
+      // The front (+x) faces the camera: of the four yaws, the one most toward it.
+      const Eigen::Vector3f toCamera = pose.translation() - boxCentreWorld(r.box);
+      const Eigen::Vector3f x = r.box.worldFromObject.linear().col(0), y = r.box.worldFromObject.linear().col(1);
+      EXPECT_GE(x.dot(toCamera), std::abs(y.dot(toCamera))) << where;
+    }
+  }
+}
+
+TEST(Placement, AFitFromOneViewCoversTheVisibleChair) {
+  const test::TinyScene scene(160, 120);
+  const Pose pose = test::TinyScene::viewFrom(40.0f);
+  const synth::RenderResult truth = scene.render(pose);
+  const auto vertices = backProjectToWorld(truth.depth, scene.camera(), pose);
+  const WorldBox& target = scene.boxes[0];
+  const Eigen::Vector2i pixel = test::pixelOnObject(truth.instanceId, target, pose, scene.camera());
+  const PlacementResult r = placeBoxAtClick(vertices, pose, pixel.x(), pixel.y(), 1, 1, std::nullopt);
+  // Every visible chair point above the floor margin is inside the fitted box.
+  const Pose objectFromWorld = r.box.worldFromObject.inverse();
+  std::int64_t chair = 0, inside = 0;
+  for (int v = 0; v < truth.instanceId.height(); ++v)
+    for (int u = 0; u < truth.instanceId.width(); ++u) {
+      if (truth.instanceId(u, v) != target.id || !vertices(u, v).valid() || vertices(u, v).z < 0.015f) continue;
+      const Eigen::Vector3f q = objectFromWorld * vertices(u, v).toEigen();
+      ++chair;
+      inside += std::abs(q.x()) <= 0.5f * r.box.size.x() + 1e-3f && std::abs(q.y()) <= 0.5f * r.box.size.y() + 1e-3f &&
+                q.z() <= r.box.size.z() + 1e-3f;
+    }
+  ASSERT_GT(chair, 100);
+  EXPECT_GT(double(inside) / double(chair), 0.98);
+  EXPECT_LT(sizeError(r.box, target), 0.15f) << r.box.size.transpose() << " vs " << target.size.transpose();
+}
+
+TEST(Placement, AFitNeedsAnObjectAtTheClick) {
+  // The floor alone: a click on it has nothing above the plane to fit.
+  const test::TinyScene scene(160, 120);
+  const Pose pose = test::TinyScene::viewFrom(40.0f);
+  const synth::RenderResult truth = scene.render(pose);
+  const auto vertices = backProjectToWorld(truth.depth, scene.camera(), pose);
+  for (int v = truth.instanceId.height() - 1; v >= 0; --v)
+    for (int u = 0; u < truth.instanceId.width(); ++u)
+      if (truth.instanceId(u, v) == 0 && vertices(u, v).valid() && std::abs(vertices(u, v).z) < 1e-3f) {
+        EXPECT_THROW(placeBoxAtClick(vertices, pose, u, v, 1, 1, std::nullopt), Error) << u << "," << v;
+        // With a size the thesis's placement still stands a box there.
+        EXPECT_NO_THROW(placeBoxAtClick(vertices, pose, u, v, 1, 1, defaultBoxSize(1)));
+        return;
+      }
+  FAIL() << "no floor pixel in view";
 }
 
 TEST(Placement, ClickWithoutModelOrOutsideTheImageIsAnError) {

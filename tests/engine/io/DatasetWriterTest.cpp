@@ -6,12 +6,14 @@
 #include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <thread>
 
 #include "IoTestHelpers.h"
 #include "TestSupport.h"
+#include "hf/io/AtomicFile.h"
 #include "hf/io/CameraFile.h"
 #include "hf/io/DatasetReader.h"
 
@@ -335,6 +337,84 @@ TEST(DatasetWriter, WriteAfterCloseIsAnError) {
   DatasetWriter writer(dir, smallCamera());
   writer.close();
   EXPECT_NE(errorOf([&] { writer.write(syntheticFrame(32, 24, 0)); }).find("after close"), std::string::npos);
+}
+
+// --- re-writing a frame's labels -------------------------------------------------
+
+std::vector<std::filesystem::path> filesOf(const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) files.push_back(entry.path().filename());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::filesystem::path writeThreeFrames(const std::string& name) {
+  const auto folder = hf::test::freshTempDir(name) / "ds";
+  DatasetWriter writer(folder, smallCamera(), test::writerOptions(1));
+  for (int i = 0; i < 3; ++i) writer.write(syntheticFrame(32, 24, i));
+  writer.close();
+  return folder;
+}
+
+TEST(DatasetWriter, RewriteFrameLabelsReplacesTheMaskAndJsonOfChosenFramesOnly) {
+  const auto folder = writeThreeFrames("relabel");
+  const auto colorBefore = readFileBytes(folder / "frame-000001.color.png");
+  const auto frame2Mask = readFileBytes(folder / "frame-000002.mask.png");
+  const auto frame2Json = readFileText(folder / "frame-000002.json");
+  FrameLabels labels;
+  labels.index = 1;
+  labels.mask = Image<std::uint16_t>(32, 24, 7);
+  ObjectAnnotation object = syntheticFrame(32, 24, 1).objects[0];
+  object.id = 7;
+  labels.objects = {object};
+  FrameLabels cleared;
+  cleared.index = 0;  // no mask, no objects: the frame keeps no labels
+  rewriteFrameLabels(folder, {labels, cleared});
+
+  const DatasetReader reader(folder);
+  ASSERT_EQ(reader.frameCount(), 3);
+  const DatasetFrame one = reader.read(1);
+  EXPECT_EQ(one.mask, labels.mask);
+  ASSERT_EQ(one.objects.size(), 1u);
+  EXPECT_EQ(one.objects[0].id, 7);
+  const DatasetFrame zero = reader.read(0);
+  EXPECT_TRUE(zero.objects.empty());
+  EXPECT_EQ(zero.mask, Image<std::uint16_t>(32, 24, 0));
+  EXPECT_EQ(readFileBytes(folder / "frame-000001.color.png"), colorBefore) << "colour untouched";
+  EXPECT_EQ(readFileBytes(folder / "frame-000002.mask.png"), frame2Mask) << "frames not named untouched";
+  EXPECT_EQ(readFileText(folder / "frame-000002.json"), frame2Json);
+  EXPECT_TRUE(datasetFrameComplete(folder, 2));
+  EXPECT_FALSE(datasetFrameComplete(folder, 3));
+  EXPECT_EQ(readDatasetFrameDepth(folder, 1), syntheticFrame(32, 24, 1).depthMm);
+}
+
+TEST(DatasetWriter, ARefusedRewriteLeavesEveryOldFile) {
+  const auto folder = writeThreeFrames("relabel-refused");
+  const auto before = filesOf(folder);
+  const auto mask0 = readFileBytes(folder / "frame-000000.mask.png");
+  const auto json0 = readFileText(folder / "frame-000000.json");
+  FrameLabels good;
+  good.index = 0;
+  good.mask = Image<std::uint16_t>(32, 24, 3);
+  FrameLabels missing;
+  missing.index = 5;
+  EXPECT_NE(errorOf([&] { rewriteFrameLabels(folder, {good, missing}); }).find("frame-000005 is not in the folder"),
+            std::string::npos);
+  FrameLabels wrongSize;
+  wrongSize.index = 1;
+  wrongSize.mask = Image<std::uint16_t>(16, 12, 1);
+  EXPECT_NE(errorOf([&] { rewriteFrameLabels(folder, {good, wrongSize}); }).find("16x12"), std::string::npos);
+  EXPECT_THROW(rewriteFrameLabels(folder, {good, good}), Error) << "a frame twice";
+  EXPECT_EQ(readFileBytes(folder / "frame-000000.mask.png"), mask0);
+  EXPECT_EQ(readFileText(folder / "frame-000000.json"), json0);
+  EXPECT_EQ(filesOf(folder), before) << "no temporary left behind";
+
+  // A folder that cannot be written: the new files cannot be made, the old ones stay.
+  UnwritableFolder locked(folder);
+  if (!locked.active()) GTEST_SKIP() << "cannot make the folder unwritable here";
+  EXPECT_THROW(rewriteFrameLabels(folder, {good}), Error);
+  EXPECT_EQ(readFileBytes(folder / "frame-000000.mask.png"), mask0);
+  EXPECT_EQ(filesOf(folder), before);
 }
 
 }  // namespace

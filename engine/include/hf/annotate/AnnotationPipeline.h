@@ -159,6 +159,7 @@ struct ClickRequest {
   int id = 0;                   ///< 0: the next free id
   int classId = 1;
   Eigen::Vector3f size = Eigen::Vector3f(0.5f, 0.5f, 0.9f);  ///< metres
+  bool fitSize = false;  ///< fit the box to the clicked object (Placement.h) instead of `size`
 };
 
 /// Parses a click as "u,v" (frame 0) or "u,v@frame" (pixels, a source frame index), e.g.

@@ -1,5 +1,5 @@
 #pragma once
-// Export of a dataset folder (DESIGN.md) to the BOP format (bop.felk.cvut.cz,
+// Export of a dataset folder (docs/architecture.md) to the BOP format (bop.felk.cvut.cz,
 // docs/bop_datasets_format.md of the BOP toolkit), one BOP scene per sequence:
 //
 //   OUT/camera.json                       {"cx","cy","depth_scale","fx","fy","height","width"}

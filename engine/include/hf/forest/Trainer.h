@@ -8,7 +8,7 @@
 //   std::vector<forest::Tree> trees = forest::trainForest("data/train", p, Device::cpu(), progress, &timings);
 //   forest::writeForest("out", trees);
 //
-// Training data is a dataset folder (or a folder of them, DESIGN.md): per pixel with
+// Training data is a dataset folder (or a folder of them, docs/architecture.md): per pixel with
 // depth, label = class of the mask's object id (0 = background), offset = centre of the
 // object's box (T_camera_object · (0, 0, sz/2)) − the pixel's 3D point (camera frame,
 // metres), rotation = T_camera_object's quaternion with qw >= 0. Images stream from

@@ -1,5 +1,5 @@
 #pragma once
-// One frame of a dataset folder (DESIGN.md, "Dataset folder"): colour, depth in
+// One frame of a dataset folder (docs/architecture.md, "Dataset folder"): colour, depth in
 // millimetres as stored on disk, the object-id mask and the annotated objects.
 
 #include <Eigen/Core>

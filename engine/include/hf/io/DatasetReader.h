@@ -1,5 +1,5 @@
 #pragma once
-// DatasetReader: random access to a dataset folder (DESIGN.md), or to a folder of
+// DatasetReader: random access to a dataset folder (docs/architecture.md), or to a folder of
 // dataset folders, where each subfolder holding camera.json and frame-*.json is one
 // sequence, taken in sorted name order. Frames are numbered 0 .. frameCount()-1 across
 // all sequences. read() is const and may be called from several threads at once.

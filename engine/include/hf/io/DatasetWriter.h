@@ -96,4 +96,26 @@ class DatasetWriter {
   std::vector<std::thread> workers_;
 };
 
+/// New labels for a frame already in a dataset folder: its mask and objects (the colour
+/// and depth stay as written).
+struct FrameLabels {
+  std::int64_t index = 0;                ///< the frame's file index (frame-NNNNNN)
+  Image<std::uint16_t> mask;             ///< empty: an all-zero mask
+  std::vector<ObjectAnnotation> objects;
+};
+
+/// Overwrites the mask and JSON of frames already complete in `folder` (re-annotation).
+/// All or nothing as far as the file system allows: every frame is checked (it exists,
+/// the mask's size is camera.json's, the objects are valid) and every new file is written
+/// beside its target first; only then are they renamed over the old ones, each frame's
+/// JSON after its mask. Any failure before the renames removes the new files and leaves
+/// every old one. Throws hf::Error naming the folder and frame. Not for frames a
+/// DatasetWriter is still writing (see datasetFrameComplete).
+void rewriteFrameLabels(const std::filesystem::path& folder, const std::vector<FrameLabels>& frames,
+                        const PngWriteOptions& png = {});
+/// True when frame `index` of `folder` is complete (its JSON, written last, is there).
+bool datasetFrameComplete(const std::filesystem::path& folder, std::int64_t index);
+/// The depth image of frame `index` of `folder`, in the units of its camera.json.
+Image<std::uint16_t> readDatasetFrameDepth(const std::filesystem::path& folder, std::int64_t index);
+
 }  // namespace hf::io

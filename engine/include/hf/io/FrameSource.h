@@ -1,7 +1,8 @@
 #pragma once
 // FrameSource: a stream of RGB-D frames from a TUM folder, a 7-Scenes folder, a dataset
 // folder, an .oni file or a live OpenNI2 device. openFrameSource() detects the kind
-// from the path (DESIGN.md, "Command line").
+// from the path; session::openSource (hf/session/Sources.h) opens these and also
+// synthetic sources (synth:<preset>) and a given OpenNI2 device (openni:<uri>).
 
 #include <chrono>
 #include <cstdint>

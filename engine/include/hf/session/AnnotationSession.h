@@ -19,9 +19,9 @@
 // values (AnnotationSnapshot), safe to hand to another thread.
 //
 // Box edits hold from the frame they are made at (the current frame: the last one
-// step() returned) on, as in the thesis's tool; the edit re-annotates the current frame
-// and returns its new snapshot. Frames already written keep the boxes they were
-// written with (rewrite() writes chosen frames again).
+// step() returned) on, as in the thesis's tool, or from an earlier frame (setBoxFrom);
+// the edit re-annotates the current frame and returns its new snapshot. Frames already
+// written keep the boxes they were written with until rewrite() writes them again.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -36,6 +36,7 @@
 #include "hf/annotate/BoxesFile.h"
 #include "hf/annotate/Mask.h"
 #include "hf/annotate/Placement.h"
+#include "hf/annotate/Refine.h"
 #include "hf/core/Device.h"
 #include "hf/core/Image.h"
 #include "hf/core/Intrinsics.h"
@@ -76,6 +77,14 @@ struct AnnotationSnapshot {
   std::vector<annotate::WorldBox> boxes;       ///< the boxes holding at this frame
   annotate::MaskResult mask;                   ///< mask and visibility of every box (in boxes' order)
   std::vector<io::ObjectAnnotation> objects;   ///< what is (or would be) written for this frame
+  /// Per box (in boxes' order): the fraction of its mask pixels with both depths whose
+  /// rendered model depth and live depth agree within max(2 cm, 3 sigma of the sensor's
+  /// noise at that depth). A box in view (visible fraction at least the project's
+  /// minimum) with no such pixel scores 0 (it labels nothing: off its object); a box out
+  /// of view scores 1 (nothing to check). 0 for every box of a frame without a model
+  /// view (tracking lost). Low values flag frames whose masks drift from the live image.
+  std::vector<float> agreement;
+  float minAgreement = 1.0f;                   ///< the least of agreement; 1 without boxes
   bool annotated = false;                      ///< tracked and at least one box: writable
   bool written = false;                        ///< handed to the writer
   WriterStatus writer;
@@ -96,7 +105,9 @@ class AnnotationSession {
  public:
   /// Validates the project (throws hf::Error naming the bad setting); the volume is
   /// allocated at the first step() (it may be placed from the first frame's ground truth).
-  /// A project without intrinsics gets the source's.
+  /// The project's intrinsics, when it gives them, are used instead of the source's (a
+  /// corrected calibration; their image size must be the source's); a project without
+  /// intrinsics gets the source's.
   AnnotationSession(std::unique_ptr<io::FrameSource> source, annotate::AnnotationProject project,
                     const Device& device, const AnnotationSessionOptions& options = {});
   /// The same over a source the caller owns; it must outlive the session.
@@ -133,6 +144,19 @@ class AnnotationSession {
   /// the next free id. Adds it (setBox) and returns the placement. Throws hf::Error when
   /// there is no model surface there or no plane.
   annotate::PlacementResult placeBoxAtClick(int u, int v, int classId, const Eigen::Vector3f& size, int id = 0);
+  /// The placement placeBoxAtClick would make, without adding the box (a draft for the
+  /// window): fitted to the clicked object unless `size` is given (annotate::Placement.h).
+  /// The fit sees the model from the current view and from four more around the click.
+  annotate::PlacementResult proposeBoxAtClick(int u, int v, int classId, std::optional<Eigen::Vector3f> size = {},
+                                              int id = 0) const;
+  /// `box` aligned to the current model (annotate::refineBox over the model seen from the
+  /// current view and four more around the box), with its fitness and RMSE; adds nothing.
+  annotate::RefineResult refineBox(const annotate::WorldBox& box) const;
+  /// Sets the box from `firstFrame` (at or before the current frame, or any frame before
+  /// the first step) on: an edit that holds from an earlier frame, for frames to re-write.
+  /// A later edit of the same box still wins from its own frame on. Re-annotates the
+  /// current frame when the edit holds there; returns it.
+  std::optional<AnnotationSnapshot> setBoxFrom(std::int64_t firstFrame, const annotate::WorldBox& box);
   /// The next free box id.
   int nextFreeId() const;
   /// A click to place when step() reaches click.frame: on the first tracked frame at or
@@ -151,6 +175,18 @@ class AnnotationSession {
   /// returns the final status; throws the first writing error.
   WriterStatus stopWriting();
   WriterStatus writerStatus() const;
+  /// Re-annotates source frames this session wrote into a dataset folder (by
+  /// startWriting(folder, ...)), with the boxes project().boxesAt(frame) gives now, the
+  /// frame's depth as written, the pose it was annotated with and the current model, and
+  /// overwrites their masks and JSON (colour, depth and camera-poses.txt stay: the poses
+  /// do not change). Works while writing (a frame still queued is waited for) and after
+  /// stopWriting(); a frame written twice (two folders) is re-written where it went last.
+  /// All frames are annotated before any file is replaced (io::rewriteFrameLabels): a
+  /// frame not written, a cancel or any error leaves every old file. Returns the frames
+  /// re-written. Throws hf::Error naming the frame.
+  std::int64_t rewrite(const std::vector<std::int64_t>& sourceFrames, const Progress& progress = Progress());
+  /// The source frames written to a dataset folder so far, ascending (what rewrite() takes).
+  std::vector<std::int64_t> writtenFrames() const;
 
   // --- views -------------------------------------------------------------------------
   /// The model rendered from any camera (shaded and colour images included).

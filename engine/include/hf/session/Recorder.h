@@ -1,6 +1,6 @@
 #pragma once
-// Recorder: copies the frames of a source into a dataset folder (DESIGN.md, "Dataset
-// folder"): colour PNG, depth PNG in millimetres, an all-background mask and an empty
+// Recorder: copies the frames of a source into a dataset folder (docs/architecture.md,
+// "Dataset folder"): colour PNG, depth PNG in millimetres, an all-background mask and an empty
 // object list per frame, camera.json from the source's intrinsics. What `hf convert`
 // runs, and a window's "record" button.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Per-ray maths of the renderer, written once as small pure functions (DESIGN.md,
+// Per-ray maths of the renderer, written once as small pure functions (docs/architecture.md,
 // "One source of truth per algorithm"): slab test against a BVH node, Möller–Trumbore
 // ray–triangle intersection and closest-hit BVH traversal. No allocation, no throws.
 

@@ -5,7 +5,7 @@
 //   OUT/camera.json                 the intrinsics
 //   OUT/tum/<scene>-<sequence>/     TUM RGB-D: the sensor's noisy frames, rgb.txt, depth.txt,
 //                                   groundtruth.txt (T_world_camera), camera.json, boxes.json
-//   OUT/dataset/<scene>-<sequence>/ dataset folder (DESIGN.md): colour, depth (mm), instance
+//   OUT/dataset/<scene>-<sequence>/ dataset folder (docs/architecture.md): colour, depth (mm), instance
 //                                   mask and per-frame JSON of the visible objects
 //
 // OUT/dataset is a folder of dataset folders, so it is itself a dataset.
