@@ -1,11 +1,9 @@
 // The window writes training data as `hf annotate` would, and its masks agree with the
 // generator's exact masks (IoU >= 0.8 on every frame; 0.82-0.86 at 320x240, CPU):
 //   - a scripted run with the benchmark's boxes.json, 20 frames played and written;
-//   - Appendix A by hand: one click places a box on the chair, Shift-a turns it to the
-//     chair's heading, its height is typed in the side panel, r marks it ready, 20
-//     frames played and written.
+//   - Appendix A by hand: n, one click on the chair in the RGB view places a box fitted
+//     to it (a draft), r marks it ready, 20 frames played and written.
 #include <QDockWidget>
-#include <QLineEdit>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QtTest>
@@ -13,9 +11,7 @@
 #include "UiTestSupport.h"
 #include "hf/annotate/BoxesFile.h"
 #include "hf/io/DatasetReader.h"
-#include "ui/annotation/AnnotationKeyMap.h"
 #include "ui/annotation/BoxDocument.h"
-#include "ui/annotation/BoxPanel.h"
 #include "ui/app/AnnotationController.h"
 #include "ui/app/CommandLine.h"
 #include "ui/app/HeadlessRun.h"
@@ -105,7 +101,7 @@ class EndToEndTest : public QObject {
     qInfo("worst mask IoU over %d frames: %.3f", kFrames, worst);
   }
 
-  void oneClickATurnAndRMakeABoxWhoseFramesMatchTheGenerators() {
+  void oneClickAndRMakeABoxWhoseFramesMatchTheGenerators() {
     const test::TinySynthetic tiny = test::writeTinySynthetic("click", kFrames + 1, 320, 240);
     const std::filesystem::path written = std::filesystem::path(HF_TEST_TMP) / "click" / "written";
     QSettings settings(QString::fromStdString((std::filesystem::path(HF_TEST_TMP) / "click" / "settings.ini").string()),
@@ -153,27 +149,11 @@ class EndToEndTest : public QObject {
     QCOMPARE(int(document->boxes().size()), 1);
     QVERIFY(!document->boxes().front().ready);  // a draft until r
 
-    // One-click placement takes the camera's x axis (on the floor) as the box's x; the
-    // chair stands turned. As in Appendix A, turn the box with Shift-a / Shift-w (about
-    // its z, kRotationStepDegrees a press) before marking it ready.
-    auto yawOf = [](const Pose& pose) {
-      return std::atan2(pose.linear()(1, 0), pose.linear()(0, 0)) * 180.0f / float(M_PI);
-    };
-    float turn =
-        std::remainder(yawOf(chair.worldFromObject) - yawOf(document->boxes().front().box.worldFromObject), 90.0f);
-    const int presses = int(std::lround(std::abs(turn) / kRotationStepDegrees));
-    for (int i = 0; i < presses; ++i) QTest::keyClick(&window, turn > 0 ? Qt::Key_A : Qt::Key_W, Qt::ShiftModifier);
-    const float left =
-        std::remainder(yawOf(chair.worldFromObject) - yawOf(document->boxes().front().box.worldFromObject), 90.0f);
-    QVERIFY2(std::abs(left) <= kRotationStepDegrees, qPrintable(QStringLiteral("%1 degrees left").arg(left)));
-
-    // The chair is taller than a class's default box: type its height in the side panel.
-    window.docks().byName("boxes")->raise();
-    QLineEdit* height = window.annotation()->panel()->field(BoxPanel::Field::SizeZ);
-    height->selectAll();
-    QTest::keyClicks(height, QStringLiteral("0.95"));
-    QTest::keyClick(height, Qt::Key_Return);
-    QVERIFY(std::abs(document->boxes().front().box.size.z() - 0.95f) < 1e-4f);
+    // The draft is fitted to the chair: its footprint, height and place, from one click.
+    const annotate::WorldBox& draft = document->boxes().front().box;
+    QVERIFY2((draft.size - chair.size).cwiseAbs().maxCoeff() < 0.05f,
+             qPrintable(QStringLiteral("fitted size %1 %2 %3").arg(draft.size.x()).arg(draft.size.y()).arg(draft.size.z())));
+    QVERIFY((draft.worldFromObject.translation() - chair.worldFromObject.translation()).norm() < 0.05f);
 
     QSignalSpy applied(&engine, &EngineController::editApplied);
     QTest::keyClick(&window, Qt::Key_R);  // object ready

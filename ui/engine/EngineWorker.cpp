@@ -274,10 +274,11 @@ void EngineWorker::placeInView(const PlaceInViewRequest& request) {
   if (!requireSession("place a box")) return;
   guarded([&] {
     HF_REQUIRE(session_->current().has_value(), "cannot place a box: no frame has been processed yet");
-    const fusion::RaycastImages view = session_->render(request.worldFromCamera, request.intrinsics);
-    emit placementFound(annotate::placeBoxAtClick(view.vertices, request.worldFromCamera, int(std::lround(request.u)),
-                                                  int(std::lround(request.v)), request.id, request.classId,
-                                                  annotate::defaultBoxSize(request.classId)));
+    // Fitted to the clicked object (its footprint, height and heading, front to the
+    // camera); the user adjusts it before pressing r.
+    emit placementFound(session_->proposeBoxInView(request.worldFromCamera, request.intrinsics,
+                                                   int(std::lround(request.u)), int(std::lround(request.v)),
+                                                   request.classId, std::nullopt, request.id));
   });
 }
 

@@ -68,6 +68,20 @@ void appendValid(const Image<fusion::Float3>& vertices, std::vector<Eigen::Vecto
     if (vertices.data()[i].valid()) points.push_back(vertices.data()[i].toEigen());
 }
 
+// The frame's own depth as world points: denser than a model fused from few frames,
+// whose thin parts (a chair's back rail) the TSDF has not closed yet.
+void appendLivePoints(const Image<float>& depth, const Intrinsics& k, const Pose& worldFromCamera,
+                      std::vector<Eigen::Vector3f>& points) {
+  for (int y = 0; y < depth.height(); ++y)
+    for (int x = 0; x < depth.width(); ++x) {
+      const float z = depth(x, y);
+      if (!(z > 0.0f) || !std::isfinite(z)) continue;
+      float cx = 0.0f, cy = 0.0f;
+      k.backProject(float(x), float(y), z, cx, cy);
+      points.push_back(worldFromCamera * Eigen::Vector3f(cx, cy, z));
+    }
+}
+
 }  // namespace
 
 struct AnnotationSession::State {
@@ -161,6 +175,7 @@ annotate::PlacementResult AnnotationSession::State::place(int u, int v, int clas
   std::vector<Eigen::Vector3f> more;
   if (u >= 0 && v >= 0 && u < view.vertices.width() && v < view.vertices.height() && view.vertices(u, v).valid())
     more = modelPointsAround(view.vertices(u, v).toEigen());
+  appendLivePoints(current->depth, current->intrinsics, current->worldFromCamera, more);
   return annotate::placeBoxAtClick(view.vertices, current->worldFromCamera, u, v, boxId, classId, std::nullopt, {},
                                    more);
 }
@@ -378,6 +393,21 @@ annotate::PlacementResult AnnotationSession::placeBoxAtClick(int u, int v, int c
 annotate::PlacementResult AnnotationSession::proposeBoxAtClick(int u, int v, int classId,
                                                                std::optional<Eigen::Vector3f> size, int id) const {
   return state_->place(u, v, classId, size, id);
+}
+
+annotate::PlacementResult AnnotationSession::proposeBoxInView(const Pose& worldFromCamera, const Intrinsics& intrinsics,
+                                                              int u, int v, int classId,
+                                                              std::optional<Eigen::Vector3f> size, int id) const {
+  const State& s = *state_;
+  if (!s.current || !s.annotator) throw Error("annotation: no model to place a box on yet; step to a frame first");
+  const fusion::RaycastImages view = s.annotator->fusion().raycast(worldFromCamera, intrinsics);
+  const int boxId = id > 0 ? id : s.project.nextFreeId();
+  if (size) return annotate::placeBoxAtClick(view.vertices, worldFromCamera, u, v, boxId, classId, size);
+  std::vector<Eigen::Vector3f> more;
+  if (u >= 0 && v >= 0 && u < view.vertices.width() && v < view.vertices.height() && view.vertices(u, v).valid())
+    more = s.modelPointsAround(view.vertices(u, v).toEigen());
+  appendLivePoints(s.current->depth, s.current->intrinsics, s.current->worldFromCamera, more);
+  return annotate::placeBoxAtClick(view.vertices, worldFromCamera, u, v, boxId, classId, std::nullopt, {}, more);
 }
 
 annotate::RefineResult AnnotationSession::refineBox(const annotate::WorldBox& box) const {

@@ -149,6 +149,11 @@ class AnnotationSession {
   /// The fit sees the model from the current view and from four more around the click.
   annotate::PlacementResult proposeBoxAtClick(int u, int v, int classId, std::optional<Eigen::Vector3f> size = {},
                                               int id = 0) const;
+  /// As proposeBoxAtClick, for pixel (u, v) of the model rendered from any camera
+  /// (T_world_camera, intrinsics): the window's RGB view or a free viewpoint.
+  annotate::PlacementResult proposeBoxInView(const Pose& worldFromCamera, const Intrinsics& intrinsics, int u, int v,
+                                             int classId, std::optional<Eigen::Vector3f> size = {},
+                                             int id = 0) const;
   /// `box` aligned to the current model (annotate::refineBox over the model seen from the
   /// current view and four more around the box), with its fitness and RMSE; adds nothing.
   annotate::RefineResult refineBox(const annotate::WorldBox& box) const;
