@@ -1,58 +1,30 @@
 #include "hf/annotate/AnnotationSchema.h"
 
-#include <charconv>
 #include <filesystem>
 
 #include "hf/core/Error.h"
+#include "hf/core/ParameterBindings.h"
 
 namespace hf::annotate {
 namespace {
 
 using ProjectParameter = Parameter<AnnotationProject>;
 
-// The double that prints as the float's shortest decimal (0.1f gives 0.1, not
-// 0.10000000149): a value comes back as it was typed.
-double decimal(float value) {
-  char text[32];
-  const auto written = std::to_chars(text, text + sizeof text, value);
-  double result = 0.0;
-  std::from_chars(text, written.ptr, result);
-  return result;
-}
-
 ParameterSpec spec(std::string name, std::string unit, double minimum, double maximum, std::string group,
                    std::string meaning) {
-  ParameterSpec s;
-  s.name = std::move(name);
-  s.unit = std::move(unit);
-  s.minimum = minimum;
-  s.maximum = maximum;
-  s.group = std::move(group);
-  s.meaning = std::move(meaning);
-  return s;
+  return parameterSpec(std::move(name), std::move(unit), minimum, maximum, std::move(group), std::move(meaning));
 }
-
-// `field` is a generic lambda returning a reference to the member, for const and
-// non-const projects alike.
 template <class Field>
-ProjectParameter real(ParameterSpec s, Field field) {
-  s.type = ParameterType::Real;
-  return {std::move(s), [field](const AnnotationProject& p) -> ParameterValue { return decimal(field(p)); },
-          [field](AnnotationProject& p, const ParameterValue& v) { field(p) = float(std::get<double>(v)); }};
+Parameter<AnnotationProject> real(ParameterSpec s, Field field) {
+  return realParameter<AnnotationProject>(std::move(s), field);
 }
-
 template <class Field>
-ProjectParameter integer(ParameterSpec s, Field field) {
-  s.type = ParameterType::Integer;
-  return {std::move(s), [field](const AnnotationProject& p) -> ParameterValue { return std::int64_t(field(p)); },
-          [field](AnnotationProject& p, const ParameterValue& v) { field(p) = int(std::get<std::int64_t>(v)); }};
+Parameter<AnnotationProject> integer(ParameterSpec s, Field field) {
+  return integerParameter<AnnotationProject>(std::move(s), field);
 }
-
 template <class Field>
-ProjectParameter boolean(ParameterSpec s, Field field) {
-  s.type = ParameterType::Boolean;
-  return {std::move(s), [field](const AnnotationProject& p) -> ParameterValue { return bool(field(p)); },
-          [field](AnnotationProject& p, const ParameterValue& v) { field(p) = std::get<bool>(v); }};
+Parameter<AnnotationProject> boolean(ParameterSpec s, Field field) {
+  return booleanParameter<AnnotationProject>(std::move(s), field);
 }
 
 std::vector<ProjectParameter> projectParameters() {

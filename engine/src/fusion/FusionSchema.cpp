@@ -1,57 +1,30 @@
 #include "hf/fusion/FusionSchema.h"
 
-#include <charconv>
 #include <string>
 #include <utility>
+
+#include "hf/core/ParameterBindings.h"
 
 namespace hf::fusion {
 namespace {
 
 constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
-// The double that prints as the float's shortest decimal (0.1f gives 0.1, not
-// 0.10000000149): a value comes back as it was typed.
-double decimal(float value) {
-  char text[32];
-  const auto written = std::to_chars(text, text + sizeof text, value);
-  double result = 0.0;
-  std::from_chars(text, written.ptr, result);
-  return result;
-}
-
 ParameterSpec spec(std::string name, std::string unit, double minimum, double maximum, std::string group,
                    std::string meaning) {
-  ParameterSpec s;
-  s.name = std::move(name);
-  s.unit = std::move(unit);
-  s.minimum = minimum;
-  s.maximum = maximum;
-  s.group = std::move(group);
-  s.meaning = std::move(meaning);
-  return s;
+  return parameterSpec(std::move(name), std::move(unit), minimum, maximum, std::move(group), std::move(meaning));
 }
-
-// `field` is a generic lambda returning a reference to the member, for const and
-// non-const options alike.
 template <class Field>
 Parameter<FusionOptions> real(ParameterSpec s, Field field) {
-  s.type = ParameterType::Real;
-  return {std::move(s), [field](const FusionOptions& o) -> ParameterValue { return decimal(field(o)); },
-          [field](FusionOptions& o, const ParameterValue& v) { field(o) = float(std::get<double>(v)); }};
+  return realParameter<FusionOptions>(std::move(s), field);
 }
-
 template <class Field>
 Parameter<FusionOptions> integer(ParameterSpec s, Field field) {
-  s.type = ParameterType::Integer;
-  return {std::move(s), [field](const FusionOptions& o) -> ParameterValue { return std::int64_t(field(o)); },
-          [field](FusionOptions& o, const ParameterValue& v) { field(o) = int(std::get<std::int64_t>(v)); }};
+  return integerParameter<FusionOptions>(std::move(s), field);
 }
-
 template <class Field>
 Parameter<FusionOptions> boolean(ParameterSpec s, Field field) {
-  s.type = ParameterType::Boolean;
-  return {std::move(s), [field](const FusionOptions& o) -> ParameterValue { return bool(field(o)); },
-          [field](FusionOptions& o, const ParameterValue& v) { field(o) = std::get<bool>(v); }};
+  return booleanParameter<FusionOptions>(std::move(s), field);
 }
 
 std::vector<Parameter<FusionOptions>> volumeParameters() {
@@ -101,7 +74,7 @@ std::vector<Parameter<FusionOptions>> trackingParameters() {
                     "Point pairs whose normals differ by more than this angle are rejected.");
   angle.spec.type = ParameterType::Real;
   angle.get = [](const FusionOptions& o) -> ParameterValue {
-    return decimal(float(double(o.icpAngleThreshold) * kDegreesPerRadian));
+    return floatAsDecimal(float(double(o.icpAngleThreshold) * kDegreesPerRadian));
   };
   angle.set = [](FusionOptions& o, const ParameterValue& v) {
     o.icpAngleThreshold = float(std::get<double>(v) / kDegreesPerRadian);
