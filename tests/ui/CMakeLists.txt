@@ -31,6 +31,11 @@ foreach(source ${_ui_tests})
     set_tests_properties(ui.${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
   endif()
   set_tests_properties(ui.${name} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  # These measure how fast the UI thread answers a timer while the engine works: alone,
+  # so that other tests do not share the cores they measure.
+  if(name MATCHES "^(TrainRunTest|EvaluatePageTest)$")
+    set_tests_properties(ui.${name} PROPERTIES RUN_SERIAL TRUE)
+  endif()
 endforeach()
 
 if(TARGET houghfusion)
