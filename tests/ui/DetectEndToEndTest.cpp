@@ -4,15 +4,19 @@
 // frames"): the tiny preset is written with the generator's exact annotations, the
 // Train page trains on it from its action, its forestReady hands the forest to Detect,
 // and the Detect mode detects in 10 frames of the same sequence; the ground truth is
-// the dataset's frame JSON (T_camera_object and box size).
+// the dataset's frame JSON (T_camera_object and box size). A second run does the whole
+// card in one window: it annotates the video itself, and trains and detects on that.
 #include <QDockWidget>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QTextStream>
 #include <QtTest>
 
 #include "UiTestSupport.h"
 #include "hf/detect/Evaluation.h"
 #include "hf/io/DatasetReader.h"
+#include "ui/app/CommandLine.h"
+#include "ui/app/HeadlessRun.h"
 #include "ui/app/MainWindow.h"
 #include "ui/app/Modes.h"
 #include "ui/detect/DetectMode.h"
@@ -58,18 +62,59 @@ class DetectEndToEndTest : public QObject {
   void aForestTrainedFromTheTrainPageDetectsTheObjectInTheDetectMode() {
     const test::TinySynthetic tiny = test::writeTinySynthetic("detect-e2e", kFrames, 160, 120);
     const std::filesystem::path root = tiny.dataset.parent_path();  // both sequences
-    const std::filesystem::path forestFolder = std::filesystem::path(HF_TEST_TMP) / "detect-e2e" / "forest";
     QSettings settings(QString::fromStdString((std::filesystem::path(HF_TEST_TMP) / "detect-e2e" / "s.ini").string()),
                        QSettings::IniFormat);
     EngineController engine;
     MainWindow window(engine, settings, false);
     window.show();
+    window.trainPage()->setDataset(QString::fromStdString(root.string()));
+    trainThenDetect(window, tiny, std::filesystem::path(HF_TEST_TMP) / "detect-e2e" / "forest");
+  }
 
-    // Train: the small form, the generator's dataset, the Train action.
+  // The whole design card in one window: the Annotate mode writes training data (the
+  // benchmark's boxes, ground-truth poses), the written folder goes to the Train page by
+  // itself, the forest trained there to Detect.
+  void aWindowDetectsWithAForestTrainedOnDataItAnnotatedItself() {
+    const test::TinySynthetic tiny = test::writeTinySynthetic("own-data-e2e", kFrames, 160, 120);
+    const std::filesystem::path written = std::filesystem::path(HF_TEST_TMP) / "own-data-e2e" / "written";
+    QSettings settings(
+        QString::fromStdString((std::filesystem::path(HF_TEST_TMP) / "own-data-e2e" / "s.ini").string()),
+        QSettings::IniFormat);
+    EngineController engine;
+    MainWindow window(engine, settings, false);
+    window.show();
+    CommandLineOptions options;
+    options.open = QString::fromStdString(tiny.tum.string());
+    options.boxes = QString::fromStdString((tiny.tum / "boxes.json").string());
+    options.play = kFrames;
+    options.writeTrainingData = QString::fromStdString(written.string());
+    options.groundTruthPoses = true;
+    OpenRequest request;
+    request.location = options.open;
+    request.boxesPath = options.boxes;
+    request.groundTruthPoses = true;
+    request.device = QStringLiteral("cpu");
+    QString outText, errText;
+    QTextStream out(&outText), err(&errText);
+    HeadlessRun run(window, engine, options, request, out, err);
+    QSignalSpy finished(&run, &HeadlessRun::finished);
+    run.start();
+    QVERIFY(test::waitForCount(finished, 1, 600000));
+    QVERIFY2(finished.front().front().toInt() == 0, qPrintable(errText));
+    QCOMPARE(io::DatasetReader(written).frameCount(), std::int64_t(kFrames));
+    QCOMPARE(std::filesystem::path(window.trainPage()->dataset().toStdString()).lexically_normal(),
+             written.lexically_normal());
+    trainThenDetect(window, tiny, std::filesystem::path(HF_TEST_TMP) / "own-data-e2e" / "forest");
+  }
+
+ private:
+  // Trains from the Train page's action on the dataset it holds, then detects in the
+  // generator's frames of `tiny` in the Detect mode; 8 of 10 frames need a detection
+  // within 10 cm of the object.
+  void trainThenDetect(MainWindow& window, const test::TinySynthetic& tiny, const std::filesystem::path& forestFolder) {
     window.modes()->setMode(Mode::Train);
     TrainPage* train = window.trainPage();
     QVERIFY(window.docks().byName("train")->isVisible());
-    train->setDataset(QString::fromStdString(root.string()));
     train->setOutputFolder(QString::fromStdString(forestFolder.string()));
     QVERIFY(train->setDevice(QStringLiteral("cpu")));
     train->form()->setValues(smallForm());
