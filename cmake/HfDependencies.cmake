@@ -95,7 +95,7 @@ endif()
 
 # Qt 6 for the window (ui/, app/houghfusion, tests/ui): Widgets, OpenGLWidgets and Test
 # are needed (Debian qt6-base-dev, libqt6opengl6-dev); Charts and Svg are used where found
-# (qt6-charts-dev, libqt6svg6-dev) and HF_HAVE_QT_CHARTS says whether Charts was.
+# (qt6-charts-dev, qt6-svg-dev) and HF_HAVE_QT_CHARTS says whether Charts was.
 set(_qt_found OFF)
 if(NOT HF_WITH_QT STREQUAL "OFF")
   find_package(Qt6 6.2 QUIET COMPONENTS Widgets OpenGLWidgets Test OPTIONAL_COMPONENTS Charts Svg)
