@@ -497,7 +497,7 @@ std::int64_t AnnotationSession::rewrite(const std::vector<std::int64_t>& sourceF
     const auto it = s.written.find(frame);
     if (it == s.written.end())
       throw Error("annotation: cannot re-write frame " + std::to_string(frame) +
-                  ": this session did not write it to a dataset folder");
+                  ": this annotation session did not write it to a dataset folder");
     const State::WrittenFrame& where = it->second;
     // A frame still in the writer's queue is waited for (its JSON goes last).
     while (!io::datasetFrameComplete(where.folder, where.fileIndex) && s.sink && s.ownedSink &&

@@ -31,7 +31,7 @@ namespace hf::annotate {
 
 /// Labelled neighbours (of 8) that give a pixel without evidence their label: 3. On the
 /// long benchmark videos 4 is better by 0.4-1.7 points of IoU, on the main job's 4-frame
-/// videos (a model seen from few views) 3 by 1.1 (docs/annotate.md, "Measured", session 5).
+/// videos (a model seen from few views) 3 by 1.1 (docs/annotate.md, "Measured").
 inline constexpr int kDefaultGapNeighbours = 3;
 
 struct MaskOptions {

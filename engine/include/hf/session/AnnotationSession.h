@@ -180,7 +180,7 @@ class AnnotationSession {
   /// returns the final status; throws the first writing error.
   WriterStatus stopWriting();
   WriterStatus writerStatus() const;
-  /// Re-annotates source frames this session wrote into a dataset folder (by
+  /// Re-annotates source frames this annotation session wrote into a dataset folder (by
   /// startWriting(folder, ...)), with the boxes project().boxesAt(frame) gives now, the
   /// frame's depth as written, the pose it was annotated with and the current model, and
   /// overwrites their masks and JSON (colour, depth and camera-poses.txt stay: the poses
