@@ -8,7 +8,6 @@
 #include "hf/core/Device.h"
 #include "hf/forest/ForestFile.h"
 #include "hf/session/Sources.h"
-#include "ui/detect/DepthTeeSource.h"
 #include "ui/engine/PlaybackClock.h"
 
 namespace hf::ui {
@@ -29,7 +28,7 @@ DetectionWorker::~DetectionWorker() { closeSession(); }
 
 void DetectionWorker::interruptSource() {
   std::lock_guard<std::mutex> lock(sourceMutex_);
-  if (tee_) tee_->interrupt();
+  if (source_) source_->interrupt();
 }
 
 template <class Work>
@@ -68,8 +67,8 @@ void DetectionWorker::open(const DetectOpenRequest& request) {
     sourceOptions.frames = request.presetFrames;
     sourceOptions.width = request.presetWidth;
     sourceOptions.height = request.presetHeight;
-    auto tee = std::make_unique<DepthTeeSource>(session::openSource(request.location.toStdString(), sourceOptions));
-    DepthTeeSource* raw = tee.get();
+    std::unique_ptr<io::FrameSource> source = session::openSource(request.location.toStdString(), sourceOptions);
+    io::FrameSource* raw = source.get();
 
     DetectionInfo info;
     info.forest = request.forest;
@@ -90,10 +89,10 @@ void DetectionWorker::open(const DetectOpenRequest& request) {
     options.projections = projections_;
     if (!request.boxesDataset.isEmpty())
       options.detector.classBoxSizes = detect::classBoxSizesFromDataset(request.boxesDataset.toStdString());
-    session_ = std::make_unique<session::DetectionSession>(std::move(tee), std::move(trees), device, options);
+    session_ = std::make_unique<session::DetectionSession>(std::move(source), std::move(trees), device, options);
     {
       std::lock_guard<std::mutex> lock(sourceMutex_);
-      tee_ = raw;
+      source_ = raw;
     }
     info.options = session_->detectorOptions();
     info.depth = session_->detector().depth();
@@ -118,7 +117,7 @@ void DetectionWorker::closeSession() {
   if (timer_) timer_->stop();
   {
     std::lock_guard<std::mutex> lock(sourceMutex_);
-    tee_ = nullptr;
+    source_ = nullptr;
   }
   undelivered_.reset();
   session_.reset();
@@ -181,7 +180,7 @@ bool DetectionWorker::stepOnce(bool show) {
   ++stats_.stepped;
 
   auto frame = std::make_shared<DetectionFrame>();
-  frame->depth = tee_->lastDepth();
+  frame->depth = std::move(snapshot->depthImage);  // the mask view's; not kept twice
   if (cells_.on) {
     frame->cells = session_->detector().houghCellsAbove(cells_.threshold, std::size_t(std::max(0, cells_.maxCells)),
                                                         &frame->cellsAbove);

@@ -16,6 +16,7 @@
 #include <memory>
 #include <mutex>
 
+#include "hf/io/FrameSource.h"
 #include "ui/detect/DetectionTypes.h"
 #include "ui/engine/FrameGate.h"
 
@@ -23,7 +24,6 @@ class QTimer;
 
 namespace hf::ui {
 
-class DepthTeeSource;
 
 class DetectionWorker : public QObject {
   Q_OBJECT
@@ -82,8 +82,8 @@ class DetectionWorker : public QObject {
 
   std::shared_ptr<FrameGate> gate_;
   std::unique_ptr<session::DetectionSession> session_;
-  DepthTeeSource* tee_ = nullptr;  // the session's source
-  std::mutex sourceMutex_;         // guards tee_ against interruptSource()
+  io::FrameSource* source_ = nullptr;  // the session's, for interruptSource() from other threads
+  std::mutex sourceMutex_;         // guards source_ against interruptSource()
   DetectionInfo info_;
   HoughCellRequest cells_;
   bool projections_ = false;

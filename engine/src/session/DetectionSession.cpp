@@ -72,6 +72,7 @@ std::optional<DetectionSnapshot> DetectionSession::step() {
   snapshot.frameCount = s.source->frameCount();
   snapshot.timestamp = frame->timestamp;
   snapshot.color = std::move(frame->color);
+  snapshot.depthImage = std::move(frame->depth);
   snapshot.intrinsics = s.intrinsics;
   snapshot.depth = s.detector.depth();
   snapshot.stride = s.detector.options().stride;

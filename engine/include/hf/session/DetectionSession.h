@@ -52,6 +52,7 @@ struct DetectionSnapshot {
   std::optional<std::int64_t> frameCount;  ///< frames in the source; nullopt for a live device
   double timestamp = 0.0;                  ///< seconds, source clock
   Image<Rgb8> color;                       ///< the frame's colour image
+  Image<float> depthImage;                 ///< the frame's depth, metres (0 = none): what was detected in
   Intrinsics intrinsics;                   ///< of color (and the depth detected in)
   detect::FrameDetections found;           ///< detections (strongest first), valid pixels, votes
   int depth = 0;                           ///< the tree depth detected at (resolved: never 0)
